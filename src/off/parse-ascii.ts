@@ -1,0 +1,241 @@
+import { OffParseError } from './off-error';
+import type { Scanner } from './scanner';
+import type { VertexLayout } from './header';
+import type { WarningSet } from './off-mesh';
+import { writeColormap, writeGrey, writeRgba } from './color';
+
+/** Parsed data before recentring (positions still in float64). */
+export interface RawMesh {
+  positions: Float64Array;
+  vertexCount: number;
+  faceStarts: Uint32Array;
+  faceIndices: Uint32Array;
+  vertexColors?: Float32Array;
+  faceColors?: Float32Array;
+  vertexNormals?: Float32Array;
+  /** 1 for a vertex with a nan/inf coordinate (left out of bounds, its faces dropped). */
+  badVertex?: Uint8Array;
+}
+
+export interface Counts {
+  nv: number;
+  nf: number;
+  line: number;
+}
+
+const MAX_COUNT = 2 ** 31;
+
+/** Reads a non-negative integer count (NVertices, NFaces, NEdges). */
+export function readCount(s: Scanner, what: string): number {
+  if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected the number of ${what}`);
+  const v = s.readNumber();
+  const tok = s.tokenText();
+  if (Number.isNaN(v) || s.tokIsFloat || !Number.isInteger(v)) {
+    throw new OffParseError(s.tokLine, `'${tok}' is not a number of ${what} (expected a non-negative integer)`, s.tokColumn);
+  }
+  if (v < 0) throw new OffParseError(s.tokLine, `negative number of ${what} (${tok})`, s.tokColumn);
+  if (v >= MAX_COUNT) throw new OffParseError(s.tokLine, `number of ${what} ${tok} is too large (at most 2^31 - 1)`, s.tokColumn);
+  return v;
+}
+
+/** NVertices NFaces [NEdges]: NEdges may be missing when the counts line holds exactly two integers. */
+export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSet): Counts {
+  const nv = layout.gluedCount >= 0 ? layout.gluedCount : readCount(s, 'vertices');
+  const nvLine = layout.gluedCount >= 0 ? s.line : s.tokLine;
+  const nf = readCount(s, 'faces');
+  const line = s.tokLine;
+  if (s.skipInline()) readCount(s, 'edges');
+  else if (nvLine === line) warnings.add('nedges', line, () => 'the counts line has two numbers (NEdges missing): read as NVertices NFaces');
+  else readCount(s, 'edges');
+  // Every vertex needs at least "0 0 0\n" (6 bytes) and every face "1 0\n" (4 bytes, though only
+  // faces of 3 or more are drawn): refuse impossible counts before allocating anything (a 60-byte
+  // file may claim 2^64-1 vertices), so allocations stay within a few times the file size.
+  const left = s.bytes.length - s.pos + 1;
+  if (nv * 6 + nf * 4 > left) {
+    throw new OffParseError(line, `the counts ${nv} vertices and ${nf} faces cannot fit in the ${left - 1} bytes that follow (a vertex takes at least 6 bytes, a face 4): the file is truncated or the counts are wrong`);
+  }
+  return { nv, nf, line };
+}
+
+/** The ASCII vertex and face records. */
+export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts, warnings: WarningSet): RawMesh {
+  const { nv, nf } = counts;
+  const dim = layout.dim;
+  const need = dim + (layout.normal ? 3 : 0) + (layout.texcoord ? 2 : 0);
+  const positions = new Float64Array(nv * 3);
+  const normals = layout.normal ? new Float32Array(nv * 3) : undefined;
+  let colors = layout.color ? new Float32Array(nv * 4) : undefined;
+  let badVertex: Uint8Array | undefined;
+  const line = new Float64Array(32);
+  // Stream mode: records are not one per line (e.g. the whole file on one line), so nothing can be
+  // read from "the rest of the line"; every record is a fixed number of tokens.
+  let stream = false;
+  let prevLine = -1;
+
+  for (let i = 0; i < nv; i++) {
+    if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}`);
+    let n = -2;
+    if (!stream && s.line !== prevLine) {
+      const save = s.pos;
+      n = s.readLine(line);
+      if (n < 0 || n < need) {
+        // a non-number on the line, or a record split across lines: read it token by token
+        s.pos = save;
+        n = -2;
+      } else if (n > need + 4) {
+        stream = true;
+        s.pos = save;
+        n = -2;
+      }
+    }
+    if (n === -2) {
+      // token stream: exactly `need` numbers, plus 4 colour floats with C (as Geomview reads them)
+      n = need + (layout.color ? 4 : 0);
+      for (let k = 0; k < n; k++) {
+        if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in vertex ${i} (expected ${n} numbers, found ${k})`);
+        const v = s.readNumber();
+        if (Number.isNaN(v) && !s.isNanInfToken()) {
+          throw new OffParseError(s.tokLine, `vertex ${i}: '${s.tokenText()}' is not a number`, s.tokColumn);
+        }
+        if (k < line.length) line[k] = v;
+      }
+      s.lineFloat = true;
+    }
+    prevLine = s.line;
+    // position
+    let x = line[0];
+    let y = line[1];
+    let z = line[2];
+    if (dim === 4) {
+      const w = line[3];
+      if (w === 0) throw new OffParseError(s.tokLine, `vertex ${i}: w = 0 (4OFF positions are divided by w)`);
+      x /= w;
+      y /= w;
+      z /= w;
+    }
+    positions[i * 3] = x;
+    positions[i * 3 + 1] = y;
+    positions[i * 3 + 2] = z;
+    if (!Number.isFinite(x + y + z)) {
+      badVertex ??= new Uint8Array(nv);
+      badVertex[i] = 1;
+      warnings.add('nan', s.tokLine, (c) => `${c} vertices with nan/inf coordinates: left out of the bounds, their faces dropped`);
+    }
+    // the rest of the record, in data order (the reverse of the header letters)
+    let k = dim;
+    const colorCount = layout.color ? n - need : 0;
+    for (const part of layout.order) {
+      if (part === 'N') {
+        normals![i * 3] = line[k];
+        normals![i * 3 + 1] = line[k + 1];
+        normals![i * 3 + 2] = line[k + 2];
+        k += 3;
+      } else if (part === 'ST') k += 2;
+      else {
+        vertexColor(colors!, i, line.subarray(k), colorCount, s.lineFloat, s.tokLine, warnings);
+        k += colorCount;
+      }
+    }
+    if (!layout.color && n > need) {
+      const extra = n - need;
+      if (extra === 3 || extra === 4) {
+        if (!colors) colors = new Float32Array(nv * 4).fill(1);
+        writeRgba(line.subarray(k), extra, s.lineFloat, colors, i * 4);
+        warnings.add('noC', s.tokLine, (c) => `${c} vertex lines have ${extra} extra numbers but the header has no C: read as vertex colours`);
+      } else {
+        warnings.add('extra', s.tokLine, (c) => `${c} vertex lines have extra numbers: ignored`);
+      }
+    }
+  }
+
+  // faces
+  let cap = Math.max(nf * 3, 16);
+  let indices = new Uint32Array(cap);
+  let len = 0;
+  const starts = new Uint32Array(nf + 1);
+  let faceColors: Float32Array | undefined;
+  let kept = 0;
+  for (let f = 0; f < nf; f++) {
+    if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
+    const nval = s.readNumber();
+    if (s.tokIsFloat || !Number.isInteger(nval)) {
+      throw new OffParseError(s.tokLine, `face ${f}: '${s.tokenText()}' is not a vertex count (expected an integer)`, s.tokColumn);
+    }
+    if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
+    if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
+    if (len + nval > cap) {
+      cap = Math.max(cap * 2, len + nval);
+      const grown = new Uint32Array(cap);
+      grown.set(indices.subarray(0, len));
+      indices = grown;
+    }
+    let dropped = false;
+    for (let k = 0; k < nval; k++) {
+      if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
+      const v = s.readNumber();
+      if (s.tokIsFloat || !Number.isInteger(v)) {
+        throw new OffParseError(s.tokLine, `face ${f}: vertex index '${s.tokenText()}' is not an integer`, s.tokColumn);
+      }
+      if (v < 0 || v >= nv) {
+        const why = v < 0 ? ' (negative indices come from an old converter bug, see the Princeton Shape Benchmark notes)' : '';
+        throw new OffParseError(s.tokLine, `face ${f}: vertex index ${v} out of range 0..${nv - 1}${why}`, s.tokColumn);
+      }
+      if (badVertex && badVertex[v]) dropped = true;
+      indices[len + k] = v;
+    }
+    // colour: the numbers after the last index, on that index's line
+    const cn = stream ? 0 : s.readLine(line);
+    if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour '${s.tokenText()}' is not a number`, s.tokColumn);
+    if (nval < 3 || dropped) {
+      if (nval < 3) warnings.add('short', s.tokLine, (c) => `${c} faces with fewer than 3 vertices skipped`);
+      else warnings.add('nanface', s.tokLine, (c) => `${c} faces using nan/inf vertices dropped`);
+      continue;
+    }
+    len += nval;
+    starts[kept + 1] = len;
+    if (cn === 1 || cn === 3 || cn === 4) {
+      if (!faceColors) {
+        faceColors = new Float32Array(nf * 4);
+        for (let g = 0; g < kept; g++) writeGrey(faceColors, g * 4);
+      }
+      if (cn === 1) {
+        if (s.lineFloat || !writeColormap(line[0], faceColors, kept * 4)) {
+          writeGrey(faceColors, kept * 4);
+          warnings.add('cmap', s.tokLine, (c) => `${c} face colour indices outside Geomview's colormap (0..147): grey used`);
+        }
+      } else writeRgba(line, cn, s.lineFloat, faceColors, kept * 4);
+    } else {
+      if (cn !== 0) warnings.add('fcolor', s.tokLine, (c) => `${c} faces have ${cn} colour numbers (expected 1, 3 or 4): ignored`);
+      if (faceColors) writeGrey(faceColors, kept * 4);
+    }
+    kept++;
+  }
+  if (s.skip()) {
+    let extra = 0;
+    const line0 = s.line;
+    while (s.skip() && extra < 1e6) {
+      s.readWord();
+      extra++;
+    }
+    warnings.add('trailing', line0, () => `${extra >= 1e6 ? 'over a million' : extra} tokens after the last face ignored`);
+  }
+  return {
+    positions,
+    vertexCount: nv,
+    faceStarts: kept === nf ? starts : starts.slice(0, kept + 1),
+    faceIndices: len === indices.length ? indices : indices.slice(0, len),
+    vertexColors: colors,
+    faceColors: faceColors && kept < nf ? faceColors.slice(0, kept * 4) : faceColors,
+    vertexNormals: normals,
+    badVertex,
+  };
+}
+
+function vertexColor(out: Float32Array, i: number, v: Float64Array, n: number, anyFloat: boolean, line: number, warnings: WarningSet): void {
+  if (n === 3 || n === 4) writeRgba(v, n, anyFloat, out, i * 4);
+  else if (n === 1 && writeColormap(v[0], out, i * 4)) return;
+  else {
+    out.fill(1, i * 4, i * 4 + 4);
+    warnings.add('vcolor', line, (c) => `${c} vertices have ${n} colour numbers (expected 3 or 4): white used`);
+  }
+}

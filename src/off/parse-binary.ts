@@ -1,0 +1,83 @@
+import { OffParseError } from './off-error';
+import type { VertexLayout } from './header';
+import type { WarningSet } from './off-mesh';
+import type { RawMesh } from './parse-ascii';
+
+/**
+ * `OFF BINARY`: 32-bit ints and floats. The spec says big-endian with a colour count per face;
+ * PMP writes little-endian without it. Each layout is tried and the one that ends exactly at the end
+ * of the data wins (SPEC.md rows 36-37).
+ */
+export function parseBinaryBody(bytes: Uint8Array, start: number, layout: VertexLayout, line: number, warnings: WarningSet): RawMesh {
+  const view = new DataView(bytes.buffer, bytes.byteOffset + start, bytes.length - start);
+  const tries: [boolean, boolean, string][] = [
+    [false, true, ''],
+    [true, true, 'little-endian binary OFF (the spec says big-endian)'],
+    [true, false, 'little-endian binary OFF without face colour counts (as PMP writes it)'],
+    [false, false, 'binary OFF without face colour counts'],
+  ];
+  let why = '';
+  for (const [le, ncolor, warning] of tries) {
+    const r = tryLayout(view, layout, le, ncolor);
+    if (typeof r === 'string') {
+      why ||= r;
+      continue;
+    }
+    if (warning) warnings.add('binary', line, () => warning);
+    return r;
+  }
+  throw new OffParseError(line, `unrecognised binary OFF layout (${why})`);
+}
+
+function tryLayout(view: DataView, layout: VertexLayout, le: boolean, ncolor: boolean): RawMesh | string {
+  const size = view.byteLength;
+  if (size < 12) return `only ${size} bytes of binary data, the counts need 12`;
+  const nv = view.getInt32(0, le);
+  const nf = view.getInt32(4, le);
+  if (nv < 0 || nf < 0) return `negative counts ${nv} ${nf}`;
+  const floats = layout.dim + (layout.normal ? 3 : 0) + (layout.color ? 4 : 0) + (layout.texcoord ? 2 : 0);
+  if (12 + nv * floats * 4 + nf * 16 > size) return `counts ${nv} vertices and ${nf} faces do not fit in ${size} bytes`;
+  const positions = new Float64Array(nv * 3);
+  const normals = layout.normal ? new Float32Array(nv * 3) : undefined;
+  const colors = layout.color ? new Float32Array(nv * 4) : undefined;
+  let p = 12;
+  for (let i = 0; i < nv; i++) {
+    const w = layout.dim === 4 ? view.getFloat32(p + 12, le) : 1;
+    if (w === 0) return `vertex ${i} has w = 0`;
+    for (let c = 0; c < 3; c++) positions[i * 3 + c] = view.getFloat32(p + c * 4, le) / w;
+    p += layout.dim * 4;
+    for (const part of layout.order) {
+      if (part === 'N') for (let c = 0; c < 3; c++, p += 4) normals![i * 3 + c] = view.getFloat32(p, le);
+      else if (part === 'C') for (let c = 0; c < 4; c++, p += 4) colors![i * 4 + c] = view.getFloat32(p, le);
+      else p += 8;
+    }
+  }
+  const starts = new Uint32Array(nf + 1);
+  const indices: number[] = [];
+  let faceColors: Float32Array | undefined;
+  for (let f = 0; f < nf; f++) {
+    if (p + 4 > size) return `data ends in face ${f}`;
+    const n = view.getInt32(p, le);
+    p += 4;
+    if (n <= 0 || p + n * 4 > size) return `face ${f} has vertex count ${n}`;
+    for (let k = 0; k < n; k++, p += 4) {
+      const v = view.getInt32(p, le);
+      if (v < 0 || v >= nv) return `face ${f}: vertex index ${v} out of range 0..${nv - 1}`;
+      indices.push(v);
+    }
+    starts[f + 1] = indices.length;
+    if (ncolor) {
+      if (p + 4 > size) return `data ends in face ${f}`;
+      const nc = view.getInt32(p, le);
+      p += 4;
+      if (nc < 0 || nc > 4 || p + nc * 4 > size) return `face ${f} has ${nc} colour components`;
+      if (nc >= 3) {
+        faceColors ??= new Float32Array(nf * 4).fill(0.666);
+        for (let c = 0; c < 4; c++) faceColors[f * 4 + c] = c < nc ? view.getFloat32(p + c * 4, le) : 1;
+      }
+      p += nc * 4;
+    }
+  }
+  if (p !== size) return `${size - p} bytes left after the last face`;
+  return { positions, vertexCount: nv, faceStarts: starts, faceIndices: Uint32Array.from(indices), vertexColors: colors, faceColors, vertexNormals: normals };
+}

@@ -1,0 +1,72 @@
+import { OffParseError } from './off-error';
+import { type OffMesh, WarningSet } from './off-mesh';
+import { Scanner } from './scanner';
+import { readHeader } from './header';
+import { parseAsciiBody, readCounts, type RawMesh } from './parse-ascii';
+import { parseBinaryBody } from './parse-binary';
+
+/**
+ * Parses an OFF file (ASCII or `OFF BINARY`) following ../shared/off/SPEC.md section 4.
+ * Pure: runs in Node and in a worker. Throws OffParseError with a 1-based line.
+ */
+export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
+  let bytes: Uint8Array =
+    typeof input === 'string' ? new TextEncoder().encode(input) : input instanceof Uint8Array ? input : new Uint8Array(input);
+  const warnings = new WarningSet();
+  let start = 0;
+  if (bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf) start = 3; // UTF-8 BOM
+  const s = new Scanner(bytes, start);
+  const layout = readHeader(s, warnings);
+  let raw: RawMesh;
+  if (layout.binary) {
+    // the binary data starts after the first line break that follows BINARY (a comment may sit before it)
+    let p = s.pos;
+    while (p < bytes.length && bytes[p] !== 10 && bytes[p] !== 13) p++;
+    if (p >= bytes.length) throw new OffParseError(s.line, 'BINARY header without data after it');
+    p += bytes[p] === 13 && bytes[p + 1] === 10 ? 2 : 1;
+    raw = parseBinaryBody(bytes, p, layout, s.line, warnings);
+  } else {
+    const counts = readCounts(s, layout, warnings);
+    raw = parseAsciiBody(s, layout, counts, warnings);
+  }
+  bytes = new Uint8Array(0);
+  return finish(raw, layout.keyword, layout.binary, warnings);
+}
+
+/** Recentres on the bounding box in float64, then stores float32 (far-out files keep their precision). */
+function finish(raw: RawMesh, header: string, binary: boolean, warnings: WarningSet): OffMesh {
+  const p = raw.positions;
+  const nv = raw.vertexCount;
+  const min = [Infinity, Infinity, Infinity];
+  const max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < nv; i++) {
+    if (raw.badVertex && raw.badVertex[i]) continue;
+    for (let c = 0; c < 3; c++) {
+      const v = p[i * 3 + c];
+      if (v < min[c]) min[c] = v;
+      if (v > max[c]) max[c] = v;
+    }
+  }
+  const origin: [number, number, number] = [0, 0, 0];
+  if (min[0] <= max[0]) for (let c = 0; c < 3; c++) origin[c] = (min[c] + max[c]) / 2;
+  const positions = new Float32Array(nv * 3);
+  for (let i = 0; i < nv * 3; i += 3) {
+    positions[i] = p[i] - origin[0];
+    positions[i + 1] = p[i + 1] - origin[1];
+    positions[i + 2] = p[i + 2] - origin[2];
+  }
+  return {
+    positions,
+    origin,
+    faceStarts: raw.faceStarts,
+    faceIndices: raw.faceIndices,
+    vertexColors: raw.vertexColors,
+    faceColors: raw.faceColors,
+    vertexNormals: raw.vertexNormals,
+    vertexCount: nv,
+    faceCount: raw.faceStarts.length - 1,
+    warnings: warnings.list(),
+    header,
+    binary,
+  };
+}

@@ -1,0 +1,236 @@
+import { describe, expect, it } from 'vitest';
+import { parseOff } from '../../src/off/parse-off';
+import { OffParseError } from '../../src/off/off-error';
+import { CMAP } from '../../src/off/cmap';
+
+/** One fixture per row of ../shared/off/SPEC.md section 3 (numbers match the rows). */
+
+const TRI = '0 0 0\n1 0 0\n0 1 0\n';
+/** A comment long enough that short fixtures pass the counts-vs-size check and reach the record checks. */
+const PAD = `# ${'padding '.repeat(8)}\n`;
+
+function error(src: string | Uint8Array): OffParseError {
+  try {
+    parseOff(src);
+  } catch (e) {
+    if (e instanceof OffParseError) return e;
+    throw e;
+  }
+  throw new Error('expected an OffParseError');
+}
+
+function faceSizes(src: string | Uint8Array): number[] {
+  const m = parseOff(src);
+  return Array.from({ length: m.faceCount }, (_, f) => m.faceStarts[f + 1] - m.faceStarts[f]);
+}
+
+function rgba(a: Float32Array | undefined, i: number): number[] {
+  return Array.from(a!.subarray(i * 4, i * 4 + 4)).map((x) => Math.round(x * 1000) / 1000);
+}
+
+/** Big-endian binary OFF as the spec lays it out. */
+function binaryOff(opts: { le?: boolean; ncolor?: boolean; faceColor?: number[] } = {}): Uint8Array {
+  const { le = false, ncolor = true, faceColor = [] } = opts;
+  const head = new TextEncoder().encode('OFF BINARY\n');
+  const words: ['i' | 'f', number][] = [['i', 3], ['i', 1], ['i', 0]];
+  for (const v of [0, 0, 0, 1, 0, 0, 0, 1, 0]) words.push(['f', v]);
+  words.push(['i', 3], ['i', 0], ['i', 1], ['i', 2]);
+  if (ncolor) {
+    words.push(['i', faceColor.length]);
+    for (const c of faceColor) words.push(['f', c]);
+  }
+  const out = new Uint8Array(head.length + words.length * 4);
+  out.set(head);
+  const dv = new DataView(out.buffer, head.length);
+  words.forEach(([t, v], i) => (t === 'i' ? dv.setInt32(i * 4, v, le) : dv.setFloat32(i * 4, v, le)));
+  return out;
+}
+
+describe('SPEC.md section 3: accept rows', () => {
+  it('1 counts on the header line', () => expect(parseOff(`OFF 3 1 0\n${TRI}3 0 1 2\n`).faceCount).toBe(1));
+  it('2 glued OFF8 (ModelNet), with a warning', () => {
+    const m = parseOff(`OFF3 1 0\n${TRI}3 0 1 2\n`);
+    expect([m.vertexCount, m.faceCount]).toEqual([3, 1]);
+    expect(m.warnings.join()).toMatch(/glued/);
+  });
+  it('3 whole file on one line', () => {
+    const m = parseOff('OFF 4 2 0 0 0 0 1 0 0 1 1 0 0 1 0 3 0 1 2 3 0 2 3');
+    expect(faceSizes('OFF 4 2 0 0 0 0 1 0 0 1 1 0 0 1 0 3 0 1 2 3 0 2 3')).toEqual([3, 3]);
+    expect(Array.from(m.faceIndices)).toEqual([0, 1, 2, 0, 2, 3]);
+    expect(m.faceColors).toBeUndefined();
+  });
+  it('4 blank lines, comment lines and trailing comments everywhere', () => {
+    const m = parseOff(`OFF # header\n\n# a comment\n3 1 0 # counts\n0 0 0 # v0\n1 0 0\n# between\n0 1 0\n3 0 1 2 # face\n`);
+    expect(Array.from(m.positions).map((x) => x + 0)).toEqual([-0.5, -0.5, 0, 0.5, -0.5, 0, -0.5, 0.5, 0]);
+    expect(m.faceColors).toBeUndefined();
+  });
+  it('5 comment and whitespace before the keyword', () => expect(parseOff(`# made by hand\n  \n  OFF\n3 1 0\n${TRI}3 0 1 2\n`).faceCount).toBe(1));
+  it('6 CRLF and bare CR line breaks, with correct line numbers', () => {
+    expect(parseOff(`OFF\r\n3 1 0\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n`).faceCount).toBe(1);
+    expect(parseOff(`OFF\r3 1 0\r0 0 0\r1 0 0\r0 1 0\r3 0 1 2 1 0 0\r`).faceColors).toBeDefined();
+    expect(error(`OFF\r\n3 1 0\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 7\r\n`).line).toBe(6);
+    expect(error(`OFF\r3 1 0\r0 0 0\r1 0 0\r0 1 0\r3 0 1 7\r`).line).toBe(6);
+  });
+  it('7 UTF-8 BOM', () => expect(parseOff(`\ufeffOFF\n3 1 0\n${TRI}3 0 1 2\n`).faceCount).toBe(1));
+  it('8 NEdges missing, with a warning, and vertex 0 intact', () => {
+    const m = parseOff(`OFF\n3 1\n1.5 0 0\n1 0 0\n0 1 0\n3 0 1 2\n`);
+    expect(m.warnings.join()).toMatch(/NEdges missing/);
+    expect(m.positions[0] + m.origin[0]).toBeCloseTo(1.5);
+  });
+  it('9 headerless', () => {
+    const m = parseOff(`3 1 0\n${TRI}3 0 1 2\n`);
+    expect([m.vertexCount, m.faceCount, m.header]).toEqual([3, 1, '']);
+  });
+  it('10 lowercase off, with a warning', () => expect(parseOff(`off\n3 1 0\n${TRI}3 0 1 2\n`).warnings.join()).toMatch(/upper case/));
+  it('11 NCOFF (MeshLab order: position, colour, normal) and CNOFF (spec order: position, normal, colour)', () => {
+    const nc = parseOff('NCOFF\n3 1 0\n0 0 0 255 0 0 255 0 0 1\n1 0 0 255 0 0 255 0 0 1\n0 1 0 255 0 0 255 0 0 1\n3 0 1 2\n');
+    expect(rgba(nc.vertexColors, 0)).toEqual([1, 0, 0, 1]);
+    expect(Array.from(nc.vertexNormals!.subarray(0, 3))).toEqual([0, 0, 1]);
+    expect(nc.warnings.join()).toMatch(/order/);
+    const cn = parseOff('CNOFF\n3 1 0\n0 0 0 0 0 1 1 0 0 1\n1 0 0 0 0 1 1 0 0 1\n0 1 0 0 0 1 1 0 0 1\n3 0 1 2\n');
+    expect(rgba(cn.vertexColors, 0)).toEqual([1, 0, 0, 1]);
+    expect(Array.from(cn.vertexNormals!.subarray(0, 3))).toEqual([0, 0, 1]);
+    expect(cn.warnings.join()).not.toMatch(/order/);
+  });
+  it('12 NOFF normals are kept', () => {
+    const m = parseOff('NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n');
+    expect(Array.from(m.vertexNormals!)).toEqual([0, 0, 1, 0, 0, 1, 0, 0, 1]);
+    expect(m.vertexColors).toBeUndefined();
+  });
+  it('13 COFF colours: 4 ints 0..255, 3 floats 0..1, mixed tokens', () => {
+    const ints = parseOff('COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 128\n0 1 0 0 0 255 255\n3 0 1 2\n');
+    expect(rgba(ints.vertexColors, 1)).toEqual([0, 1, 0, 0.502]);
+    const floats = parseOff('COFF\n3 1 0\n0 0 0 0.5 0 0\n1 0 0 0 1.0 0\n0 1 0 .2 .2 .2\n3 0 1 2\n');
+    expect(rgba(floats.vertexColors, 0)).toEqual([0.5, 0, 0, 1]);
+    expect(rgba(floats.vertexColors, 1)).toEqual([0, 1, 0, 1]);
+  });
+  it('14 colours on vertex lines without C: read as colours with a warning; other extras ignored', () => {
+    const m = parseOff('OFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n');
+    expect(rgba(m.vertexColors, 2)).toEqual([0, 0, 1, 1]);
+    expect(m.warnings.join()).toMatch(/no C/);
+    const e = parseOff('OFF\n3 1 0\n0 0 0 7\n1 0 0\n0 1 0\n3 0 1 2\n');
+    expect(e.vertexColors).toBeUndefined();
+    expect(e.warnings.join()).toMatch(/extra numbers: ignored/);
+  });
+  it('15 face colour as 3 ints: RGB with alpha 1 (not Geomview\'s 0.667)', () =>
+    expect(rgba(parseOff(`OFF\n3 1 0\n${TRI}3 0 1 2 255 0 0\n`).faceColors, 0)).toEqual([1, 0, 0, 1]));
+  it('16 face colour as 4 floats: RGBA kept', () =>
+    expect(rgba(parseOff(`OFF\n3 1 0\n${TRI}3 0 1 2 0.1 0.2 0.3 0\n`).faceColors, 0)).toEqual([0.1, 0.2, 0.3, 0]));
+  it('17 int-looking 0/1 colours are floats (Geomview rule: green)', () =>
+    expect(rgba(parseOff(`OFF\n3 1 0\n${TRI}3 0 1 2 0 1 0 1\n`).faceColors, 0)).toEqual([0, 1, 0, 1]));
+  it('18 colormap index; out of range gives grey and a warning', () => {
+    const m = parseOff(`OFF\n3 2 0\n${TRI}3 0 1 2 6\n3 0 2 1 999\n`);
+    expect(rgba(m.faceColors, 0)).toEqual(CMAP.slice(24, 28).map((x) => Math.round(x * 1000) / 1000));
+    expect(rgba(m.faceColors, 1)).toEqual([0.666, 0.666, 0.666, 1]);
+    expect(m.warnings.join()).toMatch(/colormap/);
+  });
+  it('19 colours on some faces only: the others get grey .666', () => {
+    const m = parseOff(`OFF\n3 3 0\n${TRI}3 0 1 2\n3 0 2 1 255 0 0\n3 1 2 0\n`);
+    expect([rgba(m.faceColors, 0), rgba(m.faceColors, 1), rgba(m.faceColors, 2)]).toEqual([
+      [0.666, 0.666, 0.666, 1], [1, 0, 0, 1], [0.666, 0.666, 0.666, 1],
+    ]);
+  });
+  it('20 mixed triangles, quads and pentagons kept as polygons', () =>
+    expect(faceSizes('OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n.5 1.5 0\n3 0 1 2\n4 0 1 2 3\n5 0 1 2 4 3\n')).toEqual([3, 4, 5]));
+  it('21 a face split across lines; its colour is what follows the last index on its line', () => {
+    const m = parseOff('OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0\n1\n2\n\n3 255 0 0\n3 0 1 2\n');
+    expect(faceSizes('OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0\n1\n2\n\n3 255 0 0\n3 0 1 2\n')).toEqual([4, 3]);
+    expect(rgba(m.faceColors, 0)).toEqual([1, 0, 0, 1]);
+  });
+  it('22 faces with 1 or 2 vertices are skipped with a warning', () => {
+    const m = parseOff(`OFF\n3 3 0\n${TRI}2 0 1\n1 2\n3 0 1 2\n`);
+    expect(m.faceCount).toBe(1);
+    expect(m.warnings.join()).toMatch(/2 faces with fewer than 3 vertices skipped/);
+  });
+  it('23 repeated indices and zero-area faces are accepted', () => expect(parseOff(`OFF\n3 1 0\n${TRI}3 0 0 1\n`).faceCount).toBe(1));
+  it('29 extra data after the faces: accepted with a warning', () =>
+    expect(parseOff(`OFF\n3 1 0\n${TRI}3 0 1 2\n\n1 2 3\n`).warnings.join()).toMatch(/3 tokens after the last face/));
+  it('30 zero faces: a point cloud', () => {
+    const m = parseOff(`OFF\n3 0 0\n${TRI}`);
+    expect([m.vertexCount, m.faceCount]).toEqual([3, 0]);
+  });
+  it('32 1e-3, .5 and 5. ', () => {
+    const m = parseOff('OFF\n3 1 0\n1e-3 .5 5.\n-2.5E+1 0 0\n0 1 0\n3 0 1 2\n');
+    const p = Array.from(m.positions.subarray(0, 3)).map((v, i) => v + m.origin[i]);
+    expect(p[0]).toBeCloseTo(0.001, 6);
+    expect(p[1]).toBeCloseTo(0.5, 6);
+    expect(p[2]).toBeCloseTo(5, 6);
+    expect(m.positions[3] + m.origin[0]).toBeCloseTo(-25, 5);
+  });
+  it('33 leading +', () => {
+    const m = parseOff('OFF\n3 1 0\n+1 0 +0\n+1 0 0\n0 +1 0\n3 0 1 2\n');
+    expect([m.positions[0] + m.origin[0], m.positions[7] + m.origin[1]]).toEqual([1, 1]);
+  });
+  it('34 nan/inf: accepted with a warning, out of the bounds, their faces dropped', () => {
+    const m = parseOff('OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\nnan inf 0\n3 0 1 2\n3 0 1 3\n');
+    expect(m.faceCount).toBe(1);
+    expect(m.origin).toEqual([0.5, 0.5, 0]);
+    expect(m.warnings.join()).toMatch(/nan\/inf/);
+  });
+  it('35 tabs and double spaces', () => expect(parseOff('OFF\n3\t1  0\n0\t0  0\n1 0 0\n0 1 0\n3\t0 1  2\n').faceCount).toBe(1));
+  it('36 OFF BINARY big-endian, spec layout, with a face colour', () => {
+    const m = parseOff(binaryOff({ faceColor: [1, 0, 0, 1] }));
+    expect([m.vertexCount, m.faceCount, m.binary]).toEqual([3, 1, true]);
+    expect(Array.from(m.faceIndices)).toEqual([0, 1, 2]);
+    expect(rgba(m.faceColors, 0)).toEqual([1, 0, 0, 1]);
+  });
+  it('37 PMP binary: little-endian, no face colour count, with a warning', () => {
+    const m = parseOff(binaryOff({ le: true, ncolor: false }));
+    expect([m.vertexCount, m.faceCount]).toEqual([3, 1]);
+    expect(m.warnings.join()).toMatch(/little-endian/);
+  });
+  it('38 4OFF divides by w', () => {
+    const m = parseOff('4OFF\n3 1 0\n0 0 0 2\n2 0 0 2\n0 4 0 2\n3 0 1 2\n');
+    expect(Array.from(m.positions).map((v, i) => v + m.origin[i % 3])).toEqual([0, 0, 0, 1, 0, 0, 0, 2, 0]);
+    expect(m.warnings.join()).toMatch(/divided by w/);
+  });
+  it('39 nOFF with Ndim 3 reads as OFF', () => expect(parseOff(`nOFF 3\n3 1 0\n${TRI}3 0 1 2\n`).faceCount).toBe(1));
+  it('41 non-manifold soup and duplicate points', () =>
+    expect(parseOff('OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 0\n3 0 1 2\n3 0 1 2\n3 3 1 2\n').faceCount).toBe(3));
+  it('42 far-out coordinates keep their precision (recentred in float64)', () => {
+    const m = parseOff('OFF\n3 1 0\n1000000.125 0 0\n1000000.25 0 0\n1000000.125 1 0\n3 0 1 2\n');
+    expect(m.origin[0]).toBeCloseTo(1000000.1875, 6);
+    expect(m.positions[0]).toBeCloseTo(-0.0625, 6);
+    expect(m.positions[3]).toBeCloseTo(0.0625, 6);
+  });
+});
+
+describe('SPEC.md section 3: error rows (OffParseError with line and token)', () => {
+  const cases: [string, string, number, RegExp][] = [
+    ['24 index out of range', `OFF\n3 1 0\n${TRI}3 0 1 3\n`, 6, /face 0: vertex index 3 out of range 0\.\.2/],
+    ['24 negative index', `OFF\n3 1 0\n${TRI}3 0 -1 2\n`, 6, /vertex index -1 out of range.*Princeton/],
+    ['25 index written as a float', `OFF\n3 1 0\n${TRI}3 0 1 2.0\n`, 6, /vertex index '2\.0' is not an integer/],
+    ['26 negative counts', `OFF\n-3 1 0\n${TRI}`, 2, /negative number of vertices \(-3\)/],
+    ['27 absurd counts vs file size (2^64-1)', 'OFF\n18446744073709551615 1 0\n0 0 0\n', 2, /too large/],
+    ['27 counts that cannot fit', 'OFF\n100000 1 0\n0 0 0\n', 2, /cannot fit/],
+    ['28 fewer vertices than declared', `OFF\n4 0 0\n${TRI}${PAD}`, 6, /expected 4 vertices, found 3/],
+    ['28 fewer faces than declared', `OFF\n3 2 0\n${TRI}3 0 1 2\n`, 6, /expected 2 faces, found 1/],
+    ['31 header only', 'OFF\n', 1, /end of file: expected the number of vertices/],
+    ['31 empty file', '', 1, /empty file/],
+    ['22 N = 0', `OFF\n3 1 0\n${TRI}0\n`, 6, /vertex count 0/],
+    ['38 4OFF with w = 0', '4OFF\n3 1 0\n0 0 0 0\n2 0 0 2\n0 4 0 2\n3 0 1 2\n', 3, /w = 0/],
+    ['39 nOFF with Ndim 4', `nOFF 4\n3 1 0\n${TRI}3 0 1 2\n`, 1, /N-dimensional OFF not supported/],
+    ['40 not OFF at all', 'appearance { shading smooth }\nUMESH\n', 1, /not an OFF file \(found 'appearance'/],
+    ['40 ply', 'ply\nformat ascii 1.0\n', 1, /not an OFF file \(found 'ply'/],
+    ['non-number in a vertex', 'OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n', 4, /vertex 1: 'x' is not a number/],
+    ['non-integer count', 'OFF\n3.5 1 0\n', 2, /'3\.5' is not a number of vertices/],
+  ];
+  for (const [name, src, line, msg] of cases) {
+    it(name, () => {
+      const e = error(src);
+      expect(e.line).toBe(line);
+      expect(e.message).toMatch(msg);
+      expect(e.message.startsWith(`line ${line}: `)).toBe(true);
+    });
+  }
+  it('a 60-byte file declaring 2^64-1 vertices fails at once', () => {
+    const t = performance.now();
+    expect(error('OFF 18446744073709551615 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n').message).toMatch(/too large/);
+    expect(error('OFF 2147483000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n').message).toMatch(/cannot fit/);
+    expect(performance.now() - t).toBeLessThan(1000);
+  });
+  it('37 binary that fits no layout is an error', () => {
+    const b = binaryOff();
+    expect(error(b.subarray(0, b.length - 3)).message).toMatch(/unrecognised binary OFF layout/);
+  });
+});
