@@ -55,6 +55,8 @@ function finish(raw: RawMesh, header: string, binary: boolean, warnings: Warning
     positions[i + 1] = p[i + 1] - origin[1];
     positions[i + 2] = p[i + 2] - origin[2];
   }
+  // nan/inf vertices are used by no face (their faces were dropped): park them at the centre
+  if (raw.badVertex) for (let i = 0; i < nv; i++) if (raw.badVertex[i]) positions.fill(0, i * 3, i * 3 + 3);
   return {
     positions,
     origin,

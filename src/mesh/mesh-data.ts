@@ -1,0 +1,137 @@
+import type { OffMesh } from '../off/off-mesh';
+import { triangulate } from './triangulate';
+import { normalizeAll, vertexNormals } from './normals';
+import { polygonEdges } from './edges';
+import { fractalNoise } from './noise';
+
+/** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
+export interface MeshData {
+  positions: Float32Array;
+  normals: Float32Array;
+  /** RGBA 0..255 per vertex: the file's vertex colours, or its face colours spread per face. */
+  fileColors?: Uint8Array;
+  /** Grey 0..255 per vertex from fractal noise (the base code's `colorize`). */
+  noise: Uint8Array;
+  /** Triangles (32-bit indices). Empty for a point cloud. */
+  indices: Uint32Array;
+  /** Polygon edges as vertex pairs (no triangulation diagonals). */
+  edges: Uint32Array;
+  /** Bounding-box centre (in `positions` space) and the radius around it that holds every vertex. */
+  center: [number, number, number];
+  radius: number;
+  stats: MeshStats;
+}
+
+export interface MeshStats {
+  vertices: number;
+  faces: number;
+  triangles: number;
+  edges: number;
+  /** Polygons with zero area (left out of the normals). */
+  degenerateFaces: number;
+  colors: 'vertex' | 'face' | 'none';
+  normalsFromFile: boolean;
+}
+
+/**
+ * OffMesh → MeshData. Face colours need one colour per polygon, so each coloured polygon gets its own
+ * copies of its corners (normals stay the smooth vertex normals, so shading is unchanged).
+ */
+export function prepareMesh(off: OffMesh): MeshData {
+  const tri = triangulate(off.positions, off.faceStarts, off.faceIndices);
+  const fromFile = !!off.vertexNormals;
+  let normals: Float32Array;
+  let degenerate = 0;
+  if (off.vertexNormals) {
+    normals = off.vertexNormals.slice();
+    normalizeAll(normals);
+  } else {
+    ({ normals, degenerate } = vertexNormals(off.positions, off.faceStarts, off.faceIndices));
+  }
+  let positions = off.positions;
+  let indices = tri.indices;
+  let edges = polygonEdges(off.faceStarts, off.faceIndices);
+  let fileColors: Uint8Array | undefined;
+  let colors: MeshStats['colors'] = 'none';
+  if (off.vertexColors) {
+    fileColors = toBytes(off.vertexColors);
+    colors = 'vertex';
+  } else if (off.faceColors) {
+    // split: corner k of the polygon list becomes vertex k
+    const corners = off.faceIndices;
+    const nc = corners.length;
+    const p = new Float32Array(nc * 3);
+    const n = new Float32Array(nc * 3);
+    const c = new Uint8Array(nc * 4);
+    const faceOfCorner = new Uint32Array(nc);
+    for (let f = 0; f + 1 < off.faceStarts.length; f++) faceOfCorner.fill(f, off.faceStarts[f], off.faceStarts[f + 1]);
+    for (let k = 0; k < nc; k++) {
+      const v = corners[k];
+      p.set(positions.subarray(v * 3, v * 3 + 3), k * 3);
+      n.set(normals.subarray(v * 3, v * 3 + 3), k * 3);
+      const f = faceOfCorner[k];
+      for (let i = 0; i < 4; i++) c[k * 4 + i] = Math.round(off.faceColors[f * 4 + i] * 255);
+    }
+    // triangles and edges again, now over the corner numbers
+    const cornerStarts = off.faceStarts;
+    const identity = new Uint32Array(nc);
+    for (let k = 0; k < nc; k++) identity[k] = k;
+    indices = triangulate(p, cornerStarts, identity).indices;
+    edges = remapEdges(edges, corners, off.vertexCount);
+    positions = p;
+    normals = n;
+    fileColors = c;
+    colors = 'face';
+  }
+  const { center, radius } = bounds(positions);
+  const noise = new Uint8Array(positions.length / 3);
+  // noise on the normalised shape, so its grain is the same for every model size
+  for (let i = 0; i < noise.length; i++) {
+    const x = (positions[i * 3] - center[0]) / radius;
+    const y = (positions[i * 3 + 1] - center[1]) / radius;
+    const z = (positions[i * 3 + 2] - center[2]) / radius;
+    noise[i] = Math.round(255 * fractalNoise(x, y, z));
+  }
+  return {
+    positions, normals, fileColors, noise, indices, edges, center, radius,
+    stats: {
+      vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: edges.length / 2,
+      degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
+    },
+  };
+}
+
+/** Edges over original vertices → the same edges over the first corner copy of each vertex. */
+function remapEdges(edges: Uint32Array, corners: Uint32Array, nv: number): Uint32Array {
+  const firstCorner = new Uint32Array(nv).fill(0xffffffff);
+  for (let k = 0; k < corners.length; k++) if (firstCorner[corners[k]] === 0xffffffff) firstCorner[corners[k]] = k;
+  return edges.map((v) => firstCorner[v]);
+}
+
+function toBytes(c: Float32Array): Uint8Array {
+  const out = new Uint8Array(c.length);
+  for (let i = 0; i < c.length; i++) out[i] = Math.round(c[i] * 255);
+  return out;
+}
+
+/** Bounding-box centre and the largest distance from it (the base code's centre + radius normalisation). */
+export function bounds(p: Float32Array): { center: [number, number, number]; radius: number } {
+  const min = [Infinity, Infinity, Infinity];
+  const max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i += 3) {
+    for (let c = 0; c < 3; c++) {
+      const v = p[i + c];
+      if (v < min[c]) min[c] = v;
+      if (v > max[c]) max[c] = v;
+    }
+  }
+  if (!(min[0] <= max[0])) return { center: [0, 0, 0], radius: 1 };
+  const center: [number, number, number] = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
+  let r2 = 0;
+  for (let i = 0; i < p.length; i += 3) {
+    const dx = p[i] - center[0], dy = p[i + 1] - center[1], dz = p[i + 2] - center[2];
+    const d = dx * dx + dy * dy + dz * dz;
+    if (d > r2) r2 = d;
+  }
+  return { center, radius: Math.sqrt(r2) || 1 };
+}

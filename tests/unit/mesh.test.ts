@@ -1,0 +1,145 @@
+import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { earClip, triangulate } from '../../src/mesh/triangulate';
+import { vertexNormals } from '../../src/mesh/normals';
+import { polygonEdges } from '../../src/mesh/edges';
+import { prepareMesh } from '../../src/mesh/mesh-data';
+import { parseOff } from '../../src/off/parse-off';
+
+/** Signed area of a 2D triangle. */
+function area2(p: number[][], a: number, b: number, c: number): number {
+  return ((p[b][0] - p[a][0]) * (p[c][1] - p[a][1]) - (p[b][1] - p[a][1]) * (p[c][0] - p[a][0])) / 2;
+}
+
+function polygonArea(p: number[][]): number {
+  let s = 0;
+  for (let i = 0; i < p.length; i++) {
+    const j = (i + 1) % p.length;
+    s += p[i][0] * p[j][1] - p[j][0] * p[i][1];
+  }
+  return s / 2;
+}
+
+function centroidInside(p: number[][], tri: number[]): [number, number] {
+  return [(p[tri[0]][0] + p[tri[1]][0] + p[tri[2]][0]) / 3, (p[tri[0]][1] + p[tri[1]][1] + p[tri[2]][1]) / 3];
+}
+
+function pointInPolygon(p: number[][], x: number, y: number): boolean {
+  let inside = false;
+  for (let i = 0, j = p.length - 1; i < p.length; j = i++) {
+    if (p[i][1] > y !== p[j][1] > y && x < ((p[j][0] - p[i][0]) * (y - p[i][1])) / (p[j][1] - p[i][1]) + p[i][0]) inside = !inside;
+  }
+  return inside;
+}
+
+describe('triangulation', () => {
+  // a concave "comb" polygon (an E shape): a fan from corner 0 would leave it
+  const comb = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [3, 2], [3, 3], [0, 3]];
+  const positions = new Float32Array(comb.flatMap(([x, y]) => [x, y, 0]));
+  const starts = Uint32Array.of(0, comb.length);
+  const idx = Uint32Array.from(comb.keys());
+
+  it('ear-clips a concave polygon: area kept, every triangle inside, no overlap', () => {
+    const { indices, triangleFace } = triangulate(positions, starts, idx);
+    expect(indices.length).toBe((comb.length - 2) * 3);
+    expect(Array.from(triangleFace)).toEqual(new Array(comb.length - 2).fill(0));
+    let sum = 0;
+    for (let t = 0; t < indices.length; t += 3) {
+      const a = area2(comb, indices[t], indices[t + 1], indices[t + 2]);
+      expect(a).toBeGreaterThan(0); // same winding as the polygon: none is flipped
+      sum += a;
+      const [cx, cy] = centroidInside(comb, [indices[t], indices[t + 1], indices[t + 2]]);
+      expect(pointInPolygon(comb, cx, cy)).toBe(true);
+    }
+    // positive triangles inside the polygon whose areas add up to its area cannot overlap
+    expect(sum).toBeCloseTo(polygonArea(comb), 10);
+  });
+
+  it('a fan would have failed on the same polygon (the test can tell)', () => {
+    let outside = 0;
+    for (let i = 1; i < comb.length - 1; i++) {
+      const [cx, cy] = centroidInside(comb, [0, i, i + 1]);
+      if (!pointInPolygon(comb, cx, cy) || area2(comb, 0, i, i + 1) <= 0) outside++;
+    }
+    expect(outside).toBeGreaterThan(0);
+  });
+
+  it('works in the Newell plane of a polygon facing -X', () => {
+    const p = new Float32Array(comb.flatMap(([x, y]) => [0, y, x]));
+    const { indices } = triangulate(p, starts, idx);
+    let sum = 0;
+    for (let t = 0; t < indices.length; t += 3) sum += Math.abs(area2(comb, indices[t], indices[t + 1], indices[t + 2]));
+    expect(sum).toBeCloseTo(polygonArea(comb), 10);
+  });
+
+  it('a convex quad takes its shorter diagonal', () => {
+    // a rhombus long along x: the diagonal 1-3 (along y) is the short one
+    const p = new Float32Array([-2, 0, 0, 0, -1, 0, 2, 0, 0, 0, 1, 0]);
+    const { indices } = triangulate(p, Uint32Array.of(0, 4), Uint32Array.of(0, 1, 2, 3));
+    const diag = [0, 1, 2, 3].filter((v) => indices.slice(0, 3).includes(v) && indices.slice(3).includes(v));
+    expect(diag.sort()).toEqual([1, 3]);
+  });
+
+  it('earClip finishes a degenerate (collinear) polygon without hanging', () => {
+    const xy = new Float64Array([0, 0, 1, 0, 2, 0, 3, 0]);
+    expect(earClip(xy, 4).length).toBe(6);
+  });
+});
+
+describe('normals', () => {
+  it('area-weighted, unit length, degenerate faces left out', () => {
+    // a unit square in z=0 split in two, plus a zero-area triangle that must not tilt the normal
+    const p = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 2, 0, 0]);
+    const idx = Uint32Array.of(0, 1, 2, 0, 2, 3, 0, 1, 4);
+    const { normals, degenerate } = vertexNormals(p, Uint32Array.of(0, 3, 6, 9), idx);
+    expect(degenerate).toBe(1);
+    for (let v = 0; v < 4; v++) expect(Array.from(normals.subarray(v * 3, v * 3 + 3))).toEqual([0, 0, 1]);
+    expect(Array.from(normals.subarray(12))).toEqual([0, 0, 1]); // unused by any real face: +Z
+  });
+
+  it('a quad counts once, whatever its triangulation: a cube corner normal is the diagonal', () => {
+    const off = parseOff(readFileSync(join(__dirname, '../../public/models/cube.off')));
+    const m = prepareMesh(off);
+    // corner with x,y,z all positive: equal-area faces around it give (1,1,1)/sqrt(3)
+    let found = 0;
+    for (let v = 0; v < off.vertexCount; v++) {
+      if (off.positions[v * 3] > 0 && off.positions[v * 3 + 1] > 0 && off.positions[v * 3 + 2] > 0 && m.stats.colors === 'none') {
+        for (let c = 0; c < 3; c++) expect(m.normals[v * 3 + c]).toBeCloseTo(1 / Math.sqrt(3), 5);
+        found++;
+      }
+    }
+    expect(found).toBe(1);
+  });
+});
+
+describe('edges and mesh data', () => {
+  it('a quad has 4 edges, not the 5 of its triangulation', () => {
+    expect(polygonEdges(Uint32Array.of(0, 4), Uint32Array.of(0, 1, 2, 3)).length / 2).toBe(4);
+  });
+  it('two quads sharing a side have 7 edges', () => {
+    expect(polygonEdges(Uint32Array.of(0, 4, 8), Uint32Array.of(0, 1, 2, 3, 1, 4, 5, 2)).length / 2).toBe(7);
+  });
+  it('face colours split the corners so each polygon has one colour', () => {
+    const off = parseOff('OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2 255 0 0\n3 0 2 3 0 0 255\n');
+    const m = prepareMesh(off);
+    expect(m.stats.colors).toBe('face');
+    expect(m.positions.length).toBe(6 * 3);
+    expect(Array.from(m.fileColors!.subarray(0, 4))).toEqual([255, 0, 0, 255]);
+    expect(Array.from(m.fileColors!.subarray(12, 16))).toEqual([0, 0, 255, 255]);
+    expect(m.stats.edges).toBe(5);
+    expect(m.stats.triangles).toBe(2);
+  });
+  it('centre and radius of the corpus bunny', () => {
+    const m = prepareMesh(parseOff(readFileSync(join(__dirname, '../../../shared/off/corpus/libigl_bunny.off'))));
+    expect(m.stats.triangles).toBe(6966);
+    expect(m.radius).toBeGreaterThan(0);
+    let max = 0;
+    for (let i = 0; i < m.positions.length; i += 3) {
+      max = Math.max(max, Math.hypot(m.positions[i] - m.center[0], m.positions[i + 1] - m.center[1], m.positions[i + 2] - m.center[2]));
+    }
+    expect(max).toBeCloseTo(m.radius, 6);
+    for (const g of m.noise.subarray(0, 50)) expect(g).toBeGreaterThanOrEqual(0);
+    expect(new Set(m.noise).size).toBeGreaterThan(20); // noise varies over the surface
+  });
+});
