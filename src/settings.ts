@@ -1,0 +1,188 @@
+/**
+ * The Settings object: the single source of truth. The URL hash, element attributes, the panel, the
+ * mouse and the keyboard write it; the renderer only reads it. Keys and values are the URL hash's.
+ */
+
+export type Shading = 'gouraud' | 'phong';
+export type ColorSource = 'none' | 'file' | 'noise';
+
+export interface Settings {
+  /** A bundled model name (`bunny`) or a URL. */
+  model: string;
+  shading: Shading;
+  /** ρa, ρd, ρs: the coefficients of the ambient, diffuse and specular terms. */
+  ka: number;
+  kd: number;
+  ks: number;
+  /** La, Ld, Ls: the term colours, RGB 0..1. */
+  la: Rgb;
+  ld: Rgb;
+  ls: Rgb;
+  /** s, the specular exponent. */
+  shininess: number;
+  cull: boolean;
+  /** Direction towards the light: azimuth about +Y from +Z towards +X, elevation towards +Y (degrees). */
+  light: [az: number, el: number];
+  /** Orbit camera: yaw, pitch (degrees) and distance (model radii). */
+  cam: [yaw: number, pitch: number, distance: number];
+  /** Model scale, possibly non-uniform (the normal matrix must handle it). */
+  scale: [number, number, number];
+  /** `naive` uses the model matrix for normals: the artefact the lab warns about. */
+  normals: 'correct' | 'naive';
+  colors: ColorSource;
+  bg: Rgb;
+}
+
+export type Rgb = [number, number, number];
+
+type Key = keyof Settings;
+
+interface Field<T> {
+  parse(text: string): T | undefined;
+  format(value: T): string;
+}
+
+const num = (min: number, max: number): Field<number> => ({
+  parse(t) {
+    const v = Number(t);
+    return t.trim() !== '' && Number.isFinite(v) ? Math.min(max, Math.max(min, v)) : undefined;
+  },
+  format: (v) => String(round(v)),
+});
+
+const tuple = <N extends number>(n: N, min: number[], max: number[]): Field<number[]> => ({
+  parse(t) {
+    const parts = t.split(',');
+    if (parts.length !== n) return undefined;
+    const out = parts.map((p, i) => num(min[i], max[i]).parse(p));
+    return out.some((v) => v === undefined) ? undefined : (out as number[]);
+  },
+  format: (v) => v.map(round).join(','),
+});
+
+const oneOf = <T extends string>(...values: T[]): Field<T> => ({
+  parse: (t) => (values.includes(t as T) ? (t as T) : undefined),
+  format: (v) => v,
+});
+
+const bool: Field<boolean> = {
+  parse: (t) => (t === '1' || t === 'true' ? true : t === '0' || t === 'false' ? false : undefined),
+  format: (v) => (v ? '1' : '0'),
+};
+
+const hex: Field<Rgb> = {
+  parse(t) {
+    const m = /^#?([0-9a-f]{6})$/i.exec(t.trim());
+    if (!m) return undefined;
+    const n = parseInt(m[1], 16);
+    return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
+  },
+  format: (v) => v.map((c) => Math.round(c * 255).toString(16).padStart(2, '0')).join(''),
+};
+
+const text: Field<string> = { parse: (t) => (t.trim() ? t.trim() : undefined), format: (v) => v };
+
+function round(v: number): number {
+  return Math.round(v * 1e4) / 1e4;
+}
+
+const FIELDS: { [K in Key]: Field<Settings[K]> } = {
+  model: text,
+  shading: oneOf('gouraud', 'phong'),
+  ka: num(0, 1),
+  kd: num(0, 1),
+  ks: num(0, 1),
+  la: hex,
+  ld: hex,
+  ls: hex,
+  shininess: num(1, 1024),
+  cull: bool,
+  light: tuple(2, [-360, -90], [360, 90]) as unknown as Field<[number, number]>,
+  cam: tuple(3, [-3600, -89, 1.05], [3600, 89, 50]) as unknown as Field<[number, number, number]>,
+  scale: tuple(3, [0.05, 0.05, 0.05], [20, 20, 20]) as unknown as Field<[number, number, number]>,
+  normals: oneOf('correct', 'naive'),
+  colors: oneOf('none', 'file', 'noise'),
+  bg: hex,
+};
+
+/** The keys, in the order the hash writes them. */
+export const SETTING_KEYS = Object.keys(FIELDS) as Key[];
+
+export function defaultSettings(): Settings {
+  return {
+    model: 'bunny',
+    shading: 'phong',
+    ka: 0.15,
+    kd: 0.7,
+    ks: 0.5,
+    la: [1, 1, 1],
+    ld: [1, 1, 1],
+    ls: [1, 1, 1],
+    shininess: 32,
+    cull: false,
+    light: [35, 30],
+    cam: [0, 0, 3],
+    scale: [1, 1, 1],
+    normals: 'correct',
+    colors: 'file',
+    bg: [0.106, 0.122, 0.153],
+  };
+}
+
+/** Parses one key's text; undefined (and a console warning) when the key or value is bad. */
+export function parseSetting<K extends Key>(key: K, value: string): Settings[K] | undefined {
+  const field = FIELDS[key] as Field<Settings[K]> | undefined;
+  if (!field) {
+    console.warn(`shading-lab: unknown setting '${key}' ignored`);
+    return undefined;
+  }
+  const v = field.parse(value);
+  if (v === undefined) console.warn(`shading-lab: bad value '${value}' for '${key}' ignored`);
+  return v;
+}
+
+export function formatSetting<K extends Key>(key: K, value: Settings[K]): string {
+  return (FIELDS[key] as Field<Settings[K]>).format(value);
+}
+
+export function isSettingKey(key: string): key is Key {
+  return Object.prototype.hasOwnProperty.call(FIELDS, key);
+}
+
+/** `#model=bunny&shading=gouraud` → a partial update; bad values are left out (with a warning). */
+export function parseHash(hash: string): Partial<Settings> {
+  const out: Partial<Record<Key, unknown>> = {};
+  const body = hash.replace(/^#/, '');
+  if (!body) return {};
+  for (const pair of body.split('&')) {
+    if (!pair) continue;
+    const eq = pair.indexOf('=');
+    const key = decodeURIComponent(eq < 0 ? pair : pair.slice(0, eq));
+    const value = eq < 0 ? '' : decodeURIComponent(pair.slice(eq + 1));
+    if (!isSettingKey(key)) {
+      if (key !== 'embed') console.warn(`shading-lab: unknown setting '${key}' ignored`);
+      continue;
+    }
+    const v = parseSetting(key, value);
+    if (v !== undefined) out[key] = v;
+  }
+  return out as Partial<Settings>;
+}
+
+/** Settings → hash text (without '#'), only the values that differ from the defaults. */
+export function toHash(s: Settings): string {
+  const d = defaultSettings();
+  const parts: string[] = [];
+  for (const key of SETTING_KEYS) {
+    const v = formatSetting(key, s[key]);
+    if (v !== formatSetting(key, d[key])) parts.push(`${key}=${encodeURIComponent(v).replace(/%2C/g, ',')}`);
+  }
+  return parts.join('&');
+}
+
+/** Unit vector towards the light from `light=az,el`. */
+export function lightDirection([az, el]: [number, number]): [number, number, number] {
+  const a = (az * Math.PI) / 180;
+  const e = (el * Math.PI) / 180;
+  return [Math.cos(e) * Math.sin(a), Math.sin(e), Math.cos(e) * Math.cos(a)];
+}

@@ -1,0 +1,38 @@
+import { describe, expect, it, vi } from 'vitest';
+import { defaultSettings, lightDirection, parseHash, toHash, type Settings } from '../../src/settings';
+
+describe('settings ↔ hash', () => {
+  it('defaults write an empty hash, and an empty hash reads as defaults', () => {
+    expect(toHash(defaultSettings())).toBe('');
+    expect(parseHash('')).toEqual({});
+  });
+  it('round-trips every key', () => {
+    const s: Settings = {
+      ...defaultSettings(),
+      model: 'models/cube.off', shading: 'gouraud', ka: 0.3, kd: 0.4, ks: 0.9,
+      la: [1, 0, 0], ld: [0, 1, 0], ls: [0, 0, 1], shininess: 77, cull: true, light: [-20, 45],
+      cam: [30, -10, 4.5], scale: [2, 1, 0.5], normals: 'naive', colors: 'noise', bg: [1, 1, 1],
+    };
+    const hash = toHash(s);
+    expect(hash).toContain('shading=gouraud');
+    expect(hash).toContain('light=-20,45');
+    expect(hash).toContain('ld=00ff00');
+    expect({ ...defaultSettings(), ...parseHash('#' + hash) }).toEqual(s);
+  });
+  it('bad values are ignored with a warning, never thrown', () => {
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
+    const p = parseHash('#shading=toonish&ka=abc&ld=zzz&light=1&cull=maybe&bogus=1&kd=0.25');
+    expect(p).toEqual({ kd: 0.25 });
+    expect(warn).toHaveBeenCalledTimes(6);
+    warn.mockRestore();
+  });
+  it('numbers are clamped to their range', () => {
+    expect(parseHash('#ks=7&shininess=0&cam=0,120,1')).toEqual({ ks: 1, shininess: 1, cam: [0, 89, 1.05] });
+  });
+  it('light=az,el: 0,0 points at the default camera (+Z), 90,0 at +X, 0,90 at +Y', () => {
+    const close = (v: number[], w: number[]) => v.forEach((x, i) => expect(x).toBeCloseTo(w[i], 12));
+    close(lightDirection([0, 0]), [0, 0, 1]);
+    close(lightDirection([90, 0]), [1, 0, 0]);
+    close(lightDirection([0, 90]), [0, 1, 0]);
+  });
+});
