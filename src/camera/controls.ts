@@ -1,0 +1,116 @@
+import type { Settings } from '../settings';
+
+/** What a gesture asks the viewer to change; the viewer owns the settings. */
+export interface ControlTarget {
+  settings(): Settings;
+  update(partial: Partial<Settings>): void;
+  /** Pointer in -1..1 (x right, y up) → light=az,el for the current view. */
+  lightFromPointer(nx: number, ny: number): [number, number];
+  /** Shows or hides the light gizmo while dragging. */
+  dragging(on: boolean): void;
+}
+
+/**
+ * Pointer events on the canvas (mouse, touch, pen): a plain drag moves the light; right-drag, or a
+ * drag with Shift/Ctrl/Alt, or two fingers, orbits the camera; the wheel or a pinch zooms.
+ * The wheel is only taken over the canvas, so an embedding page still scrolls elsewhere.
+ */
+export class PointerControls {
+  private readonly pointers = new Map<number, { x: number; y: number }>();
+  private mode: 'light' | 'orbit' | null = null;
+  private pinch = 0;
+  private readonly off: (() => void)[] = [];
+
+  constructor(private readonly canvas: HTMLCanvasElement, private readonly target: ControlTarget) {
+    const on = <K extends keyof HTMLElementEventMap>(type: K, fn: (e: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions) => {
+      canvas.addEventListener(type, fn as EventListener, opts);
+      this.off.push(() => canvas.removeEventListener(type, fn as EventListener, opts));
+    };
+    canvas.style.touchAction = 'none';
+    on('contextmenu', (e) => e.preventDefault());
+    on('pointerdown', (e) => this.down(e));
+    on('pointermove', (e) => this.move(e));
+    on('pointerup', (e) => this.up(e));
+    on('pointercancel', (e) => this.up(e));
+    on('wheel', (e) => this.wheel(e), { passive: false });
+  }
+
+  private normalized(e: PointerEvent): [number, number] {
+    const r = this.canvas.getBoundingClientRect();
+    return [((e.clientX - r.left) / r.width) * 2 - 1, 1 - ((e.clientY - r.top) / r.height) * 2];
+  }
+
+  private down(e: PointerEvent): void {
+    this.canvas.setPointerCapture?.(e.pointerId);
+    this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    if (this.pointers.size === 2) {
+      this.mode = 'orbit';
+      this.pinch = this.spread();
+      this.target.dragging(false);
+      return;
+    }
+    this.mode = e.button === 2 || e.shiftKey || e.ctrlKey || e.altKey || e.metaKey ? 'orbit' : 'light';
+    if (this.mode === 'light') {
+      this.target.dragging(true);
+      this.light(e);
+    }
+  }
+
+  private move(e: PointerEvent): void {
+    const p = this.pointers.get(e.pointerId);
+    if (!p || !this.mode) return;
+    const dx = e.clientX - p.x, dy = e.clientY - p.y;
+    p.x = e.clientX;
+    p.y = e.clientY;
+    if (this.mode === 'light') {
+      this.light(e);
+      return;
+    }
+    const [yaw, pitch, dist] = this.target.settings().cam;
+    let d = dist;
+    if (this.pointers.size === 2) {
+      const s = this.spread();
+      if (this.pinch > 0 && s > 0) d = clampDistance(dist * (this.pinch / s));
+      this.pinch = s;
+    }
+    // half a degree per pixel; dragging right turns the model right (the camera goes left)
+    const f = this.pointers.size === 2 ? 0.25 : 0.5;
+    this.target.update({ cam: [round(yaw - dx * f), Math.max(-89, Math.min(89, round(pitch + dy * f))), round(d)] });
+  }
+
+  private up(e: PointerEvent): void {
+    this.pointers.delete(e.pointerId);
+    if (this.pointers.size === 0) {
+      if (this.mode === 'light') this.target.dragging(false);
+      this.mode = null;
+    }
+  }
+
+  private light(e: PointerEvent): void {
+    const [nx, ny] = this.normalized(e);
+    this.target.update({ light: this.target.lightFromPointer(nx, ny) });
+  }
+
+  private wheel(e: WheelEvent): void {
+    e.preventDefault();
+    const [yaw, pitch, dist] = this.target.settings().cam;
+    this.target.update({ cam: [yaw, pitch, round(clampDistance(dist * Math.exp(e.deltaY * 0.001)))] });
+  }
+
+  private spread(): number {
+    const [a, b] = [...this.pointers.values()];
+    return a && b ? Math.hypot(a.x - b.x, a.y - b.y) : 0;
+  }
+
+  dispose(): void {
+    for (const f of this.off.splice(0)) f();
+  }
+}
+
+function clampDistance(d: number): number {
+  return Math.max(1.05, Math.min(50, d));
+}
+
+function round(v: number): number {
+  return Math.round(v * 100) / 100;
+}

@@ -1,0 +1,54 @@
+import { mat3, mat4, vec3 } from 'gl-matrix';
+import type { Settings } from '../settings';
+import { lightDirection } from '../settings';
+
+/** Everything a frame needs from the settings and the mesh bounds: matrices and vectors, world space. */
+export interface FrameMatrices {
+  model: mat4;
+  view: mat4;
+  proj: mat4;
+  viewProj: mat4;
+  normalMatrix: mat3;
+  /** The eye, from inverse(view) (the lab's way: the camera's world matrix holds it in its last column). */
+  cameraPos: vec3;
+  /** l: the direction the light travels (minus the direction towards the light). */
+  lightDir: vec3;
+}
+
+export const FOVY_DEGREES = 45;
+
+/**
+ * Model: centre the mesh and divide by its radius (as the base code does), then the model scale.
+ * View: an orbit camera at `distance` radii, on +Z at yaw = pitch = 0, looking at the origin.
+ */
+export function frameMatrices(
+  s: Pick<Settings, 'cam' | 'scale' | 'light' | 'normals'>,
+  bounds: { center: ArrayLike<number>; radius: number },
+  aspect: number,
+): FrameMatrices {
+  const model = mat4.create();
+  mat4.scale(model, model, s.scale);
+  mat4.scale(model, model, [1 / bounds.radius, 1 / bounds.radius, 1 / bounds.radius]);
+  mat4.translate(model, model, [-bounds.center[0], -bounds.center[1], -bounds.center[2]]);
+
+  const [yaw, pitch, distance] = s.cam;
+  const y = (yaw * Math.PI) / 180;
+  const p = (pitch * Math.PI) / 180;
+  const eye = vec3.fromValues(distance * Math.cos(p) * Math.sin(y), distance * Math.sin(p), distance * Math.cos(p) * Math.cos(y));
+  const view = mat4.lookAt(mat4.create(), eye, [0, 0, 0], [0, 1, 0]);
+  // the scaled model may reach max(scale) from the origin: keep it between the clip planes
+  const reach = Math.max(s.scale[0], s.scale[1], s.scale[2]);
+  const near = Math.max(distance - reach * 1.01, distance * 0.01);
+  const far = distance + reach * 1.01;
+  const proj = mat4.perspective(mat4.create(), (FOVY_DEGREES * Math.PI) / 180, aspect, near, far);
+  const viewProj = mat4.multiply(mat4.create(), proj, view);
+
+  const normalMatrix = mat3.create();
+  if (s.normals === 'naive') mat3.fromMat4(normalMatrix, model); // the artefact: normals bent by the scale
+  else mat3.normalFromMat4(normalMatrix, model); // inverse-transpose
+  const camWorld = mat4.invert(mat4.create(), view)!; // a lookAt matrix is always invertible
+  const cameraPos = vec3.fromValues(camWorld[12], camWorld[13], camWorld[14]);
+  const toLight = lightDirection(s.light);
+  const lightDir = vec3.fromValues(-toLight[0], -toLight[1], -toLight[2]);
+  return { model, view, proj, viewProj, normalMatrix, cameraPos, lightDir };
+}

@@ -1,0 +1,86 @@
+import type { MeshData } from '../mesh/mesh-data';
+import type { ColorSource } from '../settings';
+import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
+
+/**
+ * The mesh on the GPU: one VAO over positions, normals and the colour streams, a triangle index
+ * buffer and a polygon edge index buffer (for the wireframe). Switching the colour source only
+ * re-points attribute 2: nothing is uploaded again.
+ */
+export class MeshBuffers {
+  readonly triangleCount: number;
+  readonly vertexCount: number;
+  readonly edgeCount: number;
+  readonly hasFileColors: boolean;
+  private readonly gl: WebGL2RenderingContext;
+  private readonly vao: WebGLVertexArrayObject;
+  private readonly buffers: WebGLBuffer[] = [];
+  private readonly fileColors: WebGLBuffer | null;
+  private readonly noise: WebGLBuffer;
+  readonly edges: WebGLBuffer;
+  private colorSource: ColorSource | null = null;
+  private disposed = false;
+
+  constructor(gl: WebGL2RenderingContext, mesh: MeshData) {
+    this.gl = gl;
+    this.vao = gl.createVertexArray()!;
+    gl.bindVertexArray(this.vao);
+    this.attribute(POSITION_LOCATION, mesh.positions, 3, gl.FLOAT, false);
+    this.attribute(NORMAL_LOCATION, mesh.normals, 3, gl.FLOAT, false);
+    this.fileColors = mesh.fileColors ? this.buffer(gl.ARRAY_BUFFER, mesh.fileColors) : null;
+    // the noise grey is stored as RGBA bytes so it binds like a colour
+    const grey = new Uint8Array(mesh.noise.length * 4);
+    for (let i = 0; i < mesh.noise.length; i++) grey.fill(mesh.noise[i], i * 4, i * 4 + 3), (grey[i * 4 + 3] = 255);
+    this.noise = this.buffer(gl.ARRAY_BUFFER, grey);
+    this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.indices); // stays bound to the VAO
+    gl.bindVertexArray(null);
+    this.edges = this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.edges);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, null);
+    this.triangleCount = mesh.indices.length / 3;
+    this.vertexCount = mesh.positions.length / 3;
+    this.edgeCount = mesh.edges.length / 2;
+    this.hasFileColors = !!mesh.fileColors;
+  }
+
+  private buffer(target: number, data: ArrayBufferView): WebGLBuffer {
+    const gl = this.gl;
+    const b = gl.createBuffer()!;
+    gl.bindBuffer(target, b);
+    gl.bufferData(target, data, gl.STATIC_DRAW);
+    this.buffers.push(b);
+    return b;
+  }
+
+  private attribute(loc: number, data: Float32Array, size: number, type: number, normalized: boolean): void {
+    const gl = this.gl;
+    this.buffer(gl.ARRAY_BUFFER, data);
+    gl.enableVertexAttribArray(loc);
+    gl.vertexAttribPointer(loc, size, type, normalized, 0, 0);
+  }
+
+  /** Binds the VAO with attribute 2 fed by the chosen colour source (white when there is none). */
+  bind(source: ColorSource): void {
+    const gl = this.gl;
+    gl.bindVertexArray(this.vao);
+    const effective = source === 'file' && !this.fileColors ? 'none' : source;
+    if (effective !== this.colorSource) {
+      this.colorSource = effective;
+      if (effective === 'none') {
+        gl.disableVertexAttribArray(COLOR_LOCATION);
+      } else {
+        gl.bindBuffer(gl.ARRAY_BUFFER, effective === 'file' ? this.fileColors : this.noise);
+        gl.enableVertexAttribArray(COLOR_LOCATION);
+        gl.vertexAttribPointer(COLOR_LOCATION, 4, gl.UNSIGNED_BYTE, true, 0, 0);
+      }
+    }
+    // a disabled attribute reads this constant: white albedo
+    gl.vertexAttrib4f(COLOR_LOCATION, 1, 1, 1, 1);
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    for (const b of this.buffers) this.gl.deleteBuffer(b);
+    this.gl.deleteVertexArray(this.vao);
+  }
+}

@@ -1,0 +1,126 @@
+import type { FrameMatrices } from '../camera/orbit';
+import type { MeshData } from '../mesh/mesh-data';
+import type { Settings } from '../settings';
+import { surfaceDefines, allSurfaceVariants } from '../shading/variants';
+import type { Defines } from '../shading/assemble';
+import { MeshBuffers } from './mesh-buffers';
+import { ProgramCache } from './program-cache';
+import type { Program } from './program';
+
+const VERT = 'surface.vert.glsl';
+const FRAG = 'surface.frag.glsl';
+
+/** No WebGL2 in this browser (or it was refused). */
+export class NoWebGL2Error extends Error {
+  constructor() {
+    super('This browser cannot create a WebGL2 context, which Shading Lab needs.');
+    this.name = 'NoWebGL2Error';
+  }
+}
+
+/**
+ * The only place that draws. It reads the settings and the frame matrices and never writes them.
+ * All GPU state derives from the mesh data and the shader sources, so a lost context is rebuilt.
+ */
+export class Renderer {
+  readonly gl: WebGL2RenderingContext;
+  private cache: ProgramCache;
+  private buffers: MeshBuffers | null = null;
+  private mesh: MeshData | null = null;
+  private readonly sources: Record<string, string>;
+
+  constructor(canvas: HTMLCanvasElement, sources: Record<string, string>) {
+    const gl = canvas.getContext('webgl2', { antialias: false, alpha: false, depth: true, preserveDrawingBuffer: false });
+    if (!gl) throw new NoWebGL2Error();
+    this.gl = gl;
+    this.sources = sources;
+    this.cache = new ProgramCache(gl, sources);
+  }
+
+  /** How many programs were compiled and linked so far. */
+  get compiles(): number {
+    return this.cache.compiles;
+  }
+
+  /** Uploads a mesh; the old one is released only once the new one is on the GPU. */
+  setMesh(mesh: MeshData): void {
+    const next = new MeshBuffers(this.gl, mesh);
+    this.buffers?.dispose();
+    this.buffers = next;
+    this.mesh = mesh;
+  }
+
+  /** Builds every surface variant the UI can reach; returns how many there are. */
+  compileAll(): number {
+    const all: Defines[] = allSurfaceVariants();
+    for (const d of all) this.cache.get(VERT, FRAG, d);
+    return all.length;
+  }
+
+  /** Compiles one variant with some shader files replaced (tests: a broken shader reports its file and line). */
+  tryCompile(overrides: Record<string, string>, defines: Defines): void {
+    const cache = new ProgramCache(this.gl, { ...this.sources, ...overrides });
+    try {
+      cache.get(VERT, FRAG, defines);
+    } finally {
+      cache.dispose();
+    }
+  }
+
+  draw(s: Settings, m: FrameMatrices, width: number, height: number): void {
+    const gl = this.gl;
+    gl.viewport(0, 0, width, height);
+    gl.clearColor(s.bg[0], s.bg[1], s.bg[2], 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    if (!this.buffers) return;
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    if (s.cull) gl.enable(gl.CULL_FACE);
+    else gl.disable(gl.CULL_FACE);
+    gl.cullFace(gl.BACK);
+    const p = this.cache.get(VERT, FRAG, surfaceDefines(s));
+    gl.useProgram(p.program);
+    setUniforms(gl, p, s, m);
+    this.buffers.bind(s.colors);
+    if (this.buffers.triangleCount > 0) gl.drawElements(gl.TRIANGLES, this.buffers.triangleCount * 3, gl.UNSIGNED_INT, 0);
+    else gl.drawArrays(gl.POINTS, 0, this.buffers.vertexCount); // a point cloud
+    gl.bindVertexArray(null);
+  }
+
+  /** RGBA bytes of the drawing buffer, bottom row first (call in the same task as draw). */
+  readPixels(width: number, height: number): Uint8Array {
+    const out = new Uint8Array(width * height * 4);
+    this.gl.readPixels(0, 0, width, height, this.gl.RGBA, this.gl.UNSIGNED_BYTE, out);
+    return out;
+  }
+
+  /** After webglcontextrestored: every GPU object is rebuilt from the kept mesh data and sources. */
+  restore(): void {
+    this.cache = new ProgramCache(this.gl, this.sources);
+    this.buffers = null;
+    if (this.mesh) this.setMesh(this.mesh);
+  }
+
+  dispose(): void {
+    this.buffers?.dispose();
+    this.buffers = null;
+    this.cache.dispose();
+    this.mesh = null;
+  }
+}
+
+function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices): void {
+  gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
+  gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
+  gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
+  gl.uniform1f(p.uniform('uPointSize'), 3);
+  gl.uniform1f(p.uniform('uKa'), s.ka);
+  gl.uniform1f(p.uniform('uKd'), s.kd);
+  gl.uniform1f(p.uniform('uKs'), s.ks);
+  gl.uniform3fv(p.uniform('uLa'), s.la);
+  gl.uniform3fv(p.uniform('uLd'), s.ld);
+  gl.uniform3fv(p.uniform('uLs'), s.ls);
+  gl.uniform1f(p.uniform('uShininess'), s.shininess);
+  gl.uniform3fv(p.uniform('uLightDir'), m.lightDir);
+  gl.uniform3fv(p.uniform('uCameraPos'), m.cameraPos);
+}

@@ -1,0 +1,82 @@
+import { parseOff } from '../off/parse-off';
+import { OffParseError } from '../off/off-error';
+import { prepareMesh, type MeshData } from '../mesh/mesh-data';
+import type { WorkerReply } from './worker-protocol';
+
+/** A loaded model: mesh data plus what the panel shows. */
+export interface LoadedMesh {
+  name: string;
+  mesh: MeshData;
+  warnings: string[];
+  bytes: number;
+  loadMs: number;
+}
+
+/** A failed load: the file name, and the OffParseError (line, message) or a network error. */
+export class LoadError extends Error {
+  readonly file: string;
+  readonly line: number;
+  constructor(file: string, message: string, line = 0) {
+    super(`${file}: ${message}`);
+    this.name = 'LoadError';
+    this.file = file;
+    this.line = line;
+  }
+}
+
+export type MeshSource = string | File | ArrayBuffer | Uint8Array;
+
+/** Files above this size are parsed in a worker, so the page stays responsive. */
+const WORKER_BYTES = 1 << 20;
+
+/** Resolves a bundled model name (`bunny`) or a URL relative to the page. */
+export function modelUrl(model: string, base: string): string {
+  return /^[\w-]+$/.test(model) ? new URL(`models/${model}.off`, base).href : new URL(model, base).href;
+}
+
+export async function loadMesh(source: MeshSource, name: string, signal?: AbortSignal): Promise<LoadedMesh> {
+  const t0 = performance.now();
+  let bytes: ArrayBuffer;
+  if (typeof source === 'string') {
+    let res: Response;
+    try {
+      res = await fetch(source, { signal });
+    } catch (e) {
+      throw new LoadError(name, `could not fetch ${source} (${(e as Error).message})`);
+    }
+    if (!res.ok) throw new LoadError(name, `could not fetch ${source} (HTTP ${res.status})`);
+    bytes = await res.arrayBuffer();
+  } else if (source instanceof ArrayBuffer) bytes = source;
+  else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
+  else bytes = await source.arrayBuffer();
+  const size = bytes.byteLength;
+  const { mesh, warnings } = size > WORKER_BYTES && typeof Worker !== 'undefined' ? await inWorker(bytes, name) : onThisThread(bytes, name);
+  return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0 };
+}
+
+function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warnings: string[] } {
+  try {
+    const off = parseOff(bytes);
+    return { mesh: prepareMesh(off), warnings: off.warnings };
+  } catch (e) {
+    if (e instanceof OffParseError) throw new LoadError(name, e.message, e.line);
+    throw new LoadError(name, (e as Error).message);
+  }
+}
+
+function inWorker(bytes: ArrayBuffer, name: string): Promise<{ mesh: MeshData; warnings: string[] }> {
+  return new Promise((resolve, reject) => {
+    const worker = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
+    worker.onmessage = (ev: MessageEvent<WorkerReply>) => {
+      worker.terminate();
+      const r = ev.data;
+      if (r.ok) resolve({ mesh: r.mesh, warnings: r.warnings });
+      else reject(new LoadError(name, r.message, r.line));
+    };
+    worker.onerror = (ev) => {
+      worker.terminate();
+      reject(new LoadError(name, `the loader worker failed (${ev.message})`));
+    };
+    worker.postMessage({ bytes }, [bytes]);
+  });
+}

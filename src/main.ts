@@ -1,0 +1,41 @@
+import './style.css';
+import { defaultSettings, parseHash, toHash } from './settings';
+import { Viewer } from './viewer';
+import { Panel } from './ui/panel';
+
+/** The app page: one viewer, the panel, the URL hash kept in step, drag-and-drop of .off files. */
+const app = document.getElementById('app')!;
+const viewer = new Viewer(app, { ...defaultSettings(), ...parseHash(location.hash) });
+const panel = new Panel(app, viewer, (f) => void viewer.load(f));
+
+let hashTimer = 0;
+let writing = false;
+viewer.addEventListener('change', () => {
+  // debounced: a drag writes dozens of settings per second
+  clearTimeout(hashTimer);
+  hashTimer = window.setTimeout(() => {
+    const hash = toHash(viewer.settings);
+    writing = true;
+    history.replaceState(null, '', hash ? `#${hash}` : location.pathname + location.search);
+    writing = false;
+  }, 150);
+});
+window.addEventListener('hashchange', () => {
+  if (!writing) viewer.set({ ...defaultSettings(), ...parseHash(location.hash) });
+});
+
+// drop a .off file anywhere on the page
+app.addEventListener('dragover', (e) => {
+  e.preventDefault();
+  app.classList.add('sl-drop');
+});
+app.addEventListener('dragleave', () => app.classList.remove('sl-drop'));
+app.addEventListener('drop', (e) => {
+  e.preventDefault();
+  app.classList.remove('sl-drop');
+  const f = e.dataTransfer?.files[0];
+  if (f) void viewer.load(f);
+});
+
+// tests and the browser console reach the viewer here
+Object.assign(window, { shadingLab: { viewer, panel } });

@@ -1,0 +1,192 @@
+import { formatSetting, parseSetting, type Settings } from '../settings';
+import type { Viewer, ViewerStats } from '../viewer';
+
+/** The bundled models (public/models/), in the picker's order. */
+export const BUNDLED_MODELS = ['bunny', 'cube', 'sphere-low', 'sphere', 'torus-quads', 'sphere-colors', 'cube-face-colors'];
+
+type Control =
+  | { key: keyof Settings; label: string; type: 'select'; options: [string, string][] }
+  | { key: keyof Settings; label: string; type: 'range'; min: number; max: number; step: number }
+  | { key: keyof Settings; label: string; type: 'color' }
+  | { key: keyof Settings; label: string; type: 'checkbox' }
+  | { key: 'light' | 'cam' | 'scale'; label: string; type: 'vector'; part: number; min: number; max: number; step: number };
+
+const GROUPS: [string, Control[]][] = [
+  ['Shading', [
+    { key: 'shading', label: 'Shading', type: 'select', options: [['gouraud', 'Gouraud (per vertex)'], ['phong', 'Phong (per fragment)']] },
+    { key: 'colors', label: 'Colours', type: 'select', options: [['file', 'from the file'], ['noise', 'fractal noise'], ['none', 'none (white)']] },
+  ]],
+  ['Material', [
+    { key: 'ka', label: 'ρa ambient', type: 'range', min: 0, max: 1, step: 0.01 },
+    { key: 'kd', label: 'ρd diffuse', type: 'range', min: 0, max: 1, step: 0.01 },
+    { key: 'ks', label: 'ρs specular', type: 'range', min: 0, max: 1, step: 0.01 },
+    { key: 'shininess', label: 's shininess', type: 'range', min: 1, max: 256, step: 1 },
+  ]],
+  ['Light', [
+    { key: 'la', label: 'La ambient', type: 'color' },
+    { key: 'ld', label: 'Ld diffuse', type: 'color' },
+    { key: 'ls', label: 'Ls specular', type: 'color' },
+    { key: 'light', part: 0, label: 'azimuth °', type: 'vector', min: -180, max: 180, step: 1 },
+    { key: 'light', part: 1, label: 'elevation °', type: 'vector', min: -90, max: 90, step: 1 },
+  ]],
+  ['View', [
+    { key: 'cull', label: 'Back-face culling', type: 'checkbox' },
+    { key: 'scale', part: 0, label: 'scale x', type: 'vector', min: 0.25, max: 3, step: 0.05 },
+    { key: 'scale', part: 1, label: 'scale y', type: 'vector', min: 0.25, max: 3, step: 0.05 },
+    { key: 'scale', part: 2, label: 'scale z', type: 'vector', min: 0.25, max: 3, step: 0.05 },
+    { key: 'normals', label: 'Normal matrix', type: 'select', options: [['correct', 'inverse-transpose (correct)'], ['naive', 'model matrix (naive)']] },
+    { key: 'bg', label: 'Background', type: 'color' },
+  ]],
+];
+
+/** Plain HTML form controls, one per setting, grouped; every control writes the viewer's settings. */
+export class Panel {
+  readonly el: HTMLElement;
+  private readonly sync: (() => void)[] = [];
+  private readonly statsEl: HTMLElement;
+
+  constructor(parent: HTMLElement, private readonly viewer: Viewer, onFile: (f: File) => void) {
+    this.el = document.createElement('aside');
+    this.el.className = 'sl-panel';
+    const toggle = document.createElement('button');
+    toggle.type = 'button';
+    toggle.className = 'sl-panel-toggle';
+    toggle.textContent = 'Settings';
+    toggle.setAttribute('aria-expanded', 'true');
+    toggle.addEventListener('click', () => {
+      const open = this.el.classList.toggle('sl-collapsed');
+      toggle.setAttribute('aria-expanded', String(!open));
+    });
+    const body = document.createElement('div');
+    body.className = 'sl-panel-body';
+    this.el.append(toggle, body);
+
+    // Model
+    const model = this.group(body, 'Model');
+    const pick = document.createElement('select');
+    pick.id = 'sl-model';
+    for (const m of BUNDLED_MODELS) pick.append(new Option(m, m));
+    pick.addEventListener('change', () => viewer.set({ model: pick.value }));
+    model.append(this.row('Model', pick));
+    this.sync.push(() => {
+      const m = viewer.settings.model;
+      if (!BUNDLED_MODELS.includes(m) && ![...pick.options].some((o) => o.value === m)) pick.append(new Option(m, m));
+      pick.value = m;
+    });
+    const file = document.createElement('input');
+    file.type = 'file';
+    file.accept = '.off,.OFF';
+    file.id = 'sl-file';
+    file.addEventListener('change', () => file.files?.[0] && onFile(file.files[0]));
+    model.append(this.row('Open .off', file));
+    this.statsEl = document.createElement('div');
+    this.statsEl.className = 'sl-stats';
+    model.append(this.statsEl);
+
+    for (const [title, controls] of GROUPS) {
+      const g = this.group(body, title);
+      for (const c of controls) g.append(this.control(c));
+    }
+    parent.append(this.el);
+    // on a phone or in a small iframe the panel would cover the model: start collapsed there
+    if (window.matchMedia?.('(max-width: 720px)').matches) {
+      this.el.classList.add('sl-collapsed');
+      toggle.setAttribute('aria-expanded', 'false');
+    }
+    viewer.addEventListener('change', () => this.refresh());
+    viewer.addEventListener('load', () => this.showStats(viewer.stats));
+    this.refresh();
+  }
+
+  private group(body: HTMLElement, title: string): HTMLElement {
+    const f = document.createElement('fieldset');
+    const l = document.createElement('legend');
+    l.textContent = title;
+    f.append(l);
+    body.append(f);
+    return f;
+  }
+
+  private row(label: string, input: HTMLElement, value?: HTMLElement): HTMLElement {
+    const row = document.createElement('label');
+    row.className = 'sl-row';
+    const span = document.createElement('span');
+    span.textContent = label;
+    row.append(span, input);
+    if (value) row.append(value);
+    return row;
+  }
+
+  private control(c: Control): HTMLElement {
+    const v = this.viewer;
+    const id = `sl-${c.key}${c.type === 'vector' ? `-${c.part}` : ''}`;
+    if (c.type === 'select') {
+      const sel = document.createElement('select');
+      sel.id = id;
+      for (const [value, text] of c.options) sel.append(new Option(text, value));
+      sel.addEventListener('change', () => this.write(c.key, sel.value));
+      this.sync.push(() => (sel.value = formatSetting(c.key, v.settings[c.key])));
+      return this.row(c.label, sel);
+    }
+    const input = document.createElement('input');
+    input.id = id;
+    if (c.type === 'checkbox') {
+      input.type = 'checkbox';
+      input.addEventListener('change', () => this.write(c.key, input.checked ? '1' : '0'));
+      this.sync.push(() => (input.checked = formatSetting(c.key, v.settings[c.key]) === '1'));
+      return this.row(c.label, input);
+    }
+    if (c.type === 'color') {
+      input.type = 'color';
+      input.addEventListener('input', () => this.write(c.key, input.value.slice(1)));
+      this.sync.push(() => (input.value = '#' + formatSetting(c.key, v.settings[c.key])));
+      return this.row(c.label, input);
+    }
+    input.type = 'range';
+    input.min = String(c.min);
+    input.max = String(c.max);
+    input.step = String(c.step);
+    const out = document.createElement('output');
+    if (c.type === 'range') {
+      input.addEventListener('input', () => this.write(c.key, input.value));
+      this.sync.push(() => (input.value = out.textContent = formatSetting(c.key, v.settings[c.key])));
+    } else {
+      input.addEventListener('input', () => {
+        const vec = [...(v.settings[c.key] as number[])];
+        vec[c.part] = Number(input.value);
+        this.write(c.key, vec.join(','));
+      });
+      this.sync.push(() => (input.value = out.textContent = String((v.settings[c.key] as number[])[c.part])));
+    }
+    return this.row(c.label, input, out);
+  }
+
+  private write(key: keyof Settings, text: string): void {
+    const value = parseSetting(key, text);
+    if (value !== undefined) this.viewer.set({ [key]: value } as Partial<Settings>);
+  }
+
+  refresh(): void {
+    for (const s of this.sync) s();
+  }
+
+  private showStats(s: ViewerStats | null): void {
+    if (!s) return;
+    const lines = [
+      `${s.name}: ${s.vertices.toLocaleString('en')} vertices, ${s.faces.toLocaleString('en')} faces,`,
+      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges`,
+      `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}`,
+    ];
+    this.statsEl.textContent = lines.join('\n');
+    if (s.warnings.length) {
+      const ul = document.createElement('ul');
+      ul.className = 'sl-warnings';
+      for (const w of s.warnings) {
+        const li = document.createElement('li');
+        li.textContent = w;
+        ul.append(li);
+      }
+      this.statsEl.append(ul);
+    }
+  }
+}

@@ -1,0 +1,251 @@
+import { vec3 } from 'gl-matrix';
+import { defaultSettings, lightDirection, type Settings } from './settings';
+import { frameMatrices, type FrameMatrices } from './camera/orbit';
+import { PointerControls } from './camera/controls';
+import { pointerToLight } from './camera/trackball';
+import { NoWebGL2Error, Renderer } from './gl/renderer';
+import { ShaderCompileError } from './gl/program';
+import { SHADER_SOURCES } from './shading/sources';
+import { loadMesh, LoadError, modelUrl, type MeshSource } from './load/load-mesh';
+import type { MeshStats } from './mesh/mesh-data';
+import { MessageBox } from './ui/message-box';
+
+/** What the panel shows about the current model. */
+export interface ViewerStats extends MeshStats {
+  name: string;
+  bytes: number;
+  loadMs: number;
+  warnings: string[];
+}
+
+/**
+ * The composition root: one canvas, its renderer, the settings, the pointer controls and the loader.
+ * It draws on demand (a setting, a resize, input), never in a perpetual loop. Events: `change`
+ * (settings), `load` (a model is shown), `error` (detail: LoadError or ShaderCompileError), `frame`.
+ */
+export class Viewer extends EventTarget {
+  readonly canvas: HTMLCanvasElement;
+  readonly root: HTMLElement;
+  /** Frames drawn so far; also written to the root's data-frame attribute. */
+  frame = 0;
+  stats: ViewerStats | null = null;
+  private state: Settings;
+  private renderer: Renderer | null = null;
+  private readonly controls: PointerControls | null = null;
+  private readonly message: MessageBox;
+  private readonly gizmo: HTMLElement;
+  private readonly resize: ResizeObserver;
+  private rafId = 0;
+  private loading: Promise<void> | null = null;
+  private loadToken = 0;
+  private loadedModel = '';
+  private bounds: { center: ArrayLike<number>; radius: number } = { center: [0, 0, 0], radius: 1 };
+  private readonly base: string;
+  private idleWaiters: (() => void)[] = [];
+  private disposed = false;
+
+  constructor(container: HTMLElement, initial: Partial<Settings> = {}, opts: { base?: string } = {}) {
+    super();
+    this.base = opts.base ?? document.baseURI;
+    this.state = { ...defaultSettings(), ...initial };
+    this.root = document.createElement('div');
+    this.root.className = 'sl-viewer';
+    this.canvas = document.createElement('canvas');
+    this.canvas.className = 'sl-canvas';
+    this.canvas.tabIndex = 0;
+    this.canvas.setAttribute('aria-label', 'Shaded 3D model: drag to move the light, right-drag or Shift+drag to orbit, wheel to zoom');
+    this.gizmo = document.createElement('div');
+    this.gizmo.className = 'sl-gizmo';
+    this.gizmo.hidden = true;
+    this.root.append(this.canvas, this.gizmo);
+    container.append(this.root);
+    this.message = new MessageBox(this.root);
+    try {
+      this.renderer = new Renderer(this.canvas, SHADER_SOURCES);
+      this.controls = new PointerControls(this.canvas, {
+        settings: () => this.state,
+        update: (p) => this.set(p),
+        lightFromPointer: (nx, ny) => pointerToLight(nx, ny, this.matrices().view),
+        dragging: (on) => {
+          this.gizmo.hidden = !on;
+          this.placeGizmo();
+        },
+      });
+    } catch (e) {
+      if (!(e instanceof NoWebGL2Error)) throw e;
+      this.message.show(e.message + ' Try a recent Chrome, Firefox or Safari, with hardware acceleration on.', 'fatal');
+    }
+    this.canvas.addEventListener('webglcontextlost', this.onLost);
+    this.canvas.addEventListener('webglcontextrestored', this.onRestored);
+    this.resize = new ResizeObserver(() => this.requestRender());
+    this.resize.observe(this.canvas);
+    this.loadModel(this.state.model);
+  }
+
+  /** A copy of the current settings. */
+  get settings(): Settings {
+    return structuredClone(this.state);
+  }
+
+  /** Partial update; a new `model` starts a load. Fires `change`. */
+  set(partial: Partial<Settings>): void {
+    const before = this.state;
+    this.state = { ...this.state, ...partial };
+    if (partial.model !== undefined && partial.model !== before.model) this.loadModel(partial.model);
+    this.placeGizmo();
+    this.requestRender();
+    this.dispatchEvent(new CustomEvent('change', { detail: this.settings }));
+  }
+
+  /** Loads a URL, a File or bytes; on failure the previous mesh stays and `error` fires. */
+  load(source: MeshSource, name?: string): Promise<void> {
+    return this.startLoad(source, name);
+  }
+
+  private startLoad(source: MeshSource, name?: string, model?: string): Promise<void> {
+    const label = name ?? (typeof source === 'string' ? source.split('/').pop()! : source instanceof File ? source.name : 'model.off');
+    const token = ++this.loadToken;
+    const job = loadMesh(source, label).then(
+      (r) => {
+        if (token !== this.loadToken || this.disposed) return;
+        this.renderer?.setMesh(r.mesh);
+        this.bounds = { center: r.mesh.center, radius: r.mesh.radius };
+        this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings };
+        if (model !== undefined) this.loadedModel = model;
+        this.message.hide();
+        this.requestRender();
+        this.dispatchEvent(new CustomEvent('load', { detail: this.stats }));
+      },
+      (e: unknown) => {
+        if (token !== this.loadToken || this.disposed) return;
+        const err = e instanceof LoadError ? e : new LoadError(label, String((e as Error)?.message ?? e));
+        this.message.show(err.message, 'error');
+        // the previous mesh stays: put its name back so the hash and panel tell the truth
+        if (this.loadedModel && this.state.model !== this.loadedModel) {
+          this.state = { ...this.state, model: this.loadedModel };
+          this.dispatchEvent(new CustomEvent('change', { detail: this.settings }));
+        }
+        this.dispatchEvent(new CustomEvent('error', { detail: err }));
+        this.requestRender();
+      },
+    );
+    const tracked = job.finally(() => {
+      if (this.loading === tracked) this.loading = null;
+    });
+    this.loading = tracked;
+    return tracked;
+  }
+
+  private loadModel(model: string): void {
+    void this.startLoad(modelUrl(model, this.base), model, model);
+  }
+
+  /** Resolves once no load is pending and the frame that shows the current state is drawn. */
+  async ready(): Promise<void> {
+    while (this.loading) await this.loading;
+    await new Promise<void>((resolve) => {
+      this.idleWaiters.push(resolve);
+      this.requestRender();
+    });
+    if (this.loading) return this.ready();
+  }
+
+  requestRender(): void {
+    if (this.rafId || this.disposed) return;
+    this.rafId = requestAnimationFrame(() => {
+      this.rafId = 0;
+      this.render();
+    });
+  }
+
+  /** Draws now (tests read pixels right after, in the same task). */
+  render(): void {
+    if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) return;
+    const { width, height } = this.sizeCanvas();
+    try {
+      this.renderer.draw(this.state, this.matrices(), width, height);
+    } catch (e) {
+      if (!(e instanceof ShaderCompileError)) throw e;
+      this.message.show(e.message, 'error');
+      this.dispatchEvent(new CustomEvent('error', { detail: e }));
+    }
+    this.frame++;
+    this.root.dataset.frame = String(this.frame);
+    this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
+    if (!this.loading) for (const w of this.idleWaiters.splice(0)) w();
+  }
+
+  /** The matrices of the current view (tests use them for the CPU reference). */
+  matrices(): FrameMatrices {
+    const bounds = this.bounds;
+    const aspect = this.canvas.width > 0 && this.canvas.height > 0 ? this.canvas.width / this.canvas.height : 1;
+    return frameMatrices(this.state, bounds, aspect);
+  }
+
+  /** Draws and returns the canvas pixels (RGBA, bottom row first). */
+  readPixels(): { width: number; height: number; data: Uint8Array } {
+    this.render();
+    const { width, height } = this.canvas;
+    return { width, height, data: this.renderer ? this.renderer.readPixels(width, height) : new Uint8Array(width * height * 4) };
+  }
+
+  /** Testing and teaching aids: compile every variant; count compiles; compile with patched files. */
+  get renderStats(): { compiles: number } {
+    return { compiles: this.renderer?.compiles ?? 0 };
+  }
+  compileAllVariants(): number {
+    return this.renderer?.compileAll() ?? 0;
+  }
+  tryCompile(overrides: Record<string, string>, defines: Record<string, 0 | 1>): void {
+    this.renderer?.tryCompile(overrides, defines);
+  }
+
+  private sizeCanvas(): { width: number; height: number } {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    return { width: w, height: h };
+  }
+
+  /** The light gizmo: a dot where the light direction meets the view (shown while dragging). */
+  private placeGizmo(): void {
+    if (this.gizmo.hidden) return;
+    const d = lightDirection(this.state.light);
+    const v = this.matrices().view;
+    const dir = vec3.transformMat4(vec3.create(), d, v);
+    vec3.sub(dir, dir, vec3.transformMat4(vec3.create(), [0, 0, 0], v));
+    this.gizmo.style.left = `${50 + dir[0] * 50}%`;
+    this.gizmo.style.top = `${50 - dir[1] * 50}%`;
+    this.gizmo.classList.toggle('sl-behind', dir[2] < 0);
+  }
+
+  private readonly onLost = (e: Event): void => {
+    e.preventDefault(); // without this the browser never restores the context
+    cancelAnimationFrame(this.rafId);
+    this.rafId = 0;
+  };
+
+  private readonly onRestored = (): void => {
+    this.renderer?.restore();
+    this.requestRender();
+  };
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    cancelAnimationFrame(this.rafId);
+    this.resize.disconnect();
+    this.controls?.dispose();
+    this.canvas.removeEventListener('webglcontextlost', this.onLost);
+    this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
+    this.renderer?.dispose();
+    this.renderer?.gl.getExtension('WEBGL_lose_context')?.loseContext();
+    this.renderer = null;
+    for (const w of this.idleWaiters.splice(0)) w();
+    this.root.remove();
+  }
+}
