@@ -1,0 +1,66 @@
+import { expect, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { parseOff } from '../../src/off/parse-off';
+import { prepareMesh, type MeshData } from '../../src/mesh/mesh-data';
+import { defaultSettings, type Settings } from '../../src/settings';
+import type { Material, Scene, V3 } from '../reference/cpu-phong';
+
+/** Opens the app with a hash and waits until the model is loaded and its frame drawn. */
+export async function openApp(page: Page, hash: string): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`./#${hash}`);
+  await page.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  expect(errors).toEqual([]);
+}
+
+export interface Grab {
+  width: number;
+  height: number;
+  /** RGBA, bottom row first (as readPixels returns it). */
+  data: Uint8Array;
+  settings: Settings;
+  m: { model: number[]; viewProj: number[]; normalMatrix: number[]; cameraPos: V3; lightDir: V3 };
+}
+
+/** Renders now and reads the canvas pixels and the frame's matrices from the page. */
+export async function grab(page: Page): Promise<Grab> {
+  const r = await page.evaluate(() => {
+    const v = (window as any).shadingLab.viewer;
+    const { width, height, data } = v.readPixels();
+    let bin = '';
+    for (let i = 0; i < data.length; i += 0x8000) bin += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    const m = v.matrices();
+    const arr = (a: ArrayLike<number>) => Array.from(a);
+    return {
+      width, height, b64: btoa(bin), settings: v.settings,
+      m: { model: arr(m.model), viewProj: arr(m.viewProj), normalMatrix: arr(m.normalMatrix), cameraPos: arr(m.cameraPos), lightDir: arr(m.lightDir) },
+    };
+  });
+  return { width: r.width, height: r.height, data: new Uint8Array(Buffer.from(r.b64, 'base64')), settings: r.settings, m: r.m as Grab['m'] };
+}
+
+const meshes = new Map<string, MeshData>();
+/** The bundled model, parsed and prepared in Node exactly as the page uploads it. */
+export function bundledMesh(name: string): MeshData {
+  let m = meshes.get(name);
+  if (!m) {
+    m = prepareMesh(parseOff(readFileSync(new URL(`../../public/models/${name}.off`, import.meta.url))));
+    meshes.set(name, m);
+  }
+  return m;
+}
+
+export function sceneOf(g: Grab, mesh: MeshData): Scene {
+  return { positions: mesh.positions, normals: mesh.normals, indices: mesh.indices, ...g.m, width: g.width, height: g.height };
+}
+
+export function materialOf(s: Settings = defaultSettings()): Material {
+  return { ka: s.ka, kd: s.kd, ks: s.ks, la: s.la, ld: s.ld, ls: s.ls, shininess: s.shininess };
+}
+
+export function pixel(g: Grab, x: number, y: number): [number, number, number] {
+  const i = (y * g.width + x) * 4;
+  return [g.data[i], g.data[i + 1], g.data[i + 2]];
+}
