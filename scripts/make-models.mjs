@@ -29,9 +29,10 @@ const torus = { v: [], f: [] };
 for (let i = 0; i < nu; i++) {
   for (let j = 0; j < nv; j++) {
     const u = (i / nu) * 2 * Math.PI, w = (j / nv) * 2 * Math.PI;
-    torus.v.push([(R + r * Math.cos(w)) * Math.cos(u), r * Math.sin(w), (R + r * Math.cos(w)) * Math.sin(u)]);
+    // in the XY plane, so the default camera on +Z sees the hole
+    torus.v.push([(R + r * Math.cos(w)) * Math.cos(u), (R + r * Math.cos(w)) * Math.sin(u), r * Math.sin(w)]);
     const a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + ((j + 1) % nv), d = i * nv + ((j + 1) % nv);
-    torus.f.push([a, d, c, b]);
+    torus.f.push([a, b, c, d]); // counter-clockwise seen from outside
   }
 }
 write('torus-quads.off', toOff(torus, { comment: `torus of ${nu * nv} quads` }));

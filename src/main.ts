@@ -6,7 +6,9 @@ import { Panel } from './ui/panel';
 /** The app page: one viewer, the panel, the URL hash kept in step, drag-and-drop of .off files. */
 const app = document.getElementById('app')!;
 const viewer = new Viewer(app, { ...defaultSettings(), ...parseHash(location.hash) });
-const panel = new Panel(app, viewer, (f) => void viewer.load(f));
+// `?embed` (or `#embed`): the chrome-free view for iframes and screenshot tests
+const embed = new URLSearchParams(location.search).has('embed') || /(^#|&)embed(&|=|$)/.test(location.hash);
+const panel = embed ? null : new Panel(app, viewer, (f) => void viewer.load(f));
 
 let hashTimer = 0;
 let writing = false;

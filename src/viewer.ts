@@ -16,6 +16,7 @@ export interface ViewerStats extends MeshStats {
   bytes: number;
   loadMs: number;
   warnings: string[];
+  worker: boolean;
 }
 
 /**
@@ -110,7 +111,7 @@ export class Viewer extends EventTarget {
         if (token !== this.loadToken || this.disposed) return;
         this.renderer?.setMesh(r.mesh);
         this.bounds = { center: r.mesh.center, radius: r.mesh.radius };
-        this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings };
+        this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
         if (model !== undefined) this.loadedModel = model;
         this.message.hide();
         this.requestRender();

@@ -10,6 +10,8 @@ export interface LoadedMesh {
   warnings: string[];
   bytes: number;
   loadMs: number;
+  /** True when the file was parsed off the main thread. */
+  worker: boolean;
 }
 
 /** A failed load: the file name, and the OffParseError (line, message) or a network error. */
@@ -45,13 +47,18 @@ export async function loadMesh(source: MeshSource, name: string, signal?: AbortS
       throw new LoadError(name, `could not fetch ${source} (${(e as Error).message})`);
     }
     if (!res.ok) throw new LoadError(name, `could not fetch ${source} (HTTP ${res.status})`);
+    // dev servers and SPA hosts answer a missing file with their index page
+    if (/text\/html/i.test(res.headers.get('content-type') ?? '')) {
+      throw new LoadError(name, `could not fetch ${source} (the server sent an HTML page, not an OFF file: is the path right?)`);
+    }
     bytes = await res.arrayBuffer();
-  } else if (source instanceof ArrayBuffer) bytes = source;
+  } else if (source instanceof ArrayBuffer) bytes = source.slice(0); // the worker takes its buffer: keep the caller's
   else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
   else bytes = await source.arrayBuffer();
   const size = bytes.byteLength;
-  const { mesh, warnings } = size > WORKER_BYTES && typeof Worker !== 'undefined' ? await inWorker(bytes, name) : onThisThread(bytes, name);
-  return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0 };
+  const worker = size > WORKER_BYTES && typeof Worker !== 'undefined';
+  const { mesh, warnings } = worker ? await inWorker(bytes, name) : onThisThread(bytes, name);
+  return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker };
 }
 
 function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warnings: string[] } {

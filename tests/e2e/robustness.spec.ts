@@ -1,0 +1,103 @@
+import { expect, test } from '@playwright/test';
+import { grab, openApp } from './helpers';
+
+test('every surface shader variant compiles and links, and switching back compiles nothing', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const r = await page.evaluate(() => {
+    const v = (window as any).shadingLab.viewer;
+    const count = v.compileAllVariants();
+    const before = v.renderStats.compiles;
+    v.set({ shading: 'gouraud' });
+    v.render();
+    v.set({ shading: 'phong' });
+    v.render();
+    return { count, before, after: v.renderStats.compiles };
+  });
+  console.log(`surface variants linked: ${r.count}`);
+  expect(r.count).toBeGreaterThanOrEqual(2);
+  expect(r.before).toBe(r.count);
+  expect(r.after).toBe(r.before);
+});
+
+test('a broken shader reports its own file and line', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const r = await page.evaluate(() => {
+    const v = (window as any).shadingLab.viewer;
+    const lib = `// line 1\nvec3 phongIllumination(vec3 n, vec3 p, vec3 a) {\n  return n + undefinedThing;\n}\n`;
+    try {
+      v.tryCompile({ 'lib/lighting.glsl': lib }, { GOURAUD: 0 });
+      return null;
+    } catch (e: any) {
+      return { name: e.name, errors: e.errors, message: e.message };
+    }
+  });
+  expect(r).not.toBeNull();
+  expect(r!.name).toBe('ShaderCompileError');
+  expect(r!.errors[0]).toMatchObject({ file: 'lib/lighting.glsl', line: 3 });
+  expect(r!.message).toMatch(/^shaders\/lib\/lighting\.glsl:3: .*undefinedThing/);
+  expect(r!.message).toContain('>    3 |   return n + undefinedThing;');
+});
+
+test('a broken file shows file, line and message, and the previous mesh stays', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const before = await grab(page);
+  const err = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const text = 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n';
+    const got = new Promise<any>((resolve) => v.addEventListener('error', (e: CustomEvent) => resolve(e.detail), { once: true }));
+    await v.load(new TextEncoder().encode(text).buffer, 'broken.off');
+    const e = await got;
+    return { message: e.message, line: e.line, file: e.file, model: v.settings.model };
+  });
+  expect(err).toEqual({
+    message: 'broken.off: line 6: face 0: vertex index 9 out of range 0..2',
+    line: 6,
+    file: 'broken.off',
+    model: 'cube',
+  });
+  await expect(page.locator('.sl-message')).toBeVisible();
+  await expect(page.locator('.sl-message')).toContainText('broken.off: line 6: face 0: vertex index 9 out of range 0..2');
+  const after = await grab(page);
+  expect(Buffer.from(after.data).equals(Buffer.from(before.data))).toBe(true);
+  // the page keeps working: another model loads
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'sphere-low' }));
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'sphere-low');
+  await expect(page.locator('.sl-message')).toBeHidden();
+});
+
+test('a missing model URL is an error in the page, and the previous mesh stays', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'no-such-model' }));
+  await expect(page.locator('.sl-message')).toContainText('no-such-model: could not fetch');
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.settings.model === 'cube');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
+});
+
+test('a large file is parsed in a worker and shows', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const stats = await page.evaluate(async () => {
+    // a 1.3 MB file (above the worker threshold): a grid of quads
+    const n = 200;
+    const lines = ['OFF', `${(n + 1) * (n + 1)} ${n * n} 0`];
+    for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) lines.push(`${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${(0.1 * Math.sin(i / 9) * Math.cos(j / 7)).toFixed(6)}`);
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) { const a = j * (n + 1) + i; lines.push(`4 ${a} ${a + 1} ${a + n + 2} ${a + n + 1}`); }
+    const bytes = new TextEncoder().encode(lines.join('\n'));
+    const v = (window as any).shadingLab.viewer;
+    await v.load(bytes.buffer, 'grid.off');
+    return { ...v.stats, size: bytes.length };
+  });
+  expect(stats.size).toBeGreaterThan(1 << 20); // the caller's buffer is not detached
+  expect(stats).toMatchObject({ name: 'grid.off', faces: 40000, triangles: 80000, edges: 80400, worker: true });
+});
+
+test('drag and drop of a local .off file loads it', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const dt = await page.evaluateHandle(() => {
+    const d = new DataTransfer();
+    d.items.add(new File(['OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n'], 'quad.off'));
+    return d;
+  });
+  await page.dispatchEvent('#app', 'drop', { dataTransfer: dt });
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'quad.off');
+  await expect(page.locator('.sl-stats')).toContainText('quad.off: 4 vertices, 1 faces');
+});
