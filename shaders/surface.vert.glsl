@@ -1,27 +1,39 @@
 #include "lib/attributes.glsl"
+#include "lib/varyings.glsl"
 
 uniform mat4 uModel;
 uniform mat4 uViewProj;
 uniform mat3 uNormalMatrix; // inverse-transpose of the model matrix: normals stay normal under non-uniform scale
 uniform float uPointSize;
+uniform float uTime;        // seconds (a setting, so tests can fix it)
+uniform vec3 uWave;         // amplitude (model radii), speed (cycles per second), model radius
 
 out vec3 vWorldPos;
 out vec3 vNormal;
-out vec3 vColor;
+out vec3 vVertexColor;
+SHADED_COLOR out vec3 vColor;
 
-#if GOURAUD
+#if GOURAUD || FLAT
 #include "lib/lighting.glsl"
+#include "lib/albedo.glsl"
 #endif
 
 void main() {
-  vec4 world = uModel * vec4(aPosition, 1.0);
+  vec3 position = aPosition;
+#if ANIMATE
+  // a travelling wave along the normal; the normals are left as they are (an approximation)
+  float phase = 6.2831853 * (uWave.y * uTime + 2.0 * position.y / uWave.z);
+  position += normalize(aNormal) * (uWave.x * uWave.z * sin(phase));
+#endif
+  vec4 world = uModel * vec4(position, 1.0);
   vec3 n = normalize(uNormalMatrix * aNormal);
-#if GOURAUD
-  // Gouraud: the illumination model per vertex; the rasteriser interpolates the colour.
-  vColor = phongIllumination(n, world.xyz, aColor.rgb);
+#if GOURAUD || FLAT
+  // the illumination model per vertex; Gouraud interpolates the colour, flat keeps the provoking vertex's
+  vColor = phongIllumination(n, world.xyz, albedoOf(aColor.rgb, n));
 #else
   vColor = aColor.rgb;
 #endif
+  vVertexColor = aColor.rgb;
   vNormal = n;
   vWorldPos = world.xyz;
   gl_PointSize = uPointSize;

@@ -3,13 +3,24 @@
  * mouse and the keyboard write it; the renderer only reads it. Keys and values are the URL hash's.
  */
 
-export type Shading = 'gouraud' | 'phong';
-export type ColorSource = 'none' | 'file' | 'noise';
+/** flat: the GLSL `flat` qualifier (provoking vertex); facet: the face normal from derivatives. */
+export type Shading = 'gouraud' | 'phong' | 'flat' | 'facet';
+export type ColorSource = 'none' | 'file' | 'noise' | 'normal';
+export type Term = 'total' | 'ambient' | 'diffuse' | 'specular';
+export type DebugView = 'none' | 'normal' | 'light' | 'view';
 
 export interface Settings {
   /** A bundled model name (`bunny`) or a URL. */
   model: string;
   shading: Shading;
+  /** The specular lobe: max(r·e, 0)^s (Phong) or max(n·h, 0)^s (Blinn-Phong). */
+  specular: 'phong' | 'blinn';
+  /** Toon shading: 0 (off) or the number of diffuse levels, 2..8. */
+  toon: number;
+  /** The light direction fixed in view space (a headlight) instead of world space. */
+  headlight: boolean;
+  /** One term of the model on its own, or the total (the lab's Figure 2). */
+  term: Term;
   /** ρa, ρd, ρs: the coefficients of the ambient, diffuse and specular terms. */
   ka: number;
   kd: number;
@@ -30,6 +41,15 @@ export interface Settings {
   /** `naive` uses the model matrix for normals: the artefact the lab warns about. */
   normals: 'correct' | 'naive';
   colors: ColorSource;
+  /** Vertex animation: a wave along the normal. */
+  anim: boolean;
+  /** Animation time in seconds; -1: the clock runs (a fixed value makes frames deterministic). */
+  time: number;
+  /** Wave speed (cycles per second) and amplitude (model radii). */
+  speed: number;
+  amp: number;
+  /** A debug view: the normal, the direction towards the light or the view vector e as a colour. */
+  debug: DebugView;
   bg: Rgb;
 }
 
@@ -80,6 +100,14 @@ const hex: Field<Rgb> = {
   format: (v) => v.map((c) => Math.round(c * 255).toString(16).padStart(2, '0')).join(''),
 };
 
+const toonLevels: Field<number> = {
+  parse(t) {
+    const v = Number(t);
+    return Number.isInteger(v) && (v === 0 || (v >= 2 && v <= 8)) ? v : undefined;
+  },
+  format: (v) => String(v),
+};
+
 const text: Field<string> = { parse: (t) => (t.trim() ? t.trim() : undefined), format: (v) => v };
 
 function round(v: number): number {
@@ -88,7 +116,11 @@ function round(v: number): number {
 
 const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   model: text,
-  shading: oneOf('gouraud', 'phong'),
+  shading: oneOf('gouraud', 'phong', 'flat', 'facet'),
+  specular: oneOf('phong', 'blinn'),
+  toon: toonLevels,
+  headlight: bool,
+  term: oneOf('total', 'ambient', 'diffuse', 'specular'),
   ka: num(0, 1),
   kd: num(0, 1),
   ks: num(0, 1),
@@ -101,7 +133,12 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   cam: tuple(3, [-3600, -89, 1.05], [3600, 89, 50]) as unknown as Field<[number, number, number]>,
   scale: tuple(3, [0.05, 0.05, 0.05], [20, 20, 20]) as unknown as Field<[number, number, number]>,
   normals: oneOf('correct', 'naive'),
-  colors: oneOf('none', 'file', 'noise'),
+  colors: oneOf('none', 'file', 'noise', 'normal'),
+  anim: bool,
+  time: num(-1, 1e6),
+  speed: num(0, 10),
+  amp: num(0, 0.5),
+  debug: oneOf('none', 'normal', 'light', 'view'),
   bg: hex,
 };
 
@@ -112,6 +149,10 @@ export function defaultSettings(): Settings {
   return {
     model: 'bunny',
     shading: 'phong',
+    specular: 'phong',
+    toon: 0,
+    headlight: false,
+    term: 'total',
     ka: 0.15,
     kd: 0.7,
     ks: 0.5,
@@ -125,6 +166,11 @@ export function defaultSettings(): Settings {
     scale: [1, 1, 1],
     normals: 'correct',
     colors: 'file',
+    anim: false,
+    time: -1,
+    speed: 0.5,
+    amp: 0.05,
+    debug: 'none',
     bg: [0.106, 0.122, 0.153],
   };
 }

@@ -164,7 +164,7 @@ export class Viewer extends EventTarget {
     if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) return;
     const { width, height } = this.sizeCanvas();
     try {
-      this.renderer.draw(this.state, this.matrices(), width, height);
+      this.renderer.draw(this.state, this.matrices(), width, height, this.animationTime());
     } catch (e) {
       if (!(e instanceof ShaderCompileError)) throw e;
       this.message.show(e.message, 'error');
@@ -172,8 +172,15 @@ export class Viewer extends EventTarget {
     }
     this.frame++;
     this.root.dataset.frame = String(this.frame);
+    // a running animation is the one case that draws continuously; a still viewer draws nothing
+    if (this.state.anim && this.state.time < 0) this.requestRender();
     this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
     if (!this.loading) for (const w of this.idleWaiters.splice(0)) w();
+  }
+
+  /** Seconds: the fixed `time` setting, or the clock since the page started when time = -1. */
+  animationTime(): number {
+    return this.state.time >= 0 ? this.state.time : performance.now() / 1000;
   }
 
   /** The matrices of the current view (tests use them for the CPU reference). */
@@ -197,8 +204,8 @@ export class Viewer extends EventTarget {
   compileAllVariants(): number {
     return this.renderer?.compileAll() ?? 0;
   }
-  tryCompile(overrides: Record<string, string>, defines: Record<string, 0 | 1>): void {
-    this.renderer?.tryCompile(overrides, defines);
+  tryCompile(overrides: Record<string, string>, defines: Record<string, 0 | 1> = {}): void {
+    this.renderer?.tryCompile(this.state, overrides, defines);
   }
 
   private sizeCanvas(): { width: number; height: number } {

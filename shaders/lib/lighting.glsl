@@ -3,6 +3,10 @@
 // n: unit surface normal; l: unit direction the light travels (from the light towards the surface);
 // r = reflect(l, n), the mirror direction of l about n; e: unit vector from the surface to the eye.
 // Gouraud shading calls it per vertex, Phong shading per fragment: the same function in two stages.
+// Variants: BLINN puts max(n·h, 0)^s with h = (−l + e)/|−l + e| (the half vector between the
+// directions towards the light and the eye) in place of max(r·e, 0)^s; TOON quantises the terms.
+
+#include "lib/scene.glsl"
 
 uniform float uKa;        // ρa
 uniform float uKd;        // ρd
@@ -11,18 +15,35 @@ uniform vec3 uLa;         // La
 uniform vec3 uLd;         // Ld
 uniform vec3 uLs;         // Ls
 uniform float uShininess; // s
-uniform vec3 uLightDir;   // l, world space
-uniform vec3 uCameraPos;  // the eye, taken from inverse(view): the last column of the camera's world matrix
+uniform vec3 uTerms;      // which terms to show (the lab's Figure 2): 1 or 0 for ambient, diffuse, specular
+uniform float uToonLevels; // N, the number of diffuse levels of the toon variant
+
+// The scalar factors of the three terms: 1, max(−n·l, 0) and the specular lobe.
+vec3 phongFactors(vec3 n, vec3 worldPos) {
+  vec3 l = uLightDir;
+  vec3 e = normalize(uCameraPos - worldPos);
+  float diffuse = max(-dot(n, l), 0.0);
+#if BLINN
+  vec3 h = normalize(-l + e);
+  float lobe = pow(max(dot(n, h), 0.0), uShininess);
+#else
+  vec3 r = reflect(l, n);
+  float lobe = pow(max(dot(r, e), 0.0), uShininess);
+#endif
+  // The highlight only where the light reaches the surface (−n·l > 0): without this, a surface lit
+  // from behind would show a highlight at grazing angles.
+  float specular = diffuse > 0.0 ? lobe : 0.0;
+#if TOON
+  // N flat bands: floor(d·N) picks the band, the top band is fully lit, the bottom one unlit
+  diffuse = min(floor(diffuse * uToonLevels), uToonLevels - 1.0) / (uToonLevels - 1.0);
+  specular = step(0.5, specular);
+#endif
+  return vec3(1.0, diffuse, specular);
+}
 
 // albedo: the surface colour (vertex colour, or white); it tints the ambient and diffuse terms,
 // while the highlight keeps the light's colour, as on a plastic surface.
 vec3 phongIllumination(vec3 n, vec3 worldPos, vec3 albedo) {
-  vec3 l = uLightDir;
-  vec3 e = normalize(uCameraPos - worldPos);
-  float diffuse = max(-dot(n, l), 0.0);
-  vec3 r = reflect(l, n);
-  // The highlight only where the light reaches the surface (−n·l > 0): without this, a surface lit
-  // from behind would show a highlight at grazing angles.
-  float specular = diffuse > 0.0 ? pow(max(dot(r, e), 0.0), uShininess) : 0.0;
-  return uKa * uLa * albedo + uKd * uLd * albedo * diffuse + uKs * uLs * specular;
+  vec3 f = phongFactors(n, worldPos) * uTerms;
+  return f.x * uKa * uLa * albedo + f.y * uKd * uLd * albedo + f.z * uKs * uLs;
 }

@@ -22,7 +22,7 @@ export const FOVY_DEGREES = 45;
  * View: an orbit camera at `distance` radii, on +Z at yaw = pitch = 0, looking at the origin.
  */
 export function frameMatrices(
-  s: Pick<Settings, 'cam' | 'scale' | 'light' | 'normals'>,
+  s: Pick<Settings, 'cam' | 'scale' | 'light' | 'normals' | 'headlight'>,
   bounds: { center: ArrayLike<number>; radius: number },
   aspect: number,
 ): FrameMatrices {
@@ -48,7 +48,9 @@ export function frameMatrices(
   else mat3.normalFromMat4(normalMatrix, model); // inverse-transpose
   const camWorld = mat4.invert(mat4.create(), view)!; // a lookAt matrix is always invertible
   const cameraPos = vec3.fromValues(camWorld[12], camWorld[13], camWorld[14]);
-  const toLight = lightDirection(s.light);
+  const toLight = vec3.fromValues(...lightDirection(s.light));
+  // a headlight reads light=az,el in view space (the camera's own axes): it turns with the camera
+  if (s.headlight) vec3.transformMat3(toLight, toLight, mat3.fromMat4(mat3.create(), camWorld));
   const lightDir = vec3.fromValues(-toLight[0], -toLight[1], -toLight[2]);
   return { model, view, proj, viewProj, normalMatrix, cameraPos, lightDir };
 }

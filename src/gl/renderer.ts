@@ -57,17 +57,21 @@ export class Renderer {
     return all.length;
   }
 
-  /** Compiles one variant with some shader files replaced (tests: a broken shader reports its file and line). */
-  tryCompile(overrides: Record<string, string>, defines: Defines): void {
+  /**
+   * Compiles the variant of `s` (with `defines` on top) with some shader files replaced: a test can
+   * prove that a broken shader reports its own file and line.
+   */
+  tryCompile(s: Settings, overrides: Record<string, string>, defines: Defines = {}): void {
     const cache = new ProgramCache(this.gl, { ...this.sources, ...overrides });
     try {
-      cache.get(VERT, FRAG, defines);
+      cache.get(VERT, FRAG, { ...surfaceDefines(s), ...defines });
     } finally {
       cache.dispose();
     }
   }
 
-  draw(s: Settings, m: FrameMatrices, width: number, height: number): void {
+  /** Draws the mesh; `time` is the animation time in seconds, `radius` the mesh's bounding radius. */
+  draw(s: Settings, m: FrameMatrices, width: number, height: number, time = 0): void {
     const gl = this.gl;
     gl.viewport(0, 0, width, height);
     gl.clearColor(s.bg[0], s.bg[1], s.bg[2], 1);
@@ -80,7 +84,7 @@ export class Renderer {
     gl.cullFace(gl.BACK);
     const p = this.cache.get(VERT, FRAG, surfaceDefines(s));
     gl.useProgram(p.program);
-    setUniforms(gl, p, s, m);
+    setUniforms(gl, p, s, m, time, this.mesh?.radius ?? 1);
     this.buffers.bind(s.colors);
     if (this.buffers.triangleCount > 0) gl.drawElements(gl.TRIANGLES, this.buffers.triangleCount * 3, gl.UNSIGNED_INT, 0);
     else gl.drawArrays(gl.POINTS, 0, this.buffers.vertexCount); // a point cloud
@@ -109,7 +113,11 @@ export class Renderer {
   }
 }
 
-function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices): void {
+const TERMS: Record<Settings['term'], [number, number, number]> = {
+  total: [1, 1, 1], ambient: [1, 0, 0], diffuse: [0, 1, 0], specular: [0, 0, 1],
+};
+
+function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices, time: number, radius: number): void {
   gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
   gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
   gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
@@ -123,4 +131,8 @@ function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: Fra
   gl.uniform1f(p.uniform('uShininess'), s.shininess);
   gl.uniform3fv(p.uniform('uLightDir'), m.lightDir);
   gl.uniform3fv(p.uniform('uCameraPos'), m.cameraPos);
+  gl.uniform3fv(p.uniform('uTerms'), TERMS[s.term]);
+  gl.uniform1f(p.uniform('uToonLevels'), Math.max(2, s.toon));
+  gl.uniform1f(p.uniform('uTime'), time);
+  gl.uniform3f(p.uniform('uWave'), s.amp, s.speed, radius);
 }

@@ -90,7 +90,9 @@ export function prepareMesh(off: OffMesh): MeshData {
     const x = (positions[i * 3] - center[0]) / radius;
     const y = (positions[i * 3 + 1] - center[1]) / radius;
     const z = (positions[i * 3 + 2] - center[2]) / radius;
-    noise[i] = Math.round(255 * fractalNoise(x, y, z));
+    // fractal noise bunches around 0.5: stretch it so the grain reads as marble, not as a dark grey
+    const g = 0.6 + 1.8 * (fractalNoise(x, y, z) - 0.5);
+    noise[i] = Math.round(255 * Math.min(1, Math.max(0.15, g)));
   }
   return {
     positions, normals, fileColors, noise, indices, edges, center, radius,

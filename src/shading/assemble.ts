@@ -2,6 +2,8 @@
  * Shader assembly: the prologue (`#version 300 es` first, precision, the variant's 0/1 defines), then
  * the entry file with `#include "lib/x.glsl"` expanded. Each file gets a source-string number through
  * `#line <line> <file>`, so a compiler error `ERROR: 2:41:` maps back to `files[2]`, line 41.
+ * A file is included once per shader (a second `#include` of it expands to nothing), so shared
+ * uniforms can sit in their own file.
  */
 export type Defines = Record<string, 0 | 1>;
 
@@ -30,6 +32,7 @@ function expand(path: string, sources: Record<string, string>, files: string[], 
   const text = sources[path];
   if (text === undefined) throw new Error(`shader file not found: ${path}${stack.length ? ` (included from ${stack[stack.length - 1]})` : ''}`);
   if (stack.includes(path)) throw new Error(`shader include cycle: ${[...stack, path].join(' → ')}`);
+  if (files.includes(path)) return `// (${path} already included)`;
   if (/^\s*#version/m.test(text)) throw new Error(`${path}: shader files must not contain #version (the assembler writes it)`);
   const id = files.length;
   files.push(path);

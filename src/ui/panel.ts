@@ -13,8 +13,14 @@ type Control =
 
 const GROUPS: [string, Control[]][] = [
   ['Shading', [
-    { key: 'shading', label: 'Shading', type: 'select', options: [['gouraud', 'Gouraud (per vertex)'], ['phong', 'Phong (per fragment)']] },
-    { key: 'colors', label: 'Colours', type: 'select', options: [['file', 'from the file'], ['noise', 'fractal noise'], ['none', 'none (white)']] },
+    { key: 'shading', label: 'Shading', type: 'select', options: [
+      ['gouraud', 'Gouraud (per vertex)'], ['phong', 'Phong (per fragment)'], ['flat', 'flat (flat qualifier)'], ['facet', 'flat (face normal)']] },
+    { key: 'specular', label: 'Specular', type: 'select', options: [['phong', 'Phong: max(r·e,0)^s'], ['blinn', 'Blinn-Phong: max(n·h,0)^s']] },
+    { key: 'toon', label: 'Toon levels', type: 'select', options: [['0', 'off'], ...[2, 3, 4, 5, 6, 7, 8].map((n): [string, string] => [String(n), String(n)])] },
+    { key: 'term', label: 'Terms', type: 'select', options: [
+      ['total', 'total Lf'], ['ambient', 'ambient ρa·La'], ['diffuse', 'diffuse ρd·Ld·max(−n·l,0)'], ['specular', 'specular ρs·Ls·max(r·e,0)^s']] },
+    { key: 'colors', label: 'Colours', type: 'select', options: [['file', 'from the file'], ['noise', 'fractal noise'], ['normal', 'normal as colour'], ['none', 'none (white)']] },
+    { key: 'debug', label: 'Debug view', type: 'select', options: [['none', 'none'], ['normal', 'normal n'], ['light', 'light vector l'], ['view', 'view vector e']] },
   ]],
   ['Material', [
     { key: 'ka', label: 'ρa ambient', type: 'range', min: 0, max: 1, step: 0.01 },
@@ -28,6 +34,13 @@ const GROUPS: [string, Control[]][] = [
     { key: 'ls', label: 'Ls specular', type: 'color' },
     { key: 'light', part: 0, label: 'azimuth °', type: 'vector', min: -180, max: 180, step: 1 },
     { key: 'light', part: 1, label: 'elevation °', type: 'vector', min: -90, max: 90, step: 1 },
+    { key: 'headlight', label: 'Headlight (view space)', type: 'checkbox' },
+  ]],
+  ['Animation', [
+    { key: 'anim', label: 'Wave along n', type: 'checkbox' },
+    { key: 'speed', label: 'speed (Hz)', type: 'range', min: 0, max: 3, step: 0.05 },
+    { key: 'amp', label: 'amplitude', type: 'range', min: 0, max: 0.2, step: 0.005 },
+    { key: 'time', label: 'time (s, −1 live)', type: 'range', min: -1, max: 20, step: 0.05 },
   ]],
   ['View', [
     { key: 'cull', label: 'Back-face culling', type: 'checkbox' },
@@ -86,6 +99,7 @@ export class Panel {
     for (const [title, controls] of GROUPS) {
       const g = this.group(body, title);
       for (const c of controls) g.append(this.control(c));
+      if (title === 'Shading') g.append(this.flatNote());
     }
     parent.append(this.el);
     // on a phone or in a small iframe the panel would cover the model: start collapsed there
@@ -159,6 +173,16 @@ export class Panel {
       this.sync.push(() => (input.value = out.textContent = String((v.settings[c.key] as number[])[c.part])));
     }
     return this.row(c.label, input, out);
+  }
+
+  /** The honest note on the lab's flat shading. */
+  private flatNote(): HTMLElement {
+    const note = document.createElement('p');
+    note.className = 'sl-note';
+    note.textContent =
+      'flat qualifier: WebGL2 takes the LAST vertex of each triangle (the provoking vertex), so each triangle shows that vertex\'s lighting, not its face normal. "face normal" uses cross(dFdx(p), dFdy(p)).';
+    this.sync.push(() => (note.hidden = this.viewer.settings.shading !== 'flat'));
+    return note;
   }
 
   private write(key: keyof Settings, text: string): void {

@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import { parseOff } from '../../src/off/parse-off';
 import { prepareMesh, type MeshData } from '../../src/mesh/mesh-data';
 import { defaultSettings, type Settings } from '../../src/settings';
-import type { Material, Scene, V3 } from '../reference/cpu-phong';
+import { RayCaster, toByte, type Hit, type Material, type Scene, type V3 } from '../reference/cpu-phong';
 
 /** Opens the app with a hash and waits until the model is loaded and its frame drawn. */
 export async function openApp(page: Page, hash: string): Promise<void> {
@@ -57,10 +57,59 @@ export function sceneOf(g: Grab, mesh: MeshData): Scene {
 }
 
 export function materialOf(s: Settings = defaultSettings()): Material {
-  return { ka: s.ka, kd: s.kd, ks: s.ks, la: s.la, ld: s.ld, ls: s.ls, shininess: s.shininess };
+  return { ka: s.ka, kd: s.kd, ks: s.ks, la: s.la, ld: s.ld, ls: s.ls, shininess: s.shininess, blinn: s.specular === 'blinn' };
 }
 
 export function pixel(g: Grab, x: number, y: number): [number, number, number] {
   const i = (y * g.width + x) * 4;
   return [g.data[i], g.data[i + 1], g.data[i + 2]];
 }
+
+/** Black background and a light from the upper left, so every term shows on a sphere. */
+export const BASE = 'bg=000000&light=-40,35&ka=0.1&kd=0.6&ks=0.6&shininess=24&colors=none';
+
+export function setup(g: Grab, mesh: MeshData) {
+  const scene = sceneOf(g, mesh);
+  const rc = new RayCaster(scene);
+  return { scene, rc, mat: materialOf(g.settings) };
+}
+
+export interface Sample {
+  x: number;
+  y: number;
+  hit: Hit;
+}
+
+/** Pixels on a grid whose centre and 4 neighbours all hit the mesh (no silhouette pixels). */
+export function samples(rc: RayCaster, g: Grab, step: number): Sample[] {
+  const out: Sample[] = [];
+  for (let y = step / 2; y < g.height; y += step) {
+    for (let x = step / 2; x < g.width; x += step) {
+      const hit = rc.cast(x, y);
+      if (!hit) continue;
+      if ([[1, 0], [-1, 0], [0, 1], [0, -1]].some(([dx, dy]) => !rc.cast(x + dx, y + dy))) continue;
+      out.push({ x, y, hit });
+    }
+  }
+  return out;
+}
+
+/** Largest channel difference between the GPU pixels and the CPU reference over the samples. */
+export function worst(g: Grab, list: Sample[], shade: (s: Sample) => V3): { max: number; at: string } {
+  let max = 0;
+  let at = '';
+  for (const s of list) {
+    const ref = shade(s).map(toByte);
+    const got = pixel(g, s.x, s.y);
+    for (let c = 0; c < 3; c++) {
+      const d = Math.abs(ref[c] - got[c]);
+      if (d > max) {
+        max = d;
+        at = `(${s.x},${s.y}) gpu ${got} cpu ${ref}`;
+      }
+    }
+  }
+  return { max, at };
+}
+
+

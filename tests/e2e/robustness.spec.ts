@@ -25,7 +25,7 @@ test('a broken shader reports its own file and line', async ({ page }) => {
     const v = (window as any).shadingLab.viewer;
     const lib = `// line 1\nvec3 phongIllumination(vec3 n, vec3 p, vec3 a) {\n  return n + undefinedThing;\n}\n`;
     try {
-      v.tryCompile({ 'lib/lighting.glsl': lib }, { GOURAUD: 0 });
+      v.tryCompile({ 'lib/lighting.glsl': lib }, { GOURAUD: 0, FLAT: 0, FACET: 0 });
       return null;
     } catch (e: any) {
       return { name: e.name, errors: e.errors, message: e.message };

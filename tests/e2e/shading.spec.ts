@@ -1,54 +1,7 @@
 import { expect, test } from '@playwright/test';
-import { bundledMesh, grab, materialOf, openApp, pixel, sceneOf, type Grab } from './helpers';
-import { gouraudShadingAt, phongShadingAt, RayCaster, toByte, type Hit, type V3 } from '../reference/cpu-phong';
-import type { MeshData } from '../../src/mesh/mesh-data';
+import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst } from './helpers';
+import { gouraudShadingAt, phongShadingAt } from '../reference/cpu-phong';
 
-/** Black background and a light from the upper left, so every term shows on the sphere. */
-const BASE = 'bg=000000&light=-40,35&ka=0.1&kd=0.6&ks=0.6&shininess=24&colors=none';
-
-interface Sample {
-  x: number;
-  y: number;
-  hit: Hit;
-}
-
-/** Pixels on a grid whose centre and 4 neighbours all hit the mesh (no silhouette pixels). */
-function samples(rc: RayCaster, g: Grab, step: number): Sample[] {
-  const out: Sample[] = [];
-  for (let y = step / 2; y < g.height; y += step) {
-    for (let x = step / 2; x < g.width; x += step) {
-      const hit = rc.cast(x, y);
-      if (!hit) continue;
-      if ([[1, 0], [-1, 0], [0, 1], [0, -1]].some(([dx, dy]) => !rc.cast(x + dx, y + dy))) continue;
-      out.push({ x, y, hit });
-    }
-  }
-  return out;
-}
-
-/** Largest channel difference between the GPU pixels and the CPU reference over the samples. */
-function worst(g: Grab, list: Sample[], shade: (s: Sample) => V3): { max: number; at: string } {
-  let max = 0;
-  let at = '';
-  for (const s of list) {
-    const ref = shade(s).map(toByte);
-    const got = pixel(g, s.x, s.y);
-    for (let c = 0; c < 3; c++) {
-      const d = Math.abs(ref[c] - got[c]);
-      if (d > max) {
-        max = d;
-        at = `(${s.x},${s.y}) gpu ${got} cpu ${ref}`;
-      }
-    }
-  }
-  return { max, at };
-}
-
-function setup(g: Grab, mesh: MeshData) {
-  const scene = sceneOf(g, mesh);
-  const rc = new RayCaster(scene);
-  return { scene, rc, mat: materialOf(g.settings) };
-}
 
 test('Phong shading matches the CPU reference within 2/255', async ({ page }) => {
   await openApp(page, `model=sphere&shading=phong&${BASE}`);

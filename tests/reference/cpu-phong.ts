@@ -11,6 +11,24 @@ export interface Material {
   ka: number; kd: number; ks: number;
   la: V3; ld: V3; ls: V3;
   shininess: number;
+  /** Blinn-Phong: max(n·h, 0)^s with h the half vector between the directions to the light and the eye. */
+  blinn?: boolean;
+}
+
+/** The three terms separately (the lab's Figure 2); their sum is Lf. */
+export function phongTerms(m: Material, n: V3, l: V3, worldPos: V3, cameraPos: V3, albedo: V3 = [1, 1, 1]): { ambient: V3; diffuse: V3; specular: V3 } {
+  const e = normalize(sub(cameraPos, worldPos));
+  const d = Math.max(-dot(n, l), 0);
+  const lobe = m.blinn
+    ? Math.pow(Math.max(dot(n, normalize(sub(e, l))), 0), m.shininess)
+    : Math.pow(Math.max(dot(sub(l, scale(n, 2 * dot(n, l))), e), 0), m.shininess);
+  const sp = d > 0 ? lobe : 0;
+  const rgb = (f: (c: number) => number) => [0, 1, 2].map(f) as V3;
+  return {
+    ambient: rgb((c) => m.ka * m.la[c] * albedo[c]),
+    diffuse: rgb((c) => m.kd * m.ld[c] * albedo[c] * d),
+    specular: rgb((c) => m.ks * m.ls[c] * sp),
+  };
 }
 
 export interface Scene {
@@ -37,11 +55,8 @@ export const normalize = (a: V3): V3 => scale(a, 1 / Math.hypot(a[0], a[1], a[2]
 
 /** The illumination model at one point; n, l unit; e computed from the camera. */
 export function phong(m: Material, n: V3, l: V3, worldPos: V3, cameraPos: V3, albedo: V3 = [1, 1, 1]): V3 {
-  const e = normalize(sub(cameraPos, worldPos));
-  const diffuse = Math.max(-dot(n, l), 0);
-  const r = sub(l, scale(n, 2 * dot(n, l))); // reflect(l, n)
-  const specular = diffuse > 0 ? Math.pow(Math.max(dot(r, e), 0), m.shininess) : 0;
-  return [0, 1, 2].map((c) => m.ka * m.la[c] * albedo[c] + m.kd * m.ld[c] * albedo[c] * diffuse + m.ks * m.ls[c] * specular) as V3;
+  const t = phongTerms(m, n, l, worldPos, cameraPos, albedo);
+  return [0, 1, 2].map((c) => t.ambient[c] + t.diffuse[c] + t.specular[c]) as V3;
 }
 
 function mul4(m: ArrayLike<number>, p: V3, w = 1): [number, number, number, number] {
@@ -136,12 +151,31 @@ export class RayCaster {
   }
 }
 
-/** Phong shading: interpolate the normal, normalise it again, evaluate per pixel. */
-export function phongShadingAt(rc: RayCaster, s: Scene, m: Material, hit: Hit, normalMatrix?: ArrayLike<number>): V3 {
-  const c = corners(s, hit);
+/** The interpolated unit normal at a hit (what the Phong fragment shader sees). */
+export function interpolatedNormal(rc: RayCaster, s: Scene, hit: Hit, normalMatrix?: ArrayLike<number>): V3 {
   let n: V3 = [0, 0, 0];
-  c.forEach((v, k) => (n = [0, 1, 2].map((i) => n[i] + rc.vertexNormal(v, normalMatrix)[i] * hit.bary[k]) as V3));
-  return phong(m, normalize(n), s.lightDir, hit.worldPos, s.cameraPos);
+  corners(s, hit).forEach((v, k) => (n = [0, 1, 2].map((i) => n[i] + rc.vertexNormal(v, normalMatrix)[i] * hit.bary[k]) as V3));
+  return normalize(n);
+}
+
+/** Per-vertex RGBA bytes interpolated at a hit, as 0..1 RGB. */
+export function interpolatedColor(colors: ArrayLike<number>, s: Scene, hit: Hit): V3 {
+  const out: V3 = [0, 0, 0];
+  corners(s, hit).forEach((v, k) => {
+    for (let c = 0; c < 3; c++) out[c] += (colors[v * 4 + c] / 255) * hit.bary[k];
+  });
+  return out;
+}
+
+/** Phong shading: interpolate the normal, normalise it again, evaluate per pixel. */
+export function phongShadingAt(rc: RayCaster, s: Scene, m: Material, hit: Hit, normalMatrix?: ArrayLike<number>, albedo?: V3): V3 {
+  return phong(m, interpolatedNormal(rc, s, hit, normalMatrix), s.lightDir, hit.worldPos, s.cameraPos, albedo);
+}
+
+/** The geometric normal of the hit triangle (what the derivative "facet" shading computes). */
+export function faceNormal(rc: RayCaster, s: Scene, hit: Hit): V3 {
+  const [a, b, c] = corners(s, hit).map((v) => rc.worldVertex(v));
+  return normalize(cross(sub(b, a), sub(c, a)));
 }
 
 /** Gouraud shading: evaluate at the three corners, interpolate the colours. */
@@ -154,7 +188,7 @@ export function gouraudShadingAt(rc: RayCaster, s: Scene, m: Material, hit: Hit)
   return out;
 }
 
-function corners(s: Scene, hit: Hit): [number, number, number] {
+export function corners(s: Scene, hit: Hit): [number, number, number] {
   const t = hit.triangle * 3;
   return [s.indices[t], s.indices[t + 1], s.indices[t + 2]];
 }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { assemble, formatShaderError, parseCompileLog, variantKey } from '../../src/shading/assemble';
-import { allSurfaceVariants, surfaceDefines } from '../../src/shading/variants';
+import { allSurfaceVariants, SURFACE_FLAGS, surfaceDefines } from '../../src/shading/variants';
 import { SHADER_SOURCES } from '../../src/shading/sources';
 
 describe('shader assembly', () => {
@@ -37,15 +37,29 @@ describe('shader assembly', () => {
   });
   it('variant keys are canonical', () => {
     expect(variantKey({ B: 1, A: 0 })).toBe(variantKey({ A: 0, B: 1 }));
-    expect(variantKey(surfaceDefines({ shading: 'gouraud' }))).not.toBe(variantKey(surfaceDefines({ shading: 'phong' })));
+    const base = { shading: 'phong', specular: 'phong', toon: 0, colors: 'file', anim: false, debug: 'none' } as const;
+    expect(variantKey(surfaceDefines({ ...base, shading: 'gouraud' }))).not.toBe(variantKey(surfaceDefines(base)));
   });
   it('the real shaders assemble for every variant, with every flag defined', () => {
     for (const d of allSurfaceVariants()) {
+      expect(Object.keys(d).sort()).toEqual([...SURFACE_FLAGS].sort());
       for (const entry of ['surface.vert.glsl', 'surface.frag.glsl']) {
         const { source } = assemble(entry, SHADER_SOURCES, d);
-        for (const m of source.matchAll(/#if !?(\w+)/g)) expect(Object.keys(d)).toContain(m[1]);
+        for (const m of source.matchAll(/^#(?:el)?if (.*)$/gm)) {
+          for (const name of m[1].match(/[A-Za-z_]\w*/g) ?? []) expect(Object.keys(d)).toContain(name);
+        }
         expect(source).not.toMatch(/#ifdef/);
       }
     }
+  });
+});
+
+describe('include once', () => {
+  it('a file included twice expands once, and the line mapping stays right', () => {
+    const { source, files } = assemble('m', { m: '#include "a"\n#include "a"\nvoid main() {}\n', a: 'float a;\n' }, {});
+    expect(source.match(/float a;/g)).toHaveLength(1);
+    expect(files).toEqual(['<prologue>', 'm', 'a']);
+    const lines = source.split('\n');
+    expect(lines[lines.indexOf('#line 3 1') + 1]).toBe('void main() {}');
   });
 });

@@ -12,7 +12,10 @@ describe('settings ↔ hash', () => {
       model: 'models/cube.off', shading: 'gouraud', ka: 0.3, kd: 0.4, ks: 0.9,
       la: [1, 0, 0], ld: [0, 1, 0], ls: [0, 0, 1], shininess: 77, cull: true, light: [-20, 45],
       cam: [30, -10, 4.5], scale: [2, 1, 0.5], normals: 'naive', colors: 'noise', bg: [1, 1, 1],
+      specular: 'blinn', toon: 5, headlight: true, term: 'diffuse', anim: true, time: 2.5, speed: 1.5, amp: 0.1, debug: 'view',
     };
+    // every key differs from its default, so every key is written and read back
+    for (const k of Object.keys(s) as (keyof Settings)[]) expect(JSON.stringify(s[k]), k).not.toBe(JSON.stringify(defaultSettings()[k]));
     const hash = toHash(s);
     expect(hash).toContain('shading=gouraud');
     expect(hash).toContain('light=-20,45');
@@ -28,6 +31,14 @@ describe('settings ↔ hash', () => {
   });
   it('numbers are clamped to their range', () => {
     expect(parseHash('#ks=7&shininess=0&cam=0,120,1')).toEqual({ ks: 1, shininess: 1, cam: [0, 89, 1.05] });
+  });
+  it('toon takes 0 or 2..8 only', () => {
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
+    expect(parseHash('#toon=1')).toEqual({});
+    expect(parseHash('#toon=9')).toEqual({});
+    expect(parseHash('#toon=2.5')).toEqual({});
+    expect(parseHash('#toon=8')).toEqual({ toon: 8 });
+    warn.mockRestore();
   });
   it('light=az,el: 0,0 points at the default camera (+Z), 90,0 at +X, 0,90 at +Y', () => {
     const close = (v: number[], w: number[]) => v.forEach((x, i) => expect(x).toBeCloseTo(w[i], 12));

@@ -1,0 +1,270 @@
+import { expect, test, type Page } from '@playwright/test';
+import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
+import {
+  corners, faceNormal, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, toByte, type V3,
+} from '../reference/cpu-phong';
+
+const set = (page: Page, partial: object) => page.evaluate((p) => (window as any).shadingLab.viewer.set(p), partial);
+
+/** Groups samples by a key and returns the spread (max − min over channels) inside each group. */
+function spreadBy(g: Grab, list: Sample[], key: (s: Sample) => number): Map<number, number> {
+  const groups = new Map<number, number[][]>();
+  for (const s of list) {
+    const k = key(s);
+    if (!groups.has(k)) groups.set(k, []);
+    groups.get(k)!.push(pixel(g, s.x, s.y));
+  }
+  const out = new Map<number, number>();
+  for (const [k, px] of groups) {
+    let spread = 0;
+    for (let c = 0; c < 3; c++) spread = Math.max(spread, Math.max(...px.map((p) => p[c])) - Math.min(...px.map((p) => p[c])));
+    out.set(k, spread);
+  }
+  return out;
+}
+
+/**
+ * Distinct grey levels of the pixels that are not background (black), where values within 2/255 of
+ * each other count as one level (a level of exactly x.5/255 rounds either way on the GPU).
+ */
+function distinctLevels(g: Grab, merge = 2): number {
+  const values = new Set<number>();
+  for (let i = 0; i < g.data.length; i += 4) if (g.data[i] + g.data[i + 1] + g.data[i + 2] > 0) values.add(g.data[i]);
+  const sorted = [...values].sort((a, b) => a - b);
+  let levels = sorted.length ? 1 : 0;
+  for (let k = 1; k < sorted.length; k++) if (sorted[k] - sorted[k - 1] > merge) levels++;
+  return levels;
+}
+
+/** Pixels whose 3x3 neighbourhood is covered by the object in both images (silhouettes left out). */
+function interiorMaxDiff(a: Grab, b: Grab): { max: number; count: number } {
+  const covered = (g: Grab, x: number, y: number) => {
+    const i = (y * g.width + x) * 4;
+    return g.data[i] + g.data[i + 1] + g.data[i + 2] > 0;
+  };
+  let max = 0;
+  let count = 0;
+  for (let y = 1; y < a.height - 1; y++) {
+    for (let x = 1; x < a.width - 1; x++) {
+      let inside = true;
+      for (let dy = -1; dy <= 1 && inside; dy++) for (let dx = -1; dx <= 1; dx++) if (!covered(a, x + dx, y + dy) || !covered(b, x + dx, y + dy)) inside = false;
+      if (!inside) continue;
+      count++;
+      const i = (y * a.width + x) * 4;
+      for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(a.data[i + c] - b.data[i + c]));
+    }
+  }
+  return { max, count };
+}
+
+function maxDiff(a: Grab, b: Grab): number {
+  let m = 0;
+  for (let i = 0; i < a.data.length; i++) m = Math.max(m, Math.abs(a.data[i] - b.data[i]));
+  return m;
+}
+
+// three faces of the cube in view; no specular so that a flat face is one colour everywhere
+const CUBE = `model=cube&cam=35,25,4&${BASE}&ks=0`;
+
+test('facet shading: each visible cube face is one colour, the CPU face-normal colour', async ({ page }) => {
+  await openApp(page, `${CUBE}&shading=facet`);
+  const g = await grab(page);
+  const { scene, rc, mat } = setup(g, bundledMesh('cube'));
+  const list = samples(rc, g, 6);
+  const faces = spreadBy(g, list, (s) => Math.floor(s.hit.triangle / 2)); // 2 triangles per quad
+  expect(faces.size).toBe(3);
+  for (const spread of faces.values()) expect(spread).toBeLessThanOrEqual(1);
+  const w = worst(g, list, (s) => phong(mat, faceNormal(rc, scene, s.hit), scene.lightDir, s.hit.worldPos, scene.cameraPos));
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
+});
+
+test('flat qualifier: every triangle is uniform, lit with its LAST vertex normal (not the face normal)', async ({ page }) => {
+  await openApp(page, `${CUBE}&shading=flat`);
+  const g = await grab(page);
+  const { scene, rc, mat } = setup(g, bundledMesh('cube'));
+  const list = samples(rc, g, 6);
+  const tris = spreadBy(g, list, (s) => s.hit.triangle);
+  expect(tris.size).toBe(6);
+  for (const spread of tris.values()) expect(spread).toBeLessThanOrEqual(1);
+  const provoking = (s: Sample) => {
+    const v = corners(scene, s.hit)[2];
+    return phong(mat, rc.vertexNormal(v), scene.lightDir, rc.worldVertex(v), scene.cameraPos);
+  };
+  const w = worst(g, list, provoking);
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
+  // the honest part: the two triangles of one quad differ, so this is not the face normal
+  const faces = spreadBy(g, list, (s) => Math.floor(s.hit.triangle / 2));
+  expect(Math.max(...faces.values())).toBeGreaterThan(10);
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  await expect(page.locator('.sl-note')).toBeVisible();
+  await expect(page.locator('.sl-note')).toContainText('provoking vertex');
+});
+
+test('Blinn-Phong matches the CPU reference, and its highlight covers more pixels than Phong at equal s', async ({ page }) => {
+  await openApp(page, `model=sphere&shading=phong&specular=blinn&${BASE}`);
+  const g = await grab(page);
+  const { scene, rc, mat } = setup(g, bundledMesh('sphere'));
+  const list = samples(rc, g, 12);
+  const w = worst(g, list, (s) => phongShadingAt(rc, scene, mat, s.hit));
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
+  const highlight = async (specular: string) => {
+    await set(page, { specular, term: 'specular' });
+    const s = await grab(page);
+    let n = 0;
+    for (let i = 0; i < s.data.length; i += 4) if (s.data[i] > 25) n++;
+    return n;
+  };
+  const blinn = await highlight('blinn');
+  const phongCount = await highlight('phong');
+  expect(phongCount).toBeGreaterThan(50);
+  expect(blinn).toBeGreaterThan(phongCount * 1.5);
+});
+
+test('toon shading shows at most N diffuse levels, and N changes the count', async ({ page }) => {
+  const count = async (n: number) => {
+    await openApp(page, `model=sphere&shading=phong&toon=${n}&${BASE}&ks=0`);
+    return distinctLevels(await grab(page));
+  };
+  const three = await count(3);
+  const six = await count(6);
+  expect(three).toBeLessThanOrEqual(3);
+  expect(six).toBeLessThanOrEqual(6);
+  expect(six).toBeGreaterThan(three);
+  await openApp(page, `model=sphere&shading=phong&toon=0&${BASE}&ks=0`);
+  expect(distinctLevels(await grab(page), 0)).toBeGreaterThan(50); // smooth without toon
+});
+
+test('headlight: orbiting around a sphere leaves the image unchanged; without it the image changes', async ({ page }) => {
+  const orbit = async (headlight: number) => {
+    await openApp(page, `model=sphere&shading=phong&headlight=${headlight}&${BASE}&cam=0,0,3`);
+    const a = await grab(page);
+    await set(page, { cam: [70, 30, 3] });
+    return interiorMaxDiff(a, await grab(page));
+  };
+  const head = await orbit(1);
+  expect(head.count).toBeGreaterThan(50000);
+  expect(head.max).toBeLessThanOrEqual(3); // only the tessellation differs
+  expect((await orbit(0)).max).toBeGreaterThan(100);
+});
+
+test('vertex colours multiply the diffuse and ambient albedo (CPU reference)', async ({ page }) => {
+  await openApp(page, `model=sphere-colors&shading=phong&${BASE}&colors=file`);
+  const g = await grab(page);
+  const mesh = bundledMesh('sphere-colors');
+  const { scene, rc, mat } = setup(g, mesh);
+  const list = samples(rc, g, 12);
+  const w = worst(g, list, (s) => phongShadingAt(rc, scene, mat, s.hit, undefined, interpolatedColor(mesh.fileColors!, scene, s.hit)));
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
+  // normal as colour: albedo = n·0.5 + 0.5
+  await set(page, { colors: 'normal' });
+  const gn = await grab(page);
+  const wn = worst(gn, list, (s) => {
+    const n = interpolatedNormal(rc, scene, s.hit);
+    return phong(mat, n, scene.lightDir, s.hit.worldPos, scene.cameraPos, n.map((x) => x * 0.5 + 0.5) as V3);
+  });
+  expect(wn.max, wn.at).toBeLessThanOrEqual(2);
+});
+
+test('face colours of a COFF-style file show per face', async ({ page }) => {
+  await openApp(page, `model=cube-face-colors&cam=35,25,4&shading=facet&${BASE}&ks=0&colors=file`);
+  const g = await grab(page);
+  const mesh = bundledMesh('cube-face-colors');
+  const { scene, rc, mat } = setup(g, mesh);
+  const list = samples(rc, g, 6);
+  const w = worst(g, list, (s) =>
+    phong(mat, faceNormal(rc, scene, s.hit), scene.lightDir, s.hit.worldPos, scene.cameraPos, interpolatedColor(mesh.fileColors!, scene, s.hit)));
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
+  const faces = spreadBy(g, list, (s) => Math.floor(s.hit.triangle / 2));
+  expect(faces.size).toBe(3);
+  for (const spread of faces.values()) expect(spread).toBeLessThanOrEqual(1);
+});
+
+test('terms on their own: total = ambient + diffuse + specular for unsaturated pixels', async ({ page }) => {
+  await openApp(page, `model=sphere&shading=phong&${BASE}&ks=0.4&kd=0.5`);
+  const img: Record<string, Grab> = {};
+  for (const term of ['ambient', 'diffuse', 'specular', 'total']) {
+    await set(page, { term });
+    img[term] = await grab(page);
+  }
+  let checked = 0;
+  let max = 0;
+  for (let i = 0; i < img.total.data.length; i += 4) {
+    for (let c = 0; c < 3; c++) {
+      const t = img.total.data[i + c];
+      if (t === 0 || t === 255) continue;
+      const sum = img.ambient.data[i + c] + img.diffuse.data[i + c] + img.specular.data[i + c];
+      max = Math.max(max, Math.abs(sum - t));
+      checked++;
+    }
+  }
+  expect(checked).toBeGreaterThan(50000);
+  expect(max).toBeLessThanOrEqual(3);
+  // and each term is the CPU's
+  const { scene, rc, mat } = setup(img.diffuse, bundledMesh('sphere'));
+  const list = samples(rc, img.diffuse, 16);
+  const terms = (s: Sample) => phongTerms(mat, interpolatedNormal(rc, scene, s.hit), scene.lightDir, s.hit.worldPos, scene.cameraPos);
+  for (const term of ['ambient', 'diffuse', 'specular'] as const) {
+    const w = worst(img[term], list, (s) => terms(s)[term]);
+    expect(w.max, `${term} ${w.at}`).toBeLessThanOrEqual(2);
+  }
+});
+
+test('debug views: the normal, the light vector and the view vector e as colours', async ({ page }) => {
+  await openApp(page, `model=sphere&shading=phong&${BASE}&debug=normal`);
+  const g = await grab(page);
+  const { scene, rc } = setup(g, bundledMesh('sphere'));
+  const list = samples(rc, g, 12);
+  const asColour = (v: V3) => v.map((x) => x * 0.5 + 0.5) as V3;
+  expect(worst(g, list, (s) => asColour(interpolatedNormal(rc, scene, s.hit))).max).toBeLessThanOrEqual(2);
+  await set(page, { debug: 'view' });
+  const gv = await grab(page);
+  const view = (s: Sample) => asColour(normalize([0, 1, 2].map((c) => scene.cameraPos[c] - s.hit.worldPos[c]) as V3));
+  expect(worst(gv, list, view).max).toBeLessThanOrEqual(2);
+  await set(page, { debug: 'light' });
+  const gl = await grab(page);
+  const towardsLight = asColour(scene.lightDir.map((x) => -x) as V3).map(toByte);
+  expect(pixel(gl, list[0].x, list[0].y).map((v, c) => Math.abs(v - towardsLight[c])).every((d) => d <= 1)).toBe(true);
+});
+
+test('vertex animation: two times differ, the same time repeats, animation off draws no frames', async ({ page }) => {
+  await openApp(page, `model=sphere&shading=phong&${BASE}&anim=1&time=0.3&amp=0.1`);
+  const a = await grab(page);
+  await set(page, { time: 0.8 });
+  const b = await grab(page);
+  await set(page, { time: 0.3 });
+  const c = await grab(page);
+  expect(maxDiff(a, b)).toBeGreaterThan(50);
+  expect(Buffer.from(a.data).equals(Buffer.from(c.data))).toBe(true);
+  const frames = () => page.evaluate(() => (window as any).shadingLab.viewer.frame as number);
+  // a fixed time: idle
+  let f0 = await frames();
+  await page.waitForTimeout(400);
+  expect(await frames()).toBe(f0);
+  // animation off: idle
+  await set(page, { anim: false });
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  f0 = await frames();
+  await page.waitForTimeout(400);
+  expect(await frames()).toBe(f0);
+  // the clock running: frames keep coming
+  await set(page, { anim: true, time: -1 });
+  f0 = await frames();
+  await page.waitForTimeout(400);
+  expect(await frames()).toBeGreaterThan(f0 + 2);
+});
+
+test('switching between already-used variants compiles nothing', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const compiles = await page.evaluate(() => {
+    const v = (window as any).shadingLab.viewer;
+    // toon 4 → 7 changes N, a uniform: no new program
+    const modes = [{ shading: 'gouraud' }, { shading: 'flat' }, { specular: 'blinn' }, { toon: 4 }, { toon: 7 }, { shading: 'phong', specular: 'phong', toon: 0 }];
+    const start = v.renderStats.compiles;
+    for (const m of modes) { v.set(m); v.render(); }
+    const first = v.renderStats.compiles;
+    for (const m of modes) { v.set(m); v.render(); }
+    return [first - start, v.renderStats.compiles - start];
+  });
+  expect(compiles[0]).toBe(4); // gouraud, flat, flat+blinn, flat+blinn+toon (phong was built at load)
+  expect(compiles[1]).toBe(compiles[0]);
+});
