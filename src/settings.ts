@@ -41,6 +41,13 @@ export interface Settings {
   /** `naive` uses the model matrix for normals: the artefact the lab warns about. */
   normals: 'correct' | 'naive';
   colors: ColorSource;
+  /** Wireframe: faces only, edges over the faces, or edges alone. */
+  wire: 'off' | 'overlay' | 'only';
+  /** Edge width in CSS pixels, 1..4. */
+  wirewidth: number;
+  wirecolor: Rgb;
+  /** In edges-only mode: draw the edges behind the surface too (like glPolygonMode(GL_LINE)). */
+  backedges: boolean;
   /** Vertex animation: a wave along the normal. */
   anim: boolean;
   /** Animation time in seconds; -1: the clock runs (a fixed value makes frames deterministic). */
@@ -134,6 +141,10 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   scale: tuple(3, [0.05, 0.05, 0.05], [20, 20, 20]) as unknown as Field<[number, number, number]>,
   normals: oneOf('correct', 'naive'),
   colors: oneOf('none', 'file', 'noise', 'normal'),
+  wire: oneOf('off', 'overlay', 'only'),
+  wirewidth: num(1, 4),
+  wirecolor: hex,
+  backedges: bool,
   anim: bool,
   time: num(-1, 1e6),
   speed: num(0, 10),
@@ -166,6 +177,10 @@ export function defaultSettings(): Settings {
     scale: [1, 1, 1],
     normals: 'correct',
     colors: 'file',
+    wire: 'off',
+    wirewidth: 1,
+    wirecolor: [0.08, 0.08, 0.1],
+    backedges: true,
     anim: false,
     time: -1,
     speed: 0.5,

@@ -164,7 +164,7 @@ export class Viewer extends EventTarget {
     if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) return;
     const { width, height } = this.sizeCanvas();
     try {
-      this.renderer.draw(this.state, this.matrices(), width, height, this.animationTime());
+      this.renderer.draw(this.state, this.matrices(), width, height, this.animationTime(), window.devicePixelRatio || 1);
     } catch (e) {
       if (!(e instanceof ShaderCompileError)) throw e;
       this.message.show(e.message, 'error');

@@ -1,9 +1,10 @@
 import type { FrameMatrices } from '../camera/orbit';
 import type { MeshData } from '../mesh/mesh-data';
-import type { Settings } from '../settings';
+import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants } from '../shading/variants';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers } from './mesh-buffers';
+import { EdgeBuffers } from './edge-buffers';
 import { ProgramCache } from './program-cache';
 import type { Program } from './program';
 
@@ -26,6 +27,7 @@ export class Renderer {
   readonly gl: WebGL2RenderingContext;
   private cache: ProgramCache;
   private buffers: MeshBuffers | null = null;
+  private edges: EdgeBuffers | null = null;
   private mesh: MeshData | null = null;
   private readonly sources: Record<string, string>;
 
@@ -47,14 +49,17 @@ export class Renderer {
     const next = new MeshBuffers(this.gl, mesh);
     this.buffers?.dispose();
     this.buffers = next;
+    this.edges?.dispose();
+    this.edges = null; // built on first use: a viewer that never shows the wireframe pays nothing
     this.mesh = mesh;
   }
 
-  /** Builds every surface variant the UI can reach; returns how many there are. */
+  /** Builds every program the UI can reach (surface variants and the edge program); returns how many. */
   compileAll(): number {
     const all: Defines[] = allSurfaceVariants();
     for (const d of all) this.cache.get(VERT, FRAG, d);
-    return all.length;
+    this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
+    return all.length + 1;
   }
 
   /**
@@ -71,24 +76,65 @@ export class Renderer {
   }
 
   /** Draws the mesh; `time` is the animation time in seconds, `radius` the mesh's bounding radius. */
-  draw(s: Settings, m: FrameMatrices, width: number, height: number, time = 0): void {
+  draw(s: Settings, m: FrameMatrices, width: number, height: number, time = 0, dpr = 1): void {
     const gl = this.gl;
     gl.viewport(0, 0, width, height);
     gl.clearColor(s.bg[0], s.bg[1], s.bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     if (!this.buffers) return;
     gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.LESS);
+    gl.depthFunc(gl.LEQUAL);
     if (s.cull) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
+    const hasEdges = s.wire !== 'off' && this.buffers.edgeCount > 0;
+    // Edges over faces: push the faces back by a slope-scaled depth offset, so a visible edge always
+    // wins the depth test against the faces it lies on (no z-fighting) and hidden ones still lose.
+    if (hasEdges) {
+      gl.enable(gl.POLYGON_OFFSET_FILL);
+      gl.polygonOffset(1, 1);
+    }
+    if (s.wire !== 'only') this.drawSurface(s, m, time);
+    else if (!s.backedges) {
+      // hidden-line removal: the surface in the depth buffer only
+      gl.colorMask(false, false, false, false);
+      this.drawSurface(s, m, time);
+      gl.colorMask(true, true, true, true);
+    }
+    gl.disable(gl.POLYGON_OFFSET_FILL);
+    if (hasEdges) {
+      if (s.wire === 'only' && s.backedges) gl.disable(gl.DEPTH_TEST);
+      this.drawEdges(s, m, width, height, dpr);
+    }
+    gl.bindVertexArray(null);
+  }
+
+  private drawSurface(s: Settings, m: FrameMatrices, time: number): void {
+    const gl = this.gl;
+    const buffers = this.buffers!;
     const p = this.cache.get(VERT, FRAG, surfaceDefines(s));
     gl.useProgram(p.program);
     setUniforms(gl, p, s, m, time, this.mesh?.radius ?? 1);
-    this.buffers.bind(s.colors);
-    if (this.buffers.triangleCount > 0) gl.drawElements(gl.TRIANGLES, this.buffers.triangleCount * 3, gl.UNSIGNED_INT, 0);
-    else gl.drawArrays(gl.POINTS, 0, this.buffers.vertexCount); // a point cloud
-    gl.bindVertexArray(null);
+    buffers.bind(s.colors);
+    if (buffers.triangleCount > 0) gl.drawElements(gl.TRIANGLES, buffers.triangleCount * 3, gl.UNSIGNED_INT, 0);
+    else gl.drawArrays(gl.POINTS, 0, buffers.vertexCount); // a point cloud
+  }
+
+  private drawEdges(s: Settings, m: FrameMatrices, width: number, height: number, dpr: number): void {
+    const gl = this.gl;
+    if (!this.edges && this.mesh) this.edges = new EdgeBuffers(gl, this.mesh.positions, this.mesh.edges);
+    if (!this.edges) return;
+    const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
+    gl.useProgram(p.program);
+    gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
+    gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
+    gl.uniform2f(p.uniform('uViewport'), width, height);
+    gl.uniform1f(p.uniform('uWidth'), s.wirewidth * dpr);
+    gl.uniform3fv(p.uniform('uEdgeColor'), edgeColor(s));
+    gl.uniform1i(p.uniform('uPositions'), 0);
+    this.edges.bind();
+    gl.disable(gl.CULL_FACE);
+    gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, this.edges.count);
   }
 
   /** RGBA bytes of the drawing buffer, bottom row first (call in the same task as draw). */
@@ -102,15 +148,25 @@ export class Renderer {
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
     this.buffers = null;
+    this.edges = null;
     if (this.mesh) this.setMesh(this.mesh);
   }
 
   dispose(): void {
     this.buffers?.dispose();
     this.buffers = null;
+    this.edges?.dispose();
+    this.edges = null;
     this.cache.dispose();
     this.mesh = null;
   }
+}
+
+/** The edge colour: the default dark one reads on a lit surface, so edges alone take a light one. */
+export function edgeColor(s: Settings): [number, number, number] {
+  const d = defaultSettings().wirecolor;
+  const isDefault = s.wirecolor.every((c, i) => Math.abs(c - d[i]) < 1 / 512);
+  return s.wire === 'only' && isDefault ? [0.85, 0.87, 0.9] : s.wirecolor;
 }
 
 const TERMS: Record<Settings['term'], [number, number, number]> = {

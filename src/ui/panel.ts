@@ -36,6 +36,12 @@ const GROUPS: [string, Control[]][] = [
     { key: 'light', part: 1, label: 'elevation °', type: 'vector', min: -90, max: 90, step: 1 },
     { key: 'headlight', label: 'Headlight (view space)', type: 'checkbox' },
   ]],
+  ['Wireframe', [
+    { key: 'wire', label: 'Edges', type: 'select', options: [['off', 'faces only'], ['overlay', 'faces + edges'], ['only', 'edges only']] },
+    { key: 'wirewidth', label: 'width (px)', type: 'range', min: 1, max: 4, step: 0.5 },
+    { key: 'wirecolor', label: 'colour', type: 'color' },
+    { key: 'backedges', label: 'Back edges (edges only)', type: 'checkbox' },
+  ]],
   ['Animation', [
     { key: 'anim', label: 'Wave along n', type: 'checkbox' },
     { key: 'speed', label: 'speed (Hz)', type: 'range', min: 0, max: 3, step: 0.05 },

@@ -13,3 +13,19 @@ for (const model of BUNDLED_MODELS) {
     });
   }
 }
+
+// a few of the other techniques, for the eye
+const EXTRA: [string, string][] = [
+  ['torus-overlay', 'model=torus-quads&wire=overlay&cam=20,30,3'],
+  ['cube-edges-only', 'model=cube&wire=only&cam=35,25,4&wirewidth=2'],
+  ['bunny-toon-blinn', 'model=bunny&toon=4&specular=blinn'],
+  ['bunny-facet', 'model=bunny&shading=facet'],
+];
+for (const [name, hash] of EXTRA) {
+  test(`view: ${name}`, async ({ page }) => {
+    await page.goto(`./?embed#${hash}`);
+    await page.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
+    await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+    await expect(page.locator('canvas')).toHaveScreenshot(`${name}.png`);
+  });
+}

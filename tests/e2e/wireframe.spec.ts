@@ -1,0 +1,108 @@
+import { expect, test, type Page } from '@playwright/test';
+import { bundledMesh, grab, openApp, pixel, type Grab } from './helpers';
+
+const EDGE = [255, 0, 255];
+const BG = [0, 0, 0];
+const set = (page: Page, partial: object) => page.evaluate((p) => (window as any).shadingLab.viewer.set(p), partial);
+
+/** Model-space point → readPixels coordinates (bottom row 0), with the page's own matrices. */
+function project(g: Grab, p: number[]): [number, number] {
+  const m = g.m.model, vp = g.m.viewProj;
+  const w = [0, 1, 2].map((r) => m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
+  const c = [0, 1, 2, 3].map((r) => vp[r] * w[0] + vp[4 + r] * w[1] + vp[8 + r] * w[2] + vp[12 + r]);
+  return [((c[0] / c[3] + 1) / 2) * g.width, ((c[1] / c[3] + 1) / 2) * g.height];
+}
+
+const near = (a: number[], b: number[], tol = 2) => a.every((v, i) => Math.abs(v - b[i]) <= tol);
+const at = (g: Grab, [x, y]: [number, number]) => pixel(g, Math.floor(x), Math.floor(y));
+const mid = (a: number[], b: number[], t = 0.5) => a.map((v, i) => v + (b[i] - v) * t);
+
+const QUAD = 'OFF\n4 1 0\n-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n4 0 1 2 3\n';
+const STYLE = 'bg=000000&wirecolor=ff00ff&colors=none&ks=0&light=0,0&cull=0';
+
+async function loadText(page: Page, text: string, name: string) {
+  await page.evaluate(async ([t, n]) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new TextEncoder().encode(t).buffer, n);
+    await v.ready();
+  }, [text, name]);
+}
+
+test('a quad face-on in overlay: its border is edge-coloured, its diagonal face-coloured', async ({ page }) => {
+  await openApp(page, `model=cube&wire=overlay&wirewidth=2&${STYLE}`);
+  await loadText(page, QUAD, 'quad.off');
+  const g = await grab(page);
+  const c = [[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]];
+  const p = c.map((q) => q.map((v) => v)); // the quad is centred, so model = file coordinates
+  for (let k = 0; k < 4; k++) {
+    for (const t of [0.25, 0.5, 0.75]) {
+      expect(at(g, project(g, mid(p[k], p[(k + 1) % 4], t))), `side ${k} at ${t}`).toEqual(EDGE);
+    }
+  }
+  // both possible diagonals: neither is drawn
+  for (const t of [0.3, 0.5, 0.7]) {
+    for (const [a, b] of [[0, 2], [1, 3]]) {
+      const px = at(g, project(g, mid(p[a], p[b], t)));
+      expect(near(px, EDGE, 40)).toBe(false);
+      expect(px[0]).toBeGreaterThan(100); // lit face
+    }
+  }
+});
+
+test('a cube in overlay hides its back edges; edges-only shows them, unless back edges are hidden', async ({ page }) => {
+  await openApp(page, `model=cube&cam=35,25,4&wire=overlay&wirewidth=2&${STYLE}`);
+  const g = await grab(page);
+  // with the camera at yaw 35, pitch 25 the corner (-1,-1,-1) is the hidden one: its three edges are back edges
+  const hidden = [-1, -1, -1];
+  const backEdges = [[1, -1, -1], [-1, 1, -1], [-1, -1, 1]].map((o) => project(g, mid(hidden, o)));
+  const frontEdge = project(g, mid([1, 1, 1], [-1, 1, 1]));
+  for (const e of backEdges) expect(near(at(g, e), EDGE, 40)).toBe(false);
+  expect(at(g, frontEdge)).toEqual(EDGE);
+
+  await set(page, { wire: 'only' });
+  const only = await grab(page);
+  for (const e of backEdges) expect(at(only, e)).toEqual(EDGE);
+  await set(page, { backedges: false });
+  const hiddenLines = await grab(page);
+  for (const e of backEdges) expect(at(hiddenLines, e)).toEqual(BG);
+  expect(at(hiddenLines, frontEdge)).toEqual(EDGE);
+});
+
+test('width 1 vs 3: the edge is 1 and 3 pixels thick', async ({ page }) => {
+  await openApp(page, `model=cube&wire=only&${STYLE}`);
+  await loadText(page, QUAD, 'quad.off');
+  const thickness = async (w: number) => {
+    await set(page, { wirewidth: w });
+    const g = await grab(page);
+    // across the bottom side, in the middle column
+    const [x, y] = project(g, [0, -1, 0]);
+    let n = 0;
+    for (let yy = Math.floor(y) - 8; yy <= Math.floor(y) + 8; yy++) if (near(pixel(g, Math.floor(x), yy), EDGE, 2)) n++;
+    return n;
+  };
+  expect(await thickness(1)).toBe(1);
+  expect(await thickness(3)).toBe(3);
+});
+
+test('no z-fighting: across a slowly rotating sphere every visible edge pixel stays edge-coloured', async ({ page }) => {
+  await openApp(page, `model=sphere-colors&wire=overlay&wirewidth=2&${STYLE}`);
+  const m = bundledMesh('sphere-colors');
+  let checked = 0;
+  for (let yaw = 0; yaw < 20; yaw += 2.5) {
+    await set(page, { cam: [yaw, 10, 3] });
+    const g = await grab(page);
+    const eye = g.m.cameraPos;
+    for (let e = 0; e < m.edges.length; e += 2) {
+      const a = Array.from(m.positions.subarray(m.edges[e] * 3, m.edges[e] * 3 + 3));
+      const b = Array.from(m.positions.subarray(m.edges[e + 1] * 3, m.edges[e + 1] * 3 + 3));
+      const c = mid(a, b).map((v, i) => v - m.center[i]);
+      // facing the camera clearly (the sphere is centred and of radius ~1 after normalisation)
+      const len = Math.hypot(...c);
+      const toEye = eye.map((v, i) => v - c[i] / m.radius);
+      if ((c[0] * toEye[0] + c[1] * toEye[1] + c[2] * toEye[2]) / (len * Math.hypot(...toEye)) < 0.3) continue;
+      expect(at(g, project(g, mid(a, b))), `yaw ${yaw} edge ${e / 2}`).toEqual(EDGE);
+      checked++;
+    }
+  }
+  expect(checked).toBeGreaterThan(2000);
+});
