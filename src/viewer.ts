@@ -9,6 +9,9 @@ import { SHADER_SOURCES } from './shading/sources';
 import { loadMesh, LoadError, modelUrl, type MeshSource } from './load/load-mesh';
 import type { MeshStats } from './mesh/mesh-data';
 import { MessageBox } from './ui/message-box';
+import { ProgressBox } from './ui/progress-box';
+import { HelpOverlay } from './ui/help-overlay';
+import { shortcutFor } from './ui/keys';
 
 /** What the panel shows about the current model. */
 export interface ViewerStats extends MeshStats {
@@ -34,6 +37,9 @@ export class Viewer extends EventTarget {
   private renderer: Renderer | null = null;
   private readonly controls: PointerControls | null = null;
   private readonly message: MessageBox;
+  private readonly progress: ProgressBox;
+  readonly help: HelpOverlay;
+  private abort: AbortController | null = null;
   private readonly gizmo: HTMLElement;
   private readonly resize: ResizeObserver;
   private rafId = 0;
@@ -61,6 +67,11 @@ export class Viewer extends EventTarget {
     this.root.append(this.canvas, this.gizmo);
     container.append(this.root);
     this.message = new MessageBox(this.root);
+    this.progress = new ProgressBox(this.root);
+    this.help = new HelpOverlay(this.root);
+    // keys act only while this viewer has focus: an embedded viewer must not take a course page's keys
+    this.canvas.addEventListener('keydown', this.onKey);
+    this.canvas.addEventListener('pointerdown', () => this.canvas.focus({ preventScroll: true }));
     try {
       this.renderer = new Renderer(this.canvas, SHADER_SOURCES);
       this.controls = new PointerControls(this.canvas, {
@@ -106,9 +117,26 @@ export class Viewer extends EventTarget {
   private startLoad(source: MeshSource, name?: string, model?: string): Promise<void> {
     const label = name ?? (typeof source === 'string' ? source.split('/').pop()! : source instanceof File ? source.name : 'model.off');
     const token = ++this.loadToken;
-    const job = loadMesh(source, label).then(
+    this.abort?.abort();
+    const abort = (this.abort = new AbortController());
+    // the bar appears only for loads that take a while (300 ms), then follows the download
+    let last: [string, number | null] = [`Loading ${label}…`, null];
+    let visible = false;
+    const timer = setTimeout(() => {
+      if (token !== this.loadToken) return;
+      visible = true;
+      this.progress.show(last[0], last[1], () => abort.abort());
+    }, 300);
+    const onProgress = (stage: 'fetch' | 'parse', loaded: number, total: number) => {
+      last = stage === 'fetch'
+        ? [`Loading ${label}: ${(loaded / 1048576).toFixed(1)} MB`, total > 0 ? loaded / total : null]
+        : [`Parsing ${label}…`, null];
+      if (visible && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
+    };
+    const job = loadMesh(source, label, { signal: abort.signal, onProgress }).then(
       (r) => {
         if (token !== this.loadToken || this.disposed) return;
+        this.progress.hide();
         this.renderer?.setMesh(r.mesh);
         this.bounds = { center: r.mesh.center, radius: r.mesh.radius };
         this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
@@ -119,6 +147,7 @@ export class Viewer extends EventTarget {
       },
       (e: unknown) => {
         if (token !== this.loadToken || this.disposed) return;
+        this.progress.hide();
         const err = e instanceof LoadError ? e : new LoadError(label, String((e as Error)?.message ?? e));
         this.message.show(err.message, 'error');
         // the previous mesh stays: put its name back so the hash and panel tell the truth
@@ -131,6 +160,7 @@ export class Viewer extends EventTarget {
       },
     );
     const tracked = job.finally(() => {
+      clearTimeout(timer);
       if (this.loading === tracked) this.loading = null;
     });
     this.loading = tracked;
@@ -231,6 +261,53 @@ export class Viewer extends EventTarget {
     this.gizmo.classList.toggle('sl-behind', dir[2] < 0);
   }
 
+  private readonly onKey = (e: KeyboardEvent): void => {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.key === '?') this.help.toggle();
+    else if (e.key === 'Escape') this.help.toggle(false);
+    else {
+      const change = shortcutFor(e.key, this.state);
+      if (!change) return;
+      this.set(change);
+    }
+    e.preventDefault();
+  };
+
+  /**
+   * A PNG of the current view at `scale` times the canvas size, drawn again offscreen at that size
+   * (not upscaled): for lab reports.
+   */
+  async toBlob(scale = 1): Promise<Blob> {
+    if (!this.renderer) throw new Error('no WebGL2: nothing to save');
+    this.sizeCanvas();
+    const w = this.canvas.width * scale;
+    const h = this.canvas.height * scale;
+    const dpr = (window.devicePixelRatio || 1) * scale;
+    const pixels = this.renderer.drawOffscreen(this.state, this.matrices(), w, h, this.animationTime(), dpr);
+    const out = document.createElement('canvas');
+    out.width = w;
+    out.height = h;
+    const ctx = out.getContext('2d')!;
+    const img = ctx.createImageData(w, h);
+    // readPixels rows run bottom-up; an image runs top-down
+    for (let y = 0; y < h; y++) img.data.set(pixels.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+    ctx.putImageData(img, 0, 0);
+    return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'));
+  }
+
+  /** A file name for Save PNG: model and mode, e.g. `bunny-phong-blinn-toon3.png`. */
+  fileName(scale = 1): string {
+    const s = this.state;
+    const model = (this.stats?.name ?? s.model).replace(/\.off$/i, '').replace(/[^\w-]+/g, '_');
+    const parts = [model, s.shading];
+    if (s.specular === 'blinn') parts.push('blinn');
+    if (s.toon) parts.push(`toon${s.toon}`);
+    if (s.term !== 'total') parts.push(s.term);
+    if (s.wire !== 'off') parts.push(`wire-${s.wire}`);
+    if (scale !== 1) parts.push(`${scale}x`);
+    return `${parts.join('-')}.png`;
+  }
+
   private readonly onLost = (e: Event): void => {
     e.preventDefault(); // without this the browser never restores the context
     cancelAnimationFrame(this.rafId);
@@ -248,6 +325,8 @@ export class Viewer extends EventTarget {
     cancelAnimationFrame(this.rafId);
     this.resize.disconnect();
     this.controls?.dispose();
+    this.abort?.abort();
+    this.canvas.removeEventListener('keydown', this.onKey);
     this.canvas.removeEventListener('webglcontextlost', this.onLost);
     this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
     this.renderer?.dispose();

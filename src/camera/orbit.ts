@@ -40,7 +40,10 @@ export function frameMatrices(
   const reach = Math.max(s.scale[0], s.scale[1], s.scale[2]);
   const near = Math.max(distance - reach * 1.01, distance * 0.01);
   const far = distance + reach * 1.01;
-  const proj = mat4.perspective(mat4.create(), (FOVY_DEGREES * Math.PI) / 180, aspect, near, far);
+  // 45° across the shorter side, so a portrait phone sees the whole model too
+  const half = (FOVY_DEGREES * Math.PI) / 360;
+  const fovy = aspect >= 1 ? 2 * half : 2 * Math.atan(Math.tan(half) / aspect);
+  const proj = mat4.perspective(mat4.create(), fovy, aspect, near, far);
   const viewProj = mat4.multiply(mat4.create(), proj, view);
 
   const normalMatrix = mat3.create();

@@ -137,6 +137,32 @@ export class Renderer {
     gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, this.edges.count);
   }
 
+  /** Draws into an offscreen framebuffer of any size (Save PNG at 2x/4x) and returns its RGBA rows, bottom first. */
+  drawOffscreen(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): Uint8Array {
+    const gl = this.gl;
+    const max = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number;
+    if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
+    const fb = gl.createFramebuffer()!;
+    const color = gl.createRenderbuffer()!;
+    const depth = gl.createRenderbuffer()!;
+    gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    try {
+      this.draw(s, m, width, height, time, dpr);
+      return this.readPixels(width, height);
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(fb);
+      gl.deleteRenderbuffer(color);
+      gl.deleteRenderbuffer(depth);
+    }
+  }
+
   /** RGBA bytes of the drawing buffer, bottom row first (call in the same task as draw). */
   readPixels(width: number, height: number): Uint8Array {
     const out = new Uint8Array(width * height * 4);

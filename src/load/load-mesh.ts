@@ -36,7 +36,14 @@ export function modelUrl(model: string, base: string): string {
   return /^[\w-]+$/.test(model) ? new URL(`models/${model}.off`, base).href : new URL(model, base).href;
 }
 
-export async function loadMesh(source: MeshSource, name: string, signal?: AbortSignal): Promise<LoadedMesh> {
+export interface LoadOptions {
+  signal?: AbortSignal;
+  /** Called while fetching (bytes so far, total or 0 when unknown) and once parsing starts. */
+  onProgress?: (stage: 'fetch' | 'parse', loaded: number, total: number) => void;
+}
+
+export async function loadMesh(source: MeshSource, name: string, opts: LoadOptions = {}): Promise<LoadedMesh> {
+  const { signal, onProgress } = opts;
   const t0 = performance.now();
   let bytes: ArrayBuffer;
   if (typeof source === 'string') {
@@ -44,6 +51,7 @@ export async function loadMesh(source: MeshSource, name: string, signal?: AbortS
     try {
       res = await fetch(source, { signal });
     } catch (e) {
+      if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
       throw new LoadError(name, `could not fetch ${source} (${(e as Error).message})`);
     }
     if (!res.ok) throw new LoadError(name, `could not fetch ${source} (HTTP ${res.status})`);
@@ -51,13 +59,15 @@ export async function loadMesh(source: MeshSource, name: string, signal?: AbortS
     if (/text\/html/i.test(res.headers.get('content-type') ?? '')) {
       throw new LoadError(name, `could not fetch ${source} (the server sent an HTML page, not an OFF file: is the path right?)`);
     }
-    bytes = await res.arrayBuffer();
+    bytes = await readBody(res, name, signal, onProgress);
   } else if (source instanceof ArrayBuffer) bytes = source.slice(0); // the worker takes its buffer: keep the caller's
   else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
   else bytes = await source.arrayBuffer();
   const size = bytes.byteLength;
+  if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
+  onProgress?.('parse', size, size);
   const worker = size > WORKER_BYTES && typeof Worker !== 'undefined';
-  const { mesh, warnings } = worker ? await inWorker(bytes, name) : onThisThread(bytes, name);
+  const { mesh, warnings } = worker ? await inWorker(bytes, name, signal) : onThisThread(bytes, name);
   return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker };
 }
 
@@ -71,9 +81,41 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
   }
 }
 
-function inWorker(bytes: ArrayBuffer, name: string): Promise<{ mesh: MeshData; warnings: string[] }> {
+/** The body with progress; one copy into a buffer of the announced size when there is one. */
+async function readBody(res: Response, name: string, signal: AbortSignal | undefined, onProgress: LoadOptions['onProgress']): Promise<ArrayBuffer> {
+  const total = Number(res.headers.get('content-length') ?? 0);
+  if (!res.body || !onProgress) return res.arrayBuffer();
+  const reader = res.body.getReader();
+  const chunks: Uint8Array[] = [];
+  let loaded = 0;
+  try {
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      chunks.push(value);
+      loaded += value.length;
+      onProgress('fetch', loaded, total);
+    }
+  } catch (e) {
+    if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
+    throw new LoadError(name, `download failed (${(e as Error).message})`);
+  }
+  const out = new Uint8Array(loaded);
+  let o = 0;
+  for (const c of chunks) {
+    out.set(c, o);
+    o += c.length;
+  }
+  return out.buffer;
+}
+
+function inWorker(bytes: ArrayBuffer, name: string, signal?: AbortSignal): Promise<{ mesh: MeshData; warnings: string[] }> {
   return new Promise((resolve, reject) => {
     const worker = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
+    signal?.addEventListener('abort', () => {
+      worker.terminate();
+      reject(new LoadError(name, 'loading cancelled'));
+    }, { once: true });
     worker.onmessage = (ev: MessageEvent<WorkerReply>) => {
       worker.terminate();
       const r = ev.data;

@@ -1,4 +1,4 @@
-import { formatSetting, parseSetting, type Settings } from '../settings';
+import { formatSetting, parseSetting, toHash, type Settings } from '../settings';
 import type { Viewer, ViewerStats } from '../viewer';
 
 /** The bundled models (public/models/), in the picker's order. */
@@ -102,6 +102,7 @@ export class Panel {
     this.statsEl.className = 'sl-stats';
     model.append(this.statsEl);
 
+    model.append(this.outputRow());
     for (const [title, controls] of GROUPS) {
       const g = this.group(body, title);
       for (const c of controls) g.append(this.control(c));
@@ -179,6 +180,40 @@ export class Panel {
       this.sync.push(() => (input.value = out.textContent = String((v.settings[c.key] as number[])[c.part])));
     }
     return this.row(c.label, input, out);
+  }
+
+  /** Copy link (the hash reproduces the image) and Save PNG at 1x, 2x, 4x. */
+  private outputRow(): HTMLElement {
+    const row = document.createElement('div');
+    const button = (text: string, onClick: () => void) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'sl-action';
+      b.textContent = text;
+      b.addEventListener('click', onClick);
+      row.append(b);
+      return b;
+    };
+    const copy = button('Copy link', () => {
+      const url = location.href.split('#')[0] + (toHash(this.viewer.settings) ? `#${toHash(this.viewer.settings)}` : '');
+      void navigator.clipboard?.writeText(url).then(
+        () => (copy.textContent = 'Copied'),
+        () => window.prompt('Copy this link:', url),
+      );
+      setTimeout(() => (copy.textContent = 'Copy link'), 1500);
+    });
+    for (const scale of [1, 2, 4]) {
+      button(scale === 1 ? 'Save PNG' : `${scale}x`, () => {
+        void this.viewer.toBlob(scale).then((blob) => {
+          const a = document.createElement('a');
+          a.href = URL.createObjectURL(blob);
+          a.download = this.viewer.fileName(scale);
+          a.click();
+          setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+        });
+      });
+    }
+    return row;
   }
 
   /** The honest note on the lab's flat shading. */

@@ -1,0 +1,155 @@
+import { expect, test, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { grab, openApp, pixel, type Grab } from './helpers';
+
+const SPHERE = 'model=sphere&shading=phong&bg=000000&colors=none&ka=0.05&kd=0.8&ks=0.5&shininess=32';
+const viewer = (page: Page) => page.evaluate(() => (window as any).shadingLab.viewer.settings);
+
+async function canvasBox(page: Page) {
+  const b = (await page.locator('canvas').boundingBox())!;
+  return { ...b, cx: b.x + b.width / 2, cy: b.y + b.height / 2 };
+}
+
+function centre(g: Grab): number {
+  return pixel(g, g.width / 2, g.height / 2)[0];
+}
+
+function brightPixels(g: Grab, threshold = 30): number {
+  let n = 0;
+  for (let i = 0; i < g.data.length; i += 4) if (g.data[i] > threshold) n++;
+  return n;
+}
+
+test('dragging the light towards the viewer brightens the centre of a sphere, away from it darkens it', async ({ page }) => {
+  await openApp(page, `${SPHERE}&light=90,0`);
+  const side = centre(await grab(page));
+  const b = await canvasBox(page);
+  // drag from the right edge to the centre: the light comes from the viewer
+  await page.mouse.move(b.x + b.width - 5, b.cy);
+  await page.mouse.down();
+  await page.mouse.move(b.cx + 40, b.cy, { steps: 4 });
+  await page.mouse.move(b.cx, b.cy, { steps: 4 });
+  await page.mouse.up();
+  const front = await grab(page);
+  const light = (await viewer(page)).light;
+  expect(Math.abs(light[0])).toBeLessThan(2);
+  expect(Math.abs(light[1])).toBeLessThan(2);
+  expect(centre(front)).toBeGreaterThan(side + 60);
+  // and away, to the left rim: the centre gets the grazing light again
+  await page.mouse.move(b.cx, b.cy);
+  await page.mouse.down();
+  await page.mouse.move(b.x + 2, b.cy, { steps: 6 });
+  await page.mouse.up();
+  const away = await grab(page);
+  expect((await viewer(page)).light[0]).toBeLessThan(-80);
+  expect(centre(away)).toBeLessThan(centre(front) - 60);
+});
+
+test('the light gizmo shows while dragging', async ({ page }) => {
+  await openApp(page, SPHERE);
+  const b = await canvasBox(page);
+  await page.mouse.move(b.cx, b.cy);
+  await page.mouse.down();
+  await page.mouse.move(b.cx + 30, b.cy - 30, { steps: 3 });
+  await expect(page.locator('.sl-gizmo')).toBeVisible();
+  await page.mouse.up();
+  await expect(page.locator('.sl-gizmo')).toBeHidden();
+});
+
+test('right-drag orbits the camera: the view changes, the light does not', async ({ page }) => {
+  await openApp(page, `model=bunny&${SPHERE.replace('model=sphere&', '')}`);
+  const before = await viewer(page);
+  const img0 = await grab(page);
+  const b = await canvasBox(page);
+  await page.mouse.move(b.cx, b.cy);
+  await page.mouse.down({ button: 'right' });
+  await page.mouse.move(b.cx + 80, b.cy + 20, { steps: 5 });
+  await page.mouse.up({ button: 'right' });
+  const after = await viewer(page);
+  expect(after.light).toEqual(before.light);
+  expect(after.cam[0]).toBeLessThan(before.cam[0] - 20);
+  expect(after.cam[1]).toBeGreaterThan(before.cam[1] + 5);
+  const img1 = await grab(page);
+  expect(Buffer.from(img0.data).equals(Buffer.from(img1.data))).toBe(false);
+  // the wheel zooms
+  await page.mouse.wheel(0, 300);
+  await expect.poll(async () => (await viewer(page)).cam[2]).toBeGreaterThan(after.cam[2]);
+});
+
+test('keys change the shininess (the highlight shrinks) and act only while the viewer has focus', async ({ page }) => {
+  await openApp(page, `${SPHERE}&term=specular`); // the highlight alone
+  const big = brightPixels(await grab(page));
+  expect(big).toBeGreaterThan(500);
+  await page.evaluate(() => {
+    (window as any).pageKeys = [];
+    document.addEventListener('keydown', (e) => (window as any).pageKeys.push(e.key));
+  });
+  // no focus on the viewer: the page gets the key, the viewer ignores it
+  await page.locator('body').focus();
+  await page.keyboard.press('+');
+  expect((await viewer(page)).shininess).toBe(32);
+  expect(await page.evaluate(() => (window as any).pageKeys)).toEqual(['+']);
+  await page.locator('canvas').focus();
+  for (let i = 0; i < 5; i++) await page.keyboard.press('+');
+  const s = (await viewer(page)).shininess;
+  expect(s).toBeGreaterThan(90);
+  const small = brightPixels(await grab(page));
+  expect(small).toBeLessThan(big * 0.7);
+  await page.keyboard.press('s');
+  expect((await viewer(page)).shading).toBe('flat');
+  await page.keyboard.press('w');
+  expect((await viewer(page)).wire).toBe('overlay');
+  await page.keyboard.press('?');
+  await expect(page.locator('.sl-help')).toBeVisible();
+  await expect(page.locator('.sl-help')).toContainText('orbit the camera');
+});
+
+test('reloading a copied URL gives a pixel-identical canvas', async ({ page, context }) => {
+  await openApp(page, 'model=torus-quads');
+  await page.evaluate(() =>
+    (window as any).shadingLab.viewer.set({ shading: 'gouraud', light: [-61.5, 12.25], cam: [33.3, -21, 2.7], ks: 0.8, shininess: 77, wire: 'overlay', toon: 3 }),
+  );
+  await page.waitForFunction(() => location.hash.includes('cam=33.3,-21,2.7'));
+  const url = page.url();
+  const a = await grab(page);
+  const other = await context.newPage();
+  await openApp(other, url.split('#')[1]);
+  const b = await grab(other);
+  expect(b.settings).toEqual(a.settings);
+  expect(Buffer.from(b.data).equals(Buffer.from(a.data))).toBe(true);
+});
+
+test('Save PNG downloads a valid PNG of the requested size, named after the model and mode', async ({ page }) => {
+  await openApp(page, 'model=cube&shading=gouraud');
+  await page.locator('.sl-panel-toggle').click();
+  const size = await page.evaluate(() => {
+    const c = document.querySelector('canvas')!;
+    return [c.width, c.height];
+  });
+  for (const [label, scale] of [['Save PNG', 1], ['2x', 2]] as const) {
+    const download = page.waitForEvent('download');
+    await page.getByRole('button', { name: label, exact: true }).click();
+    const d = await download;
+    expect(d.suggestedFilename()).toBe(scale === 1 ? 'cube-gouraud.png' : 'cube-gouraud-2x.png');
+    const path = await d.path();
+    const bytes = readFileSync(path);
+    expect(bytes.subarray(0, 8).toString('hex')).toBe('89504e470d0a1a0a');
+    expect([bytes.readUInt32BE(16), bytes.readUInt32BE(20)]).toEqual([size[0] * scale, size[1] * scale]);
+  }
+});
+
+test('a long load shows a progress bar and can be cancelled; the previous mesh stays', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  await page.route('**/slow.off', async (route) => {
+    await new Promise((r) => setTimeout(r, 3000));
+    await route.fulfill({ body: 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' }).catch(() => {});
+  });
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'slow.off' }));
+  await expect(page.locator('.sl-progress')).toBeVisible();
+  await expect(page.locator('.sl-progress')).toContainText('Loading slow.off');
+  await page.locator('.sl-progress').getByRole('button', { name: 'Cancel' }).click();
+  await expect(page.locator('.sl-progress')).toBeHidden();
+  await expect(page.locator('.sl-message')).toContainText('slow.off: loading cancelled');
+  await expect.poll(() => page.evaluate(() => (window as any).shadingLab.viewer.settings.model)).toBe('cube');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
+});
