@@ -25,6 +25,9 @@ export default defineConfig({
       ],
     },
   },
-  // the production build, as a course site serves it
-  webServer: { command: 'npx vite preview --port 4173 --strictPort --host 127.0.0.1', url: 'http://127.0.0.1:4173/', reuseExistingServer: !process.env.CI },
+  // the production build, as a course site serves it: at the root, and from a sub-folder
+  webServer: [
+    { command: 'npx vite preview --port 4173 --strictPort --host 127.0.0.1', url: 'http://127.0.0.1:4173/', reuseExistingServer: !process.env.CI },
+    { command: 'node scripts/serve-subfolder.mjs dist 4174 /courses/tp4/', url: 'http://127.0.0.1:4174/courses/tp4/index.html', reuseExistingServer: !process.env.CI },
+  ],
 });

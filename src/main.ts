@@ -1,18 +1,24 @@
 import './style.css';
 import { defaultSettings, parseHash, toHash } from './settings';
-import { Viewer } from './viewer';
-import { Panel } from './ui/panel';
+import { defineShadingViewer, type ShadingViewerElement } from './element';
 
-/** The app page: one viewer, the panel, the URL hash kept in step, drag-and-drop of .off files. */
+/**
+ * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless
+ * `?embed`, the URL hash kept in step with its settings, and drag-and-drop of .off files.
+ */
+defineShadingViewer();
 const app = document.getElementById('app')!;
-const viewer = new Viewer(app, { ...defaultSettings(), ...parseHash(location.hash) });
+const el = document.createElement('shading-viewer') as ShadingViewerElement;
 // `?embed` (or `#embed`): the chrome-free view for iframes and screenshot tests
 const embed = new URLSearchParams(location.search).has('embed') || /(^#|&)embed(&|=|$)/.test(location.hash);
-const panel = embed ? null : new Panel(app, viewer, (f) => void viewer.load(f));
+if (!embed) el.setAttribute('controls', '');
+el.settings = { ...defaultSettings(), ...parseHash(location.hash) };
+app.append(el);
+const viewer = el.viewer!;
 
 let hashTimer = 0;
 let writing = false;
-viewer.addEventListener('change', () => {
+el.addEventListener('change', () => {
   // debounced: a drag writes dozens of settings per second
   clearTimeout(hashTimer);
   hashTimer = window.setTimeout(() => {
@@ -40,4 +46,4 @@ app.addEventListener('drop', (e) => {
 });
 
 // tests and the browser console reach the viewer here
-Object.assign(window, { shadingLab: { viewer, panel } });
+Object.assign(window, { shadingLab: { viewer, element: el } });

@@ -171,7 +171,10 @@ export class Viewer extends EventTarget {
     void this.startLoad(modelUrl(model, this.base), model, model);
   }
 
-  /** Resolves once no load is pending and the frame that shows the current state is drawn. */
+  /**
+   * Resolves once no load is pending and the frame that shows the current state is drawn (at once
+   * for a viewer without a context, e.g. off-screen: scroll it into view and await ready again).
+   */
   async ready(): Promise<void> {
     while (this.loading) await this.loading;
     await new Promise<void>((resolve) => {
@@ -191,7 +194,12 @@ export class Viewer extends EventTarget {
 
   /** Draws now (tests read pixels right after, in the same task). */
   render(): void {
-    if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) return;
+    if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) {
+      // nothing can be drawn (no WebGL2, or an off-screen viewer that gave its context back):
+      // do not keep `ready` waiting for a frame that will not come
+      if (!this.loading) for (const w of this.idleWaiters.splice(0)) w();
+      return;
+    }
     const { width, height } = this.sizeCanvas();
     try {
       this.renderer.draw(this.state, this.matrices(), width, height, this.animationTime(), window.devicePixelRatio || 1);
@@ -307,6 +315,20 @@ export class Viewer extends EventTarget {
     if (scale !== 1) parts.push(`${scale}x`);
     return `${parts.join('-')}.png`;
   }
+
+  /** Gives the WebGL context back (off-screen viewers: browsers keep only about 16 alive). */
+  suspend(): void {
+    const gl = this.renderer?.gl;
+    if (gl && !gl.isContextLost()) (this.loseExt ??= gl.getExtension('WEBGL_lose_context'))?.loseContext();
+  }
+
+  /** Takes a context again after suspend(); everything is rebuilt from the kept mesh data. */
+  resume(): void {
+    const gl = this.renderer?.gl;
+    if (gl && gl.isContextLost()) this.loseExt?.restoreContext();
+  }
+
+  private loseExt: WEBGL_lose_context | null = null;
 
   private readonly onLost = (e: Event): void => {
     e.preventDefault(); // without this the browser never restores the context

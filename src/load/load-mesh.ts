@@ -28,6 +28,12 @@ export class LoadError extends Error {
 
 export type MeshSource = string | File | ArrayBuffer | Uint8Array;
 
+/**
+ * Workers are off in the one-file library build (a worker is a second file to fetch, and a strict
+ * CSP may refuse it); the app build has them.
+ */
+const WORKERS = typeof __SL_WORKERS__ === 'undefined' || __SL_WORKERS__;
+
 /** Files above this size are parsed in a worker, so the page stays responsive. */
 const WORKER_BYTES = 1 << 20;
 
@@ -66,7 +72,7 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   const size = bytes.byteLength;
   if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
   onProgress?.('parse', size, size);
-  const worker = size > WORKER_BYTES && typeof Worker !== 'undefined';
+  const worker = WORKERS && size > WORKER_BYTES && typeof Worker !== 'undefined';
   const { mesh, warnings } = worker ? await inWorker(bytes, name, signal) : onThisThread(bytes, name);
   return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker };
 }

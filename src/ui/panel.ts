@@ -109,8 +109,8 @@ export class Panel {
       if (title === 'Shading') g.append(this.flatNote());
     }
     parent.append(this.el);
-    // on a phone or in a small iframe the panel would cover the model: start collapsed there
-    if (window.matchMedia?.('(max-width: 720px)').matches) {
+    // in a narrow viewer (a phone, a small iframe) the panel would cover the model: start collapsed
+    if (parent.clientWidth <= 720) {
       this.el.classList.add('sl-collapsed');
       toggle.setAttribute('aria-expanded', 'false');
     }

@@ -1,0 +1,143 @@
+import viewerCss from './ui/viewer.css?inline';
+import { isSettingKey, parseSetting, SETTING_KEYS, type Settings } from './settings';
+import { Viewer, type ViewerStats } from './viewer';
+import { Panel } from './ui/panel';
+import type { MeshSource } from './load/load-mesh';
+
+/** Attributes: every settings key (same names and values as the URL hash), `src` for the model, `controls`. */
+const ATTRIBUTES = [...SETTING_KEYS.filter((k) => k !== 'model'), 'src', 'controls'];
+
+let sheet: CSSStyleSheet | null = null;
+
+/**
+ * `<shading-viewer src="models/bunny.off" shading="phong" specular="blinn" toon="3">`: one viewer in
+ * a shadow root. The app page uses this same element. Events (from the element): `load`, `error`
+ * (detail: the LoadError with file and line, or a ShaderCompileError), `change` (detail: settings).
+ * Off-screen, it gives its WebGL context back (browsers keep about 16 alive) and restores it when
+ * scrolled back into view.
+ */
+export class ShadingViewerElement extends HTMLElement {
+  static observedAttributes = ATTRIBUTES;
+  private viewerImpl: Viewer | null = null;
+  private visibility: IntersectionObserver | null = null;
+  private pending: Partial<Settings> = {};
+  private hideTimer = 0;
+
+  /** The viewer behind the element (created when the element is connected). */
+  get viewer(): Viewer | null {
+    return this.viewerImpl;
+  }
+
+  connectedCallback(): void {
+    if (this.viewerImpl) return;
+    const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
+    sheet ??= makeSheet();
+    root.adoptedStyleSheets = [sheet];
+    const host = document.createElement('div');
+    host.className = 'sl-host';
+    root.append(host);
+    const initial: Partial<Settings> = { ...this.fromAttributes(), ...this.pending };
+    this.pending = {};
+    const v = (this.viewerImpl = new Viewer(host, initial));
+    for (const type of ['load', 'error', 'change']) {
+      v.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: (e as CustomEvent).detail })));
+    }
+    v.addEventListener('frame', () => (this.dataset.frame = String(v.frame)));
+    if (this.hasAttribute('controls')) new Panel(host, v, (f) => void v.load(f)); // it lives as long as the viewer
+    this.visibility = new IntersectionObserver((entries) => {
+      const on = entries[entries.length - 1].isIntersecting;
+      clearTimeout(this.hideTimer);
+      if (on) v.resume();
+      else this.hideTimer = window.setTimeout(() => v.suspend(), 500);
+    });
+    this.visibility.observe(this);
+  }
+
+  disconnectedCallback(): void {
+    // removed from the page: release the GPU objects, the context and every listener
+    this.dispose();
+  }
+
+  attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
+    if (name === 'controls') return;
+    const key = name === 'src' ? 'model' : name;
+    if (!isSettingKey(key) || value === null) return;
+    const v = parseSetting(key, value);
+    if (v === undefined) return;
+    if (this.viewerImpl) this.viewerImpl.set({ [key]: v });
+    else this.pending = { ...this.pending, [key]: v };
+  }
+
+  private fromAttributes(): Partial<Settings> {
+    const out: Partial<Record<keyof Settings, unknown>> = {};
+    for (const name of ATTRIBUTES) {
+      const value = this.getAttribute(name);
+      const key = name === 'src' ? 'model' : name;
+      if (value === null || !isSettingKey(key)) continue;
+      const v = parseSetting(key, value);
+      if (v !== undefined) out[key] = v;
+    }
+    return out as Partial<Settings>;
+  }
+
+  /** The current settings (a copy); assigning a partial object updates those keys. */
+  get settings(): Settings {
+    return this.viewerImpl?.settings ?? ({ ...this.pending } as Settings);
+  }
+  set settings(partial: Partial<Settings>) {
+    if (this.viewerImpl) this.viewerImpl.set(partial);
+    else this.pending = { ...this.pending, ...partial };
+  }
+
+  /** Resolves when the frame showing the current model and settings is drawn. */
+  get ready(): Promise<void> {
+    return this.viewerImpl ? this.viewerImpl.ready() : Promise.reject(new Error('shading-viewer: not connected'));
+  }
+
+  get stats(): ViewerStats | null {
+    return this.viewerImpl?.stats ?? null;
+  }
+
+  /** Loads a URL, a File or an ArrayBuffer (the previous mesh stays if it fails). */
+  load(source: MeshSource, name?: string): Promise<void> {
+    if (!this.viewerImpl) return Promise.reject(new Error('shading-viewer: not connected'));
+    return this.viewerImpl.load(source, name);
+  }
+
+  /** A PNG of the current view, at 1x, 2x or 4x the canvas size. */
+  toBlob(scale = 1): Promise<Blob> {
+    if (!this.viewerImpl) return Promise.reject(new Error('shading-viewer: not connected'));
+    return this.viewerImpl.toBlob(scale);
+  }
+
+  /** Releases everything (also done when the element leaves the page). */
+  dispose(): void {
+    clearTimeout(this.hideTimer);
+    this.visibility?.disconnect();
+    this.visibility = null;
+    this.viewerImpl?.dispose();
+    this.viewerImpl = null;
+    this.shadowRoot?.replaceChildren();
+  }
+}
+
+function makeSheet(): CSSStyleSheet {
+  const s = new CSSStyleSheet();
+  s.replaceSync(viewerCss);
+  return s;
+}
+
+/** Registers `<shading-viewer>` once. */
+export function defineShadingViewer(): void {
+  if (!customElements.get('shading-viewer')) customElements.define('shading-viewer', ShadingViewerElement);
+}
+
+/** For pages that prefer a function: appends a viewer to `container`; call `dispose()` (or remove it) to release it. */
+export function createViewer(container: HTMLElement, settings: Partial<Settings> = {}, opts: { controls?: boolean } = {}): ShadingViewerElement {
+  defineShadingViewer();
+  const el = document.createElement('shading-viewer') as ShadingViewerElement;
+  if (opts.controls) el.setAttribute('controls', '');
+  el.settings = settings;
+  container.append(el);
+  return el;
+}

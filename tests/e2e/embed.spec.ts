@@ -1,0 +1,181 @@
+import { expect, test, type Page } from '@playwright/test';
+
+// dist/ served from a sub-folder, as a course site would (scripts/serve-subfolder.mjs)
+const SITE = 'http://127.0.0.1:4174/courses/tp4/';
+
+/** Pixels of one element's canvas (RGBA rows, bottom first) as base64, after its ready frame. */
+async function elementPixels(page: Page, selector: string): Promise<{ w: number; h: number; b64: string }> {
+  return page.evaluate(async (sel) => {
+    const el = document.querySelector(sel) as any;
+    await el.ready;
+    const { width, height, data } = el.viewer.readPixels();
+    let bin = '';
+    for (let i = 0; i < data.length; i += 0x8000) bin += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    return { w: width, h: height, b64: btoa(bin) };
+  }, selector);
+}
+
+function maxDiff(a: { b64: string }, b: { b64: string }): number {
+  const x = Buffer.from(a.b64, 'base64');
+  const y = Buffer.from(b.b64, 'base64');
+  if (x.length !== y.length) return 255;
+  let m = 0;
+  for (let i = 0; i < x.length; i++) m = Math.max(m, Math.abs(x[i] - y[i]));
+  return m;
+}
+
+async function openEmbed(page: Page): Promise<string[]> {
+  const problems: string[] = [];
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.goto(`${SITE}embed.html`);
+  await page.waitForFunction(() => customElements.get('shading-viewer'));
+  return problems;
+}
+
+test('embed.html from a sub-folder under a strict CSP: every viewer renders its own mode, as its single view does', async ({ page, context }) => {
+  await page.setViewportSize({ width: 1100, height: 900 });
+  const problems = await openEmbed(page);
+  const gouraud = await elementPixels(page, '#v-gouraud');
+  const phong = await elementPixels(page, '#v-phong');
+  await elementPixels(page, '#v-toon');
+  expect(gouraud.w).toBeGreaterThan(200);
+  expect(maxDiff(gouraud, phong)).toBeGreaterThan(40);
+  expect(problems).toEqual([]); // no CSP violation, no error
+  // the same settings in the app page, at the same size, give the same pixels
+  for (const [id, shading, px] of [['gouraud', 'gouraud', gouraud], ['phong', 'phong', phong]] as const) {
+    const single = await context.newPage();
+    await single.setViewportSize({ width: px.w, height: px.h });
+    await single.goto(`${SITE}index.html?embed#model=sphere-low&shading=${shading}&light=-40,35&shininess=24`);
+    await single.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
+    const one = await single.evaluate(async () => {
+      const v = (window as any).shadingLab.viewer;
+      await v.ready();
+      const { width, height, data } = v.readPixels();
+      let bin = '';
+      for (let i = 0; i < data.length; i += 0x8000) bin += String.fromCharCode(...data.subarray(i, i + 0x8000));
+      return { w: width, h: height, b64: btoa(bin) };
+    });
+    expect([one.w, one.h], id).toEqual([px.w, px.h]);
+    expect(maxDiff(one, px), id).toBeLessThanOrEqual(1);
+    await single.close();
+  }
+  // the iframe shows the app without its panel
+  const frame = page.frameLocator('#frame');
+  await expect(frame.locator('canvas')).toBeVisible();
+  await expect(frame.locator('.sl-panel')).toHaveCount(0);
+  // the one with `controls` has the panel
+  await expect(page.locator('#v-controls .sl-panel')).toHaveCount(1);
+  await expect(page.locator('#v-gouraud .sl-panel')).toHaveCount(0);
+});
+
+test('changing an attribute re-renders; ready resolves; a bad file fires error with its line', async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 900 });
+  await openEmbed(page);
+  const phong = await elementPixels(page, '#v-phong');
+  await page.evaluate(() => document.querySelector('#v-gouraud')!.setAttribute('shading', 'phong'));
+  const nowPhong = await elementPixels(page, '#v-gouraud');
+  expect(maxDiff(nowPhong, phong)).toBeLessThanOrEqual(1);
+
+  await page.route('**/broken.off', (r) => r.fulfill({ body: 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n', contentType: 'text/plain' }));
+  const err = await page.evaluate(async () => {
+    const el = document.querySelector('#v-phong') as any;
+    const got = new Promise<any>((resolve) => el.addEventListener('error', (e: CustomEvent) => resolve(e.detail), { once: true }));
+    el.setAttribute('src', 'broken.off');
+    const e = await got;
+    await el.ready;
+    return { line: e.line, message: e.message, model: el.settings.model, stats: el.stats.name };
+  });
+  expect(err).toEqual({
+    line: 6,
+    message: 'broken.off: line 6: face 0: vertex index 7 out of range 0..2',
+    model: 'models/sphere-low.off',
+    stats: 'models/sphere-low.off',
+  });
+});
+
+test('settings, stats, load() and toBlob() on the element; events load and change', async ({ page }) => {
+  await openEmbed(page);
+  const r = await page.evaluate(async () => {
+    const { createViewer } = await import('./shading-viewer.js' as string);
+    const box = document.createElement('div');
+    box.style.width = '300px';
+    box.style.height = '200px';
+    document.body.prepend(box);
+    const el = createViewer(box, { model: 'models/cube.off', shading: 'gouraud' });
+    const events: string[] = [];
+    el.addEventListener('load', () => events.push('load'));
+    el.addEventListener('change', () => events.push('change'));
+    await el.ready;
+    el.settings = { toon: 4 };
+    await el.load(new TextEncoder().encode('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n').buffer, 'tri.off');
+    const blob: Blob = await el.toBlob(2);
+    const head = new Uint8Array(await blob.slice(0, 24).arrayBuffer());
+    const s = { shading: el.settings.shading, toon: el.settings.toon, stats: el.stats.name, frame: el.dataset.frame };
+    el.dispose();
+    return { s, events, type: blob.type, w: new DataView(head.buffer).getUint32(16), canvasW: 300 };
+  });
+  expect(r.s).toMatchObject({ shading: 'gouraud', toon: 4, stats: 'tri.off' });
+  expect(Number(r.s.frame)).toBeGreaterThan(0);
+  expect(r.events).toContain('change');
+  expect(r.events).toContain('load');
+  expect(r.type).toBe('image/png');
+  expect(r.w).toBe(600);
+});
+
+test('context loss and restore give the same pixels; 30 add/remove cycles leave the page working', async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 900 });
+  await openEmbed(page);
+  const before = await elementPixels(page, '#v-phong');
+  await page.evaluate(async () => {
+    const el = document.querySelector('#v-phong') as any;
+    const canvas = el.shadowRoot.querySelector('canvas');
+    const ext = el.viewer.renderer.gl.getExtension('WEBGL_lose_context');
+    const lost = new Promise((r) => canvas.addEventListener('webglcontextlost', r, { once: true }));
+    ext.loseContext();
+    await lost;
+    await new Promise((r) => setTimeout(r, 100)); // restore after the lost event, as a browser would
+    const restored = new Promise((r) => canvas.addEventListener('webglcontextrestored', r, { once: true }));
+    ext.restoreContext();
+    await restored;
+  });
+  const after = await elementPixels(page, '#v-phong');
+  expect(maxDiff(before, after)).toBe(0);
+
+  const last = await page.evaluate(async () => {
+    for (let i = 0; i < 30; i++) {
+      const el = document.createElement('shading-viewer') as any;
+      el.setAttribute('src', 'models/cube.off');
+      document.body.append(el);
+      await el.ready;
+      el.remove();
+    }
+    const el = document.createElement('shading-viewer') as any;
+    el.setAttribute('src', 'models/sphere-low.off');
+    el.setAttribute('bg', '000000');
+    document.body.prepend(el);
+    await el.ready;
+    const { width, height, data } = el.viewer.readPixels();
+    const i = (Math.floor(height / 2) * width + Math.floor(width / 2)) * 4;
+    return { centre: data[i], lost: el.viewer.renderer.gl.isContextLost() };
+  });
+  expect(last.lost).toBe(false);
+  expect(last.centre).toBeGreaterThan(40); // the sphere is drawn in the middle
+});
+
+test('an off-screen viewer gives its context back and restores it when scrolled into view', async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 600 });
+  await openEmbed(page);
+  const lostFar = await page.evaluate(async () => {
+    window.scrollTo(0, 0);
+    const el = document.querySelector('#v-controls') as any;
+    // it is below the fold at the top of the page: wait for the release
+    for (let i = 0; i < 40 && !el.viewer.renderer.gl.isContextLost(); i++) await new Promise((r) => setTimeout(r, 50));
+    return el.viewer.renderer.gl.isContextLost();
+  });
+  expect(lostFar).toBe(true);
+  await page.locator('#v-controls').scrollIntoViewIfNeeded();
+  await expect.poll(() => page.evaluate(() => (document.querySelector('#v-controls') as any).viewer.renderer.gl.isContextLost())).toBe(false);
+  const px = await elementPixels(page, '#v-controls');
+  expect(px.w).toBeGreaterThan(100);
+});
