@@ -3,11 +3,15 @@
  * mouse and the keyboard write it; the renderer only reads it. Keys and values are the URL hash's.
  */
 
+import { PANE_NAMES, type PaneName } from './layout';
+
 /** flat: the GLSL `flat` qualifier (provoking vertex); facet: the face normal from derivatives. */
 export type Shading = 'gouraud' | 'phong' | 'flat' | 'facet';
 export type ColorSource = 'none' | 'file' | 'noise' | 'normal';
 export type Term = 'total' | 'ambient' | 'diffuse' | 'specular';
 export type DebugView = 'none' | 'normal' | 'light' | 'view';
+export type Layout = 'single' | 'compare' | 'terms';
+
 
 export interface Settings {
   /** A bundled model name (`bunny`) or a URL. */
@@ -58,6 +62,10 @@ export interface Settings {
   /** A debug view: the normal, the direction towards the light or the view vector e as a colour. */
   debug: DebugView;
   bg: Rgb;
+  /** One view, the shadings side by side, or the terms side by side (one camera and light for all). */
+  layout: Layout;
+  /** The panes of `compare`, 2 to 6. */
+  panes: PaneName[];
 }
 
 export type Rgb = [number, number, number];
@@ -115,6 +123,14 @@ const toonLevels: Field<number> = {
   format: (v) => String(v),
 };
 
+const paneList: Field<PaneName[]> = {
+  parse(t) {
+    const list = t.split(',').map((p) => p.trim());
+    return list.length >= 2 && list.length <= 6 && list.every((p) => PANE_NAMES.includes(p as PaneName)) ? (list as PaneName[]) : undefined;
+  },
+  format: (v) => v.join(','),
+};
+
 const text: Field<string> = { parse: (t) => (t.trim() ? t.trim() : undefined), format: (v) => v };
 
 function round(v: number): number {
@@ -151,6 +167,8 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   amp: num(0, 0.5),
   debug: oneOf('none', 'normal', 'light', 'view'),
   bg: hex,
+  layout: oneOf('single', 'compare', 'terms'),
+  panes: paneList,
 };
 
 /** The keys, in the order the hash writes them. */
@@ -187,6 +205,8 @@ export function defaultSettings(): Settings {
     amp: 0.05,
     debug: 'none',
     bg: [0.106, 0.122, 0.153],
+    layout: 'single',
+    panes: ['gouraud', 'phong', 'flat', 'blinn', 'toon'],
   };
 }
 

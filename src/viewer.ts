@@ -3,7 +3,8 @@ import { defaultSettings, lightDirection, type Settings } from './settings';
 import { frameMatrices, type FrameMatrices } from './camera/orbit';
 import { PointerControls } from './camera/controls';
 import { pointerToLight } from './camera/trackball';
-import { NoWebGL2Error, Renderer } from './gl/renderer';
+import { NoWebGL2Error, Renderer, type PaneView } from './gl/renderer';
+import { paneLayout, type Pane } from './layout';
 import { ShaderCompileError } from './gl/program';
 import { SHADER_SOURCES } from './shading/sources';
 import { loadMesh, LoadError, modelUrl, type MeshSource } from './load/load-mesh';
@@ -77,7 +78,7 @@ export class Viewer extends EventTarget {
       this.controls = new PointerControls(this.canvas, {
         settings: () => this.state,
         update: (p) => this.set(p),
-        lightFromPointer: (nx, ny) => pointerToLight(nx, ny, this.matrices().view),
+        lightFromPointer: (nx, ny) => this.lightFromPointer(nx, ny),
         dragging: (on) => {
           this.gizmo.hidden = !on;
           this.placeGizmo();
@@ -202,7 +203,7 @@ export class Viewer extends EventTarget {
     }
     const { width, height } = this.sizeCanvas();
     try {
-      this.renderer.draw(this.state, this.matrices(), width, height, this.animationTime(), window.devicePixelRatio || 1);
+      this.renderer.drawPanes(this.paneViews(width, height), width, height, this.animationTime(), window.devicePixelRatio || 1);
     } catch (e) {
       if (!(e instanceof ShaderCompileError)) throw e;
       this.message.show(e.message, 'error');
@@ -216,17 +217,60 @@ export class Viewer extends EventTarget {
     if (!this.loading) for (const w of this.idleWaiters.splice(0)) w();
   }
 
+  /**
+   * Pointer (−1..1 over the canvas) → light=az,el. In a layout the position is taken inside the
+   * pane under the pointer, so dragging in any pane moves the one light all panes share.
+   */
+  private lightFromPointer(nx: number, ny: number): [number, number] {
+    const w = this.canvas.width, h = this.canvas.height;
+    const px = ((nx + 1) / 2) * w, py = ((ny + 1) / 2) * h; // bottom-left origin, like the panes
+    const panes = this.panes();
+    const p = panes.find((q) => px >= q.x && px < q.x + q.w && py >= q.y && py < q.y + q.h) ?? panes[0];
+    return pointerToLight(((px - p.x) / p.w) * 2 - 1, ((py - p.y) / p.h) * 2 - 1, this.matrices(p).view);
+  }
+
   /** Seconds: the fixed `time` setting, or the clock since the page started when time = -1. */
   animationTime(): number {
     return this.state.time >= 0 ? this.state.time : performance.now() / 1000;
   }
 
-  /** The matrices of the current view (tests use them for the CPU reference). */
-  matrices(): FrameMatrices {
-    const bounds = this.bounds;
-    const aspect = this.canvas.width > 0 && this.canvas.height > 0 ? this.canvas.width / this.canvas.height : 1;
-    return frameMatrices(this.state, bounds, aspect);
+  /** The matrices of the current view (tests use them for the CPU reference); `pane` for a layout's pane. */
+  matrices(pane?: Pane): FrameMatrices {
+    const w = pane ? pane.w : this.canvas.width;
+    const h = pane ? pane.h : this.canvas.height;
+    return frameMatrices(pane ? pane.settings : this.state, this.bounds, w > 0 && h > 0 ? w / h : 1);
   }
+
+  /** The panes of the current layout (one for `single`), in drawing-buffer pixels. */
+  panes(width = this.canvas.width, height = this.canvas.height): Pane[] {
+    return paneLayout(this.state, width, height);
+  }
+
+  private paneViews(width: number, height: number): PaneView[] {
+    const panes = this.panes(width, height);
+    this.placeLabels(panes, width, height);
+    return panes.map((p) => ({ ...p, matrices: this.matrices(p) }));
+  }
+
+  /** A label over each pane of a layout (DOM, so it stays sharp and selectable). */
+  private placeLabels(panes: Pane[], width: number, height: number): void {
+    const labels = panes.length > 1 ? panes : [];
+    while (this.labels.length > labels.length) this.labels.pop()!.remove();
+    labels.forEach((p, i) => {
+      let el = this.labels[i];
+      if (!el) {
+        el = document.createElement('div');
+        el.className = 'sl-pane-label';
+        this.root.append(el);
+        this.labels.push(el);
+      }
+      el.textContent = p.label;
+      el.style.left = `${(p.x / width) * 100}%`;
+      el.style.top = `${((height - p.y - p.h) / height) * 100}%`;
+    });
+  }
+
+  private readonly labels: HTMLElement[] = [];
 
   /** Draws and returns the canvas pixels (RGBA, bottom row first). */
   readPixels(): { width: number; height: number; data: Uint8Array } {
@@ -291,7 +335,9 @@ export class Viewer extends EventTarget {
     const w = this.canvas.width * scale;
     const h = this.canvas.height * scale;
     const dpr = (window.devicePixelRatio || 1) * scale;
-    const pixels = this.renderer.drawOffscreen(this.state, this.matrices(), w, h, this.animationTime(), dpr);
+    const panes = this.panes(w, h);
+    const views = panes.map((p) => ({ ...p, matrices: this.matrices(p) }));
+    const pixels = this.renderer.drawOffscreen(views, w, h, this.animationTime(), dpr);
     const out = document.createElement('canvas');
     out.width = w;
     out.height = h;
@@ -300,6 +346,19 @@ export class Viewer extends EventTarget {
     // readPixels rows run bottom-up; an image runs top-down
     for (let y = 0; y < h; y++) img.data.set(pixels.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
     ctx.putImageData(img, 0, 0);
+    if (panes.length > 1) {
+      // the labels go into the saved grid too
+      ctx.font = `${13 * dpr}px system-ui, sans-serif`;
+      ctx.textBaseline = 'top';
+      for (const p of panes) {
+        const top = h - p.y - p.h;
+        const tw = ctx.measureText(p.label).width;
+        ctx.fillStyle = 'rgba(16, 19, 26, 0.75)';
+        ctx.fillRect(p.x + 6 * dpr, top + 6 * dpr, tw + 12 * dpr, 20 * dpr);
+        ctx.fillStyle = '#e8e8e8';
+        ctx.fillText(p.label, p.x + 12 * dpr, top + 10 * dpr);
+      }
+    }
     return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'));
   }
 
@@ -312,6 +371,7 @@ export class Viewer extends EventTarget {
     if (s.toon) parts.push(`toon${s.toon}`);
     if (s.term !== 'total') parts.push(s.term);
     if (s.wire !== 'off') parts.push(`wire-${s.wire}`);
+    if (s.layout !== 'single') parts.push(s.layout);
     if (scale !== 1) parts.push(`${scale}x`);
     return `${parts.join('-')}.png`;
   }

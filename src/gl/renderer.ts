@@ -11,6 +11,16 @@ import type { Program } from './program';
 const VERT = 'surface.vert.glsl';
 const FRAG = 'surface.frag.glsl';
 
+/** One view of the mesh: its settings and matrices, and its rectangle in the drawing buffer. */
+export interface PaneView {
+  settings: Settings;
+  matrices: FrameMatrices;
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
 /** No WebGL2 in this browser (or it was refused). */
 export class NoWebGL2Error extends Error {
   constructor() {
@@ -75,19 +85,42 @@ export class Renderer {
     }
   }
 
-  /** Draws the mesh; `time` is the animation time in seconds, `radius` the mesh's bounding radius. */
+  /** Draws one view filling the drawing buffer; `time` is the animation time in seconds. */
   draw(s: Settings, m: FrameMatrices, width: number, height: number, time = 0, dpr = 1): void {
+    this.drawPanes([{ settings: s, matrices: m, x: 0, y: 0, w: width, h: height }], width, height, time, dpr);
+  }
+
+  /**
+   * Draws several views of the same mesh into one context (viewport + scissor per pane): the
+   * compare and terms layouts, and the single view as one pane.
+   */
+  drawPanes(panes: PaneView[], width: number, height: number, time = 0, dpr = 1): void {
     const gl = this.gl;
+    const bg = panes[0].settings.bg;
+    gl.disable(gl.SCISSOR_TEST);
     gl.viewport(0, 0, width, height);
-    gl.clearColor(s.bg[0], s.bg[1], s.bg[2], 1);
+    gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     if (!this.buffers) return;
+    const many = panes.length > 1;
+    if (many) gl.enable(gl.SCISSOR_TEST);
+    for (const p of panes) {
+      gl.viewport(p.x, p.y, p.w, p.h);
+      if (many) gl.scissor(p.x, p.y, p.w, p.h);
+      this.drawView(p.settings, p.matrices, p.w, p.h, time, dpr);
+    }
+    gl.disable(gl.SCISSOR_TEST);
+    gl.bindVertexArray(null);
+  }
+
+  private drawView(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): void {
+    const gl = this.gl;
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LEQUAL);
     if (s.cull) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
-    const hasEdges = s.wire !== 'off' && this.buffers.edgeCount > 0;
+    const hasEdges = s.wire !== 'off' && this.buffers!.edgeCount > 0;
     // Edges over faces: push the faces back by a slope-scaled depth offset, so a visible edge always
     // wins the depth test against the faces it lies on (no z-fighting) and hidden ones still lose.
     if (hasEdges) {
@@ -106,7 +139,6 @@ export class Renderer {
       if (s.wire === 'only' && s.backedges) gl.disable(gl.DEPTH_TEST);
       this.drawEdges(s, m, width, height, dpr);
     }
-    gl.bindVertexArray(null);
   }
 
   private drawSurface(s: Settings, m: FrameMatrices, time: number): void {
@@ -138,7 +170,7 @@ export class Renderer {
   }
 
   /** Draws into an offscreen framebuffer of any size (Save PNG at 2x/4x) and returns its RGBA rows, bottom first. */
-  drawOffscreen(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): Uint8Array {
+  drawOffscreen(panes: PaneView[], width: number, height: number, time: number, dpr: number): Uint8Array {
     const gl = this.gl;
     const max = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number;
     if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
@@ -153,7 +185,7 @@ export class Renderer {
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
     try {
-      this.draw(s, m, width, height, time, dpr);
+      this.drawPanes(panes, width, height, time, dpr);
       return this.readPixels(width, height);
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);

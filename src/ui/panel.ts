@@ -1,5 +1,6 @@
 import { formatSetting, parseSetting, toHash, type Settings } from '../settings';
 import type { Viewer, ViewerStats } from '../viewer';
+import { PANE_NAMES, type PaneName } from '../layout';
 
 /** The bundled models (public/models/), in the picker's order. */
 export const BUNDLED_MODELS = ['bunny', 'cube', 'sphere-low', 'sphere', 'torus-quads', 'sphere-colors', 'cube-face-colors'];
@@ -47,6 +48,9 @@ const GROUPS: [string, Control[]][] = [
     { key: 'speed', label: 'speed (Hz)', type: 'range', min: 0, max: 3, step: 0.05 },
     { key: 'amp', label: 'amplitude', type: 'range', min: 0, max: 0.2, step: 0.005 },
     { key: 'time', label: 'time (s, −1 live)', type: 'range', min: -1, max: 20, step: 0.05 },
+  ]],
+  ['Layout', [
+    { key: 'layout', label: 'Layout', type: 'select', options: [['single', 'one view'], ['compare', 'shadings side by side'], ['terms', 'terms side by side']] },
   ]],
   ['View', [
     { key: 'cull', label: 'Back-face culling', type: 'checkbox' },
@@ -107,6 +111,7 @@ export class Panel {
       const g = this.group(body, title);
       for (const c of controls) g.append(this.control(c));
       if (title === 'Shading') g.append(this.flatNote());
+      if (title === 'Layout') g.append(this.paneChoice());
     }
     parent.append(this.el);
     // in a narrow viewer (a phone, a small iframe) the panel would cover the model: start collapsed
@@ -214,6 +219,33 @@ export class Panel {
       });
     }
     return row;
+  }
+
+  /** Which shadings `compare` shows: 2 to 6 of them, in this order. */
+  private paneChoice(): HTMLElement {
+    const box = document.createElement('div');
+    box.className = 'sl-panes';
+    const boxes = PANE_NAMES.map((name) => {
+      const label = document.createElement('label');
+      const input = document.createElement('input');
+      input.type = 'checkbox';
+      input.value = name;
+      input.id = `sl-pane-${name}`;
+      input.addEventListener('change', () => {
+        const chosen = boxes.filter((b) => b.checked).map((b) => b.value);
+        if (chosen.length >= 2 && chosen.length <= 6) this.write('panes', chosen.join(','));
+        else input.checked = !input.checked; // keep 2..6
+      });
+      label.append(input, ` ${name}`);
+      box.append(label);
+      return input;
+    });
+    this.sync.push(() => {
+      const s = this.viewer.settings;
+      box.hidden = s.layout !== 'compare';
+      for (const b of boxes) b.checked = s.panes.includes(b.value as PaneName);
+    });
+    return box;
   }
 
   /** The honest note on the lab's flat shading. */

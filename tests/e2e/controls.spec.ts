@@ -123,7 +123,7 @@ test('Save PNG downloads a valid PNG of the requested size, named after the mode
   await openApp(page, 'model=cube&shading=gouraud');
   await page.locator('.sl-panel-toggle').click();
   const size = await page.evaluate(() => {
-    const c = document.querySelector('canvas')!;
+    const c = (window as any).shadingLab.viewer.canvas as HTMLCanvasElement; // inside the element's shadow root
     return [c.width, c.height];
   });
   for (const [label, scale] of [['Save PNG', 1], ['2x', 2]] as const) {

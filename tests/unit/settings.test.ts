@@ -1,5 +1,6 @@
 import { describe, expect, it, vi } from 'vitest';
 import { defaultSettings, lightDirection, parseHash, toHash, type Settings } from '../../src/settings';
+import { paneLayout } from '../../src/layout';
 
 describe('settings ↔ hash', () => {
   it('defaults write an empty hash, and an empty hash reads as defaults', () => {
@@ -13,7 +14,7 @@ describe('settings ↔ hash', () => {
       la: [1, 0, 0], ld: [0, 1, 0], ls: [0, 0, 1], shininess: 77, cull: true, light: [-20, 45],
       cam: [30, -10, 4.5], scale: [2, 1, 0.5], normals: 'naive', colors: 'noise', bg: [1, 1, 1],
       specular: 'blinn', toon: 5, headlight: true, term: 'diffuse', anim: true, time: 2.5, speed: 1.5, amp: 0.1, debug: 'view',
-      wire: 'only', wirewidth: 3, wirecolor: [1, 0, 1], backedges: false,
+      wire: 'only', wirewidth: 3, wirecolor: [1, 0, 1], backedges: false, layout: 'terms', panes: ['facet', 'toon'],
     };
     // every key differs from its default, so every key is written and read back
     for (const k of Object.keys(s) as (keyof Settings)[]) expect(JSON.stringify(s[k]), k).not.toBe(JSON.stringify(defaultSettings()[k]));
@@ -46,5 +47,29 @@ describe('settings ↔ hash', () => {
     close(lightDirection([0, 0]), [0, 0, 1]);
     close(lightDirection([90, 0]), [1, 0, 0]);
     close(lightDirection([0, 90]), [0, 1, 0]);
+  });
+});
+
+describe('layouts', () => {
+  it('panes= takes 2 to 6 known names', () => {
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
+    expect(parseHash('#panes=phong')).toEqual({});
+    expect(parseHash('#panes=phong,gouraud,nope')).toEqual({});
+    expect(parseHash('#panes=phong,gouraud,flat,facet,blinn,toon,phong')).toEqual({});
+    expect(parseHash('#panes=toon,blinn')).toEqual({ panes: ['toon', 'blinn'] });
+    warn.mockRestore();
+  });
+  it('panes are equal whole-pixel rectangles that tile the canvas from the top-left', () => {
+    const s = { ...defaultSettings(), layout: 'compare' as const };
+    const p = paneLayout(s, 901, 601);
+    expect(p).toHaveLength(5);
+    expect(p.map((q) => [q.x, q.y, q.w, q.h])).toEqual([
+      [0, 301, 300, 300], [300, 301, 300, 300], [600, 301, 300, 300], [0, 1, 300, 300], [300, 1, 300, 300],
+    ]);
+    expect(p[3].settings).toMatchObject({ shading: 'phong', specular: 'blinn', toon: 0, cam: s.cam, light: s.light });
+    expect(p[4].settings.toon).toBe(3);
+    const t = paneLayout({ ...s, layout: 'terms' }, 800, 600);
+    expect(t.map((q) => q.settings.term)).toEqual(['ambient', 'diffuse', 'specular', 'total']);
+    expect(paneLayout(defaultSettings(), 640, 480)).toEqual([{ label: '', settings: defaultSettings(), x: 0, y: 0, w: 640, h: 480 }]);
   });
 });

@@ -1,0 +1,122 @@
+import { expect, test, type Page } from '@playwright/test';
+import { grab, openApp, type Grab } from './helpers';
+
+const STYLE = 'model=sphere-low&bg=000000&colors=none&light=-40,35&shininess=24&ka=0.1&kd=0.6&ks=0.6';
+
+interface PaneRect { label: string; x: number; y: number; w: number; h: number }
+
+const panes = (page: Page) => page.evaluate(() => (window as any).shadingLab.viewer.panes() as PaneRect[]);
+
+/** The pixels of one pane (RGBA rows, bottom first). */
+function crop(g: Grab, p: PaneRect): Uint8Array {
+  const out = new Uint8Array(p.w * p.h * 4);
+  for (let y = 0; y < p.h; y++) out.set(g.data.subarray(((p.y + y) * g.width + p.x) * 4, ((p.y + y) * g.width + p.x + p.w) * 4), y * p.w * 4);
+  return out;
+}
+
+function maxDiff(a: Uint8Array, b: Uint8Array): number {
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i]));
+  return m;
+}
+
+test('compare: each pane equals the single-view render of its mode at the same size', async ({ page, context }) => {
+  await page.setViewportSize({ width: 900, height: 600 });
+  await openApp(page, `${STYLE}&layout=compare&panes=gouraud,phong,flat,blinn,toon`);
+  const g = await grab(page);
+  const list = await panes(page);
+  expect(list.map((p) => p.label)).toEqual(['Gouraud', 'Phong', 'flat (flat qualifier)', 'Blinn-Phong', 'toon']);
+  await expect(page.locator('.sl-pane-label')).toHaveCount(5);
+  const hashes: Record<string, string> = {
+    Gouraud: 'shading=gouraud', Phong: 'shading=phong', 'flat (flat qualifier)': 'shading=flat', 'Blinn-Phong': 'specular=blinn', toon: 'toon=3',
+  };
+  const single = await context.newPage();
+  await single.setViewportSize({ width: list[0].w, height: list[0].h });
+  const crops: Uint8Array[] = [];
+  for (const p of list) {
+    await openApp(single, `${STYLE}&${hashes[p.label]}`);
+    const one = await grab(single);
+    expect([one.width, one.height]).toEqual([p.w, p.h]);
+    const c = crop(g, p);
+    crops.push(c);
+    expect(maxDiff(c, one.data), p.label).toBeLessThanOrEqual(1);
+  }
+  // and the panes are not all the same picture
+  expect(maxDiff(crops[0], crops[1])).toBeGreaterThan(40);
+});
+
+test('terms: total = ambient + diffuse + specular pane by pane, for unsaturated pixels', async ({ page }) => {
+  await page.setViewportSize({ width: 800, height: 600 });
+  await openApp(page, `${STYLE}&model=sphere&layout=terms&ks=0.4&kd=0.5`);
+  const g = await grab(page);
+  const list = await panes(page);
+  expect(list.map((p) => p.label)).toEqual(['ambient ρa·La', 'diffuse ρd·Ld·max(−n·l, 0)', 'specular ρs·Ls·max(r·e, 0)^s', 'total Lf']);
+  const [a, d, s, t] = list.map((p) => crop(g, p));
+  let max = 0;
+  let n = 0;
+  for (let i = 0; i < t.length; i++) {
+    if (i % 4 === 3 || t[i] === 0 || t[i] === 255) continue;
+    max = Math.max(max, Math.abs(a[i] + d[i] + s[i] - t[i]));
+    n++;
+  }
+  expect(n).toBeGreaterThan(30000);
+  expect(max).toBeLessThanOrEqual(3);
+});
+
+test('a drag in pane 2 changes the light in every pane; orbiting in a pane orbits all', async ({ page }) => {
+  await page.setViewportSize({ width: 900, height: 400 });
+  await openApp(page, `${STYLE}&layout=compare&panes=gouraud,phong,blinn&light=90,0`);
+  const before = await grab(page);
+  const list = await panes(page);
+  const box = (await page.locator('canvas').boundingBox())!;
+  // pane 2's centre, in CSS pixels (panes are in drawing-buffer pixels, bottom-left origin; DPR 1)
+  const p = list[1];
+  const cx = box.x + p.x + p.w / 2;
+  const cy = box.y + (before.height - p.y - p.h) + p.h / 2;
+  await page.mouse.move(cx + p.w / 2 - 4, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx, cy, { steps: 6 });
+  await page.mouse.up();
+  const light = (await page.evaluate(() => (window as any).shadingLab.viewer.settings.light)) as number[];
+  expect(Math.abs(light[0])).toBeLessThan(2); // the pane's centre: the light comes from the viewer
+  const after = await grab(page);
+  for (const q of list) {
+    const c0 = crop(before, q);
+    const c1 = crop(after, q);
+    const mid = ((q.h >> 1) * q.w + (q.w >> 1)) * 4;
+    expect(c1[mid], q.label).toBeGreaterThan(c0[mid] + 60); // every pane's centre is lit now
+  }
+  await page.mouse.move(cx, cy);
+  await page.mouse.down({ button: 'right' });
+  await page.mouse.move(cx + 60, cy, { steps: 4 });
+  await page.mouse.up({ button: 'right' });
+  const cam = (await page.evaluate(() => (window as any).shadingLab.viewer.settings.cam)) as number[];
+  expect(cam[0]).toBeLessThan(-20);
+});
+
+test('Save PNG saves the whole grid with its labels', async ({ page }) => {
+  await page.setViewportSize({ width: 900, height: 400 });
+  await openApp(page, `${STYLE}&layout=compare&panes=gouraud,phong`);
+  const size = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const blob: Blob = await v.toBlob(1);
+    const bmp = await createImageBitmap(blob);
+    const c = document.createElement('canvas');
+    c.width = bmp.width;
+    c.height = bmp.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(bmp, 0, 0);
+    // the label box sits at the top-left corner of each pane: light text pixels on a dark box
+    const panes = v.panes();
+    const light = panes.map((p: any) => {
+      const d = ctx.getImageData(p.x + 8, c.height - p.y - p.h + 8, 60, 16).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] > 150) n++;
+      return n;
+    });
+    return { w: bmp.width, h: bmp.height, canvas: [v.canvas.width, v.canvas.height], light, name: v.fileName(1) };
+  });
+  expect([size.w, size.h]).toEqual(size.canvas);
+  for (const n of size.light) expect(n).toBeGreaterThan(10);
+  expect(size.name).toBe('sphere-low-phong-compare.png');
+});
