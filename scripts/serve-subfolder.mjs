@@ -5,7 +5,7 @@ import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 
 const [root = 'dist', port = '4174', prefix = '/courses/tp4/'] = process.argv.slice(2);
-const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.off': 'text/plain', '.png': 'image/png', '.md': 'text/plain' };
+const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.off': 'text/plain', '.png': 'image/png', '.md': 'text/plain' };
 
 createServer(async (req, res) => {
   const url = new URL(req.url ?? '/', 'http://x');

@@ -1,25 +1,32 @@
-// Wireframe without glPolygonMode: every polygon edge is one instance of a screen-space quad, so the
-// width is exact in device pixels (1 to 4 CSS px at any devicePixelRatio) and a quad of the file
-// shows its four sides, never the triangulation's diagonal.
-layout(location = 3) in uvec2 aEdge; // the two vertex indices of this edge (per instance)
+// Wireframe without glPolygonMode: every polygon edge is a screen-space quad (two triangles, six
+// vertices), so the width is exact in device pixels (1 to 4 CSS px at any devicePixelRatio) and a
+// quad of the file shows its four sides, never the triangulation's diagonal. There are no vertex
+// attributes: gl_VertexID / 6 is the edge, its two vertex indices and their positions come from
+// textures. One plain drawArrays call (instancing is slow under SwiftShader: one draw per instance).
 
-uniform highp sampler2D uPositions; // model-space positions, one RGB32F texel per vertex
+uniform highp usampler2D uEdges;    // RG32UI: the two vertex indices of edge e at texel e
+uniform highp sampler2D uPositions; // RGB32F: model-space position of vertex i at texel i
 uniform mat4 uModel;
 uniform mat4 uViewProj;
 uniform vec2 uViewport; // device pixels
 uniform float uWidth;   // device pixels
 
+ivec2 texel(int i, int w) {
+  return ivec2(i % w, i / w);
+}
+
 vec3 fetchPosition(uint i) {
-  int w = textureSize(uPositions, 0).x;
-  return texelFetch(uPositions, ivec2(int(i) % w, int(i) / w), 0).xyz;
+  return texelFetch(uPositions, texel(int(i), textureSize(uPositions, 0).x), 0).xyz;
 }
 
 void main() {
+  int edge = gl_VertexID / 6;
   // two triangles over four corners: 0 = (a, left), 1 = (a, right), 2 = (b, left), 3 = (b, right)
   int ids[6] = int[6](0, 1, 2, 2, 1, 3);
-  int c = ids[gl_VertexID];
-  vec4 pa = uViewProj * uModel * vec4(fetchPosition(aEdge.x), 1.0);
-  vec4 pb = uViewProj * uModel * vec4(fetchPosition(aEdge.y), 1.0);
+  int c = ids[gl_VertexID - edge * 6];
+  uvec2 ab = texelFetch(uEdges, texel(edge, textureSize(uEdges, 0).x), 0).rg;
+  vec4 pa = uViewProj * uModel * vec4(fetchPosition(ab.x), 1.0);
+  vec4 pb = uViewProj * uModel * vec4(fetchPosition(ab.y), 1.0);
   vec2 sa = pa.xy / pa.w * uViewport * 0.5;
   vec2 sb = pb.xy / pb.w * uViewport * 0.5;
   vec2 d = sb - sa;

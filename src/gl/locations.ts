@@ -2,5 +2,3 @@
 export const POSITION_LOCATION = 0;
 export const NORMAL_LOCATION = 1;
 export const COLOR_LOCATION = 2;
-/** The wireframe's per-instance edge (two vertex indices), shaders/edge.vert.glsl. */
-export const EDGE_LOCATION = 3;

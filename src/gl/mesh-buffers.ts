@@ -3,9 +3,9 @@ import type { ColorSource } from '../settings';
 import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
 
 /**
- * The mesh on the GPU: one VAO over positions, normals and the colour streams, a triangle index
- * buffer and a polygon edge index buffer (for the wireframe). Switching the colour source only
- * re-points attribute 2: nothing is uploaded again.
+ * The mesh on the GPU: one VAO over positions, normals and the colour streams and a triangle index
+ * buffer (the wireframe has its own, EdgeBuffers). Switching the colour source only re-points
+ * attribute 2; the noise colours are uploaded the first time they are shown, then kept.
  */
 export class MeshBuffers {
   readonly triangleCount: number;
@@ -16,8 +16,10 @@ export class MeshBuffers {
   private readonly vao: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
   private readonly fileColors: WebGLBuffer | null;
-  private readonly noise: WebGLBuffer;
-  readonly edges: WebGLBuffer;
+  private noise: WebGLBuffer | null = null;
+  private readonly noiseGrey: Uint8Array;
+  /** Bytes uploaded for the surface (positions, normals, colours, indices), for the memory figure. */
+  bytes = 0;
   private colorSource: ColorSource | null = null;
   private disposed = false;
 
@@ -28,14 +30,9 @@ export class MeshBuffers {
     this.attribute(POSITION_LOCATION, mesh.positions, 3, gl.FLOAT, false);
     this.attribute(NORMAL_LOCATION, mesh.normals, 3, gl.FLOAT, false);
     this.fileColors = mesh.fileColors ? this.buffer(gl.ARRAY_BUFFER, mesh.fileColors) : null;
-    // the noise grey is stored as RGBA bytes so it binds like a colour
-    const grey = new Uint8Array(mesh.noise.length * 4);
-    for (let i = 0; i < mesh.noise.length; i++) grey.fill(mesh.noise[i], i * 4, i * 4 + 3), (grey[i * 4 + 3] = 255);
-    this.noise = this.buffer(gl.ARRAY_BUFFER, grey);
+    this.noiseGrey = mesh.noise; // uploaded on first use: most views never show it
     this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.indices); // stays bound to the VAO
     gl.bindVertexArray(null);
-    this.edges = this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.edges);
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, null);
     this.triangleCount = mesh.indices.length / 3;
     this.vertexCount = mesh.positions.length / 3;
     this.edgeCount = mesh.edges.length / 2;
@@ -48,6 +45,7 @@ export class MeshBuffers {
     gl.bindBuffer(target, b);
     gl.bufferData(target, data, gl.STATIC_DRAW);
     this.buffers.push(b);
+    this.bytes += data.byteLength;
     return b;
   }
 
@@ -68,6 +66,13 @@ export class MeshBuffers {
       if (effective === 'none') {
         gl.disableVertexAttribArray(COLOR_LOCATION);
       } else {
+        if (effective === 'noise' && !this.noise) {
+          // the noise grey is stored as RGBA bytes so it binds like a colour
+          const n = this.noiseGrey;
+          const grey = new Uint8Array(n.length * 4);
+          for (let i = 0; i < n.length; i++) grey.fill(n[i], i * 4, i * 4 + 3), (grey[i * 4 + 3] = 255);
+          this.noise = this.buffer(gl.ARRAY_BUFFER, grey);
+        }
         gl.bindBuffer(gl.ARRAY_BUFFER, effective === 'file' ? this.fileColors : this.noise);
         gl.enableVertexAttribArray(COLOR_LOCATION);
         gl.vertexAttribPointer(COLOR_LOCATION, 4, gl.UNSIGNED_BYTE, true, 0, 0);

@@ -54,9 +54,16 @@ export class Renderer {
     return this.cache.compiles;
   }
 
+  /** Meshes uploaded so far, and the bytes of the surface buffers of the current one. */
+  uploads = 0;
+  get surfaceBytes(): number {
+    return this.buffers?.bytes ?? 0;
+  }
+
   /** Uploads a mesh; the old one is released only once the new one is on the GPU. */
   setMesh(mesh: MeshData): void {
     const next = new MeshBuffers(this.gl, mesh);
+    this.uploads++;
     this.buffers?.dispose();
     this.buffers = next;
     this.edges?.dispose();
@@ -164,9 +171,10 @@ export class Renderer {
     gl.uniform1f(p.uniform('uWidth'), s.wirewidth * dpr);
     gl.uniform3fv(p.uniform('uEdgeColor'), edgeColor(s));
     gl.uniform1i(p.uniform('uPositions'), 0);
+    gl.uniform1i(p.uniform('uEdges'), 1);
     this.edges.bind();
     gl.disable(gl.CULL_FACE);
-    gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, this.edges.count);
+    gl.drawArrays(gl.TRIANGLES, 0, 6 * this.edges.count);
   }
 
   /** Draws into an offscreen framebuffer of any size (Save PNG at 2x/4x) and returns its RGBA rows, bottom first. */

@@ -1,0 +1,187 @@
+// npm run bench: every figure of the performance issue, measured side by side in one run, as
+// medians with min/max, with ratios against references measured in the same run and a PASS/FAIL
+// line per target. Absolute times on shared machines vary by ±50%: read the ratios.
+import { build } from 'vite';
+import { chromium } from '@playwright/test';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { spawn } from 'node:child_process';
+import { generateAll, GENERATED } from './generate.mjs';
+import { parseFigures } from './parse-bench.mjs';
+
+const root = new URL('..', import.meta.url).pathname;
+const quick = process.argv.includes('--quick'); // fewer rounds, no 4M browser run
+
+console.log('Generating meshes (once, cached in bench/generated/)…');
+const files = await generateAll();
+
+console.log('Building parseOff for Node, the app, and the three.js peer…');
+mkdirSync(GENERATED, { recursive: true });
+const quiet = { logLevel: 'warn', configFile: false };
+await build({ ...quiet, build: { outDir: new URL('lib', GENERATED).pathname, emptyOutDir: true, lib: { entry: `${root}src/off/parse-off.ts`, formats: ['es'], fileName: () => 'parse-off.mjs' } } });
+if (!existsSync(`${root}dist/index.html`)) await build({ ...quiet, configFile: `${root}vite.config.ts`, root });
+await build({ ...quiet, build: { outDir: GENERATED.pathname, emptyOutDir: false, lib: { entry: `${root}bench/pages/three-peer.js`, formats: ['es'], fileName: () => 'three-peer.js' } } });
+const { parseOff } = await import(new URL('lib/parse-off.mjs', GENERATED));
+
+console.log('Parser (Node)…');
+const parse = await parseFigures(files, parseOff);
+
+console.log('Browser (Chromium, SwiftShader, 1024x768)…');
+const port = 4180;
+const server = spawn(process.execPath, [`${root}scripts/serve-subfolder.mjs`, root, String(port), '/'], { stdio: 'inherit' });
+await new Promise((r) => setTimeout(r, 500));
+const base = `http://127.0.0.1:${port}/`;
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined),
+  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu', '--no-first-run', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync', '--disable-quic', '--no-sandbox', '--enable-precise-memory-info'],
+});
+const ROUNDS = quick ? 3 : 5;
+
+async function page(url) {
+  const p = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
+  await p.addInitScript(() => {
+    window.longTasks = [];
+    new PerformanceObserver((l) => l.getEntries().forEach((e) => window.longTasks.push(e.duration))).observe({ type: 'longtask', buffered: true });
+  });
+  await p.goto(url);
+  return p;
+}
+
+/** Times `frame` in the page: warm-up, then rounds; median/min/max in ms. */
+async function frames(p, expr) {
+  return p.evaluate(async ([expr, rounds]) => {
+    const frame = new Function(`return (${expr})`)();
+    frame();
+    frame();
+    const t = [];
+    for (let i = 0; i < rounds; i++) {
+      const t0 = performance.now();
+      frame();
+      t.push(performance.now() - t0);
+    }
+    t.sort((a, b) => a - b);
+    return { median: t[t.length >> 1], min: t[0], max: t[t.length - 1] };
+  }, [expr, ROUNDS]);
+}
+
+const model = (f) => `../bench/generated/${f.pathname.split('/').pop()}`;
+const browserRows = {};
+
+// first frame after navigation, 1M: ours vs raw (fetch + minimal scanner + upload + draw) vs three.js
+async function firstFrame(url, ready) {
+  const t = [];
+  let longest = 0;
+  for (let i = 0; i < (quick ? 1 : 3); i++) {
+    const p = await page(url);
+    await p.waitForFunction(ready, null, { timeout: 120_000 });
+    t.push(await p.evaluate(() => window.firstFrame));
+    longest = Math.max(longest, ...(await p.evaluate(() => window.longTasks)), 0);
+    await p.close();
+  }
+  t.sort((a, b) => a - b);
+  return { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], longest };
+}
+browserRows.firstOurs = await firstFrame(`${base}dist/index.html?embed#model=${model(files.ico1m)}`, () => window.firstFrame !== undefined);
+browserRows.firstRaw = await firstFrame(`${base}bench/pages/raw.html#model=/bench/generated/ico-1m.off`, () => window.firstFrame !== undefined);
+browserRows.firstThree = await firstFrame(`${base}bench/pages/three.html#model=/bench/generated/ico-1m.off`, () => window.firstFrame !== undefined);
+console.log('  first frames done');
+
+// frame times at 1M: raw constant colour; ours Phong, Gouraud, overlay; three.js Phong and wireframe
+{
+  const raw = await page(`${base}bench/pages/raw.html`);
+  await raw.evaluate(() => window.rawBench.load('/bench/generated/ico-1m.off'));
+  browserRows.raw = await frames(raw, '() => window.rawBench.frame()');
+  await raw.close();
+
+  const ours = await page(`${base}dist/index.html?embed#model=${model(files.ico1m)}`);
+  await ours.waitForFunction(() => window.firstFrame !== undefined, null, { timeout: 120_000 });
+  const frameExpr = '() => { const v = window.shadingLab.viewer; v.render(); const gl = v.renderer.gl; gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4)); }';
+  browserRows.phong = await frames(ours, frameExpr);
+  const before = await ours.evaluate(() => window.shadingLab.viewer.renderStats);
+  await ours.evaluate(() => window.shadingLab.viewer.set({ shading: 'gouraud' }));
+  browserRows.gouraud = await frames(ours, frameExpr);
+  await ours.evaluate(() => window.shadingLab.viewer.set({ shading: 'phong', wire: 'overlay' }));
+  browserRows.overlay = await frames(ours, frameExpr);
+  await ours.evaluate(() => window.shadingLab.viewer.set({ wire: 'off' }));
+  browserRows.phong2 = await frames(ours, frameExpr); // the solid frame again, right beside the overlay
+  // switching between used modes: nothing compiled, nothing uploaded
+  const switching = await ours.evaluate(() => {
+    const v = window.shadingLab.viewer;
+    const s0 = v.renderStats;
+    for (const shading of ['gouraud', 'phong', 'gouraud', 'phong']) { v.set({ shading }); v.render(); }
+    const s1 = v.renderStats;
+    return { compiles: s1.compiles - s0.compiles, uploads: s1.uploads - s0.uploads, surfaceBytes: s1.surfaceBytes, triangles: v.stats.triangles };
+  });
+  browserRows.switching = { ...switching, variantsBefore: before.compiles };
+  // idle: no frames when nothing changes
+  browserRows.idle = await ours.evaluate(async () => {
+    const v = window.shadingLab.viewer;
+    await v.ready();
+    const f0 = v.frame;
+    await new Promise((r) => setTimeout(r, 1000));
+    return v.frame - f0;
+  });
+  browserRows.heap = await ours.evaluate(() => performance.memory?.usedJSHeapSize ?? 0);
+  await ours.close();
+
+  const three = await page(`${base}bench/pages/three.html`);
+  await three.evaluate(() => window.threeBench.load('/bench/generated/ico-1m.off'));
+  browserRows.threePhong = await frames(three, '() => window.threeBench.frame()');
+  browserRows.threeBytes = await three.evaluate(() => window.threeBench.bytesPerTriangle());
+  await three.evaluate(() => window.threeBench.mode(true));
+  browserRows.threeWire = await frames(three, '() => window.threeBench.frame()');
+  await three.close();
+  console.log('  frame times done');
+}
+await browser.close();
+server.kill();
+
+// ---- report ----
+const f = (t) => (t ? `${t.median.toFixed(0)} ms (${t.min.toFixed(0)}–${t.max.toFixed(0)})` : '–');
+const x = (a, b) => (a && b ? a.median / b.median : NaN);
+const lines = [];
+const out = (s = '') => lines.push(s);
+out(`Shading Lab benchmark, ${new Date().toISOString()}, node ${process.version}, ${quick ? 'quick' : 'full'} run`);
+out('');
+out('| parse | size | parseOff | minimal scanner | ratio | split+parseFloat | Online3DViewer | O3DV / ours |');
+out('|---|---|---|---|---|---|---|---|');
+for (const r of parse) {
+  out(`| ${r.name} | ${r.mb.toFixed(1)} MB | ${f(r.ours)} (${(r.mb / (r.ours.median / 1000)).toFixed(0)} MB/s) | ${f(r.minimal)} | ${r.minimal ? x(r.ours, r.minimal).toFixed(2) + 'x' : '–'} | ${f(r.split)} | ${f(r.peer)} | ${r.peer ? (r.peer.median / r.ours.median).toFixed(1) + 'x' : '–'} |`);
+}
+const b = browserRows;
+const solid = { median: Math.min(b.phong.median, b.phong2.median), min: Math.min(b.phong.min, b.phong2.min), max: Math.max(b.phong.max, b.phong2.max) };
+out('');
+out('| frame, 1M triangles, 1024x768 | time | vs raw constant colour |');
+out('|---|---|---|');
+out(`| raw WebGL2, constant colour | ${f(b.raw)} | 1.00x |`);
+out(`| ours, Phong shading | ${f(solid)} | ${x(solid, b.raw).toFixed(2)}x |`);
+out(`| ours, Gouraud shading | ${f(b.gouraud)} | ${x(b.gouraud, b.raw).toFixed(2)}x |`);
+out(`| ours, wireframe overlay | ${f(b.overlay)} | ${x(b.overlay, b.raw).toFixed(2)}x (${x(b.overlay, solid).toFixed(2)}x our solid frame) |`);
+out(`| three.js MeshPhongMaterial | ${f(b.threePhong)} | ${x(b.threePhong, b.raw).toFixed(2)}x |`);
+out(`| three.js wireframe: true | ${f(b.threeWire)} | ${x(b.threeWire, b.raw).toFixed(2)}x (${x(b.threeWire, b.threePhong).toFixed(2)}x its solid frame) |`);
+out('');
+out('| first frame after navigation, 1M OFF | time | vs raw page | longest main-thread task |');
+out('|---|---|---|---|');
+out(`| raw: fetch + minimal scanner + upload + constant-colour draw | ${f(b.firstRaw)} | 1.00x | ${b.firstRaw.longest.toFixed(0)} ms |`);
+out(`| ours (worker parse, Phong) | ${f(b.firstOurs)} | ${x(b.firstOurs, b.firstRaw).toFixed(2)}x | ${b.firstOurs.longest.toFixed(0)} ms |`);
+out(`| three.js + split-based parse | ${f(b.firstThree)} | ${x(b.firstThree, b.firstRaw).toFixed(2)}x | ${b.firstThree.longest.toFixed(0)} ms |`);
+const bpt = b.switching.surfaceBytes / b.switching.triangles;
+out('');
+out(`GPU memory, surface: ${bpt.toFixed(1)} bytes/triangle (three.js indexed geometry: ${b.threeBytes.toFixed(1)}). JS heap after load: ${(b.heap / 1e6).toFixed(0)} MB.`);
+out(`Switching Gouraud/Phong 4 times on the 1M mesh: ${b.switching.compiles} compiles, ${b.switching.uploads} uploads. Idle viewer for 1 s: ${b.idle} frames.`);
+out('');
+const r1m = parse.find((r) => r.name === '1M');
+const r4m = parse.find((r) => r.name === '4M');
+const target = (ok, text) => out(`${ok ? 'PASS' : 'FAIL'}  ${text}`);
+target(x(r1m.ours, r1m.minimal) <= 1.3 && x(r4m.ours, r4m.minimal) <= 1.3, `parser ≤ 1.3x minimal scanner: 1M ${x(r1m.ours, r1m.minimal).toFixed(2)}x, 4M ${x(r4m.ours, r4m.minimal).toFixed(2)}x`);
+target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
+target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
+target(x(b.firstOurs, b.firstRaw) <= 1.1, `first frame ≤ 1.1x the minimal page: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x`);
+target(x(solid, b.raw) <= 1.15, `Phong frame ≤ 1.15x constant colour: ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(x(b.overlay, solid) <= 1.5, `wireframe overlay ≤ 1.5x the solid frame: ${x(b.overlay, solid).toFixed(2)}x (three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
+target(bpt <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(1)}`);
+target(b.switching.compiles === 0 && b.switching.uploads === 0, `switching modes: no recompile, no re-upload (${b.switching.compiles} compiles, ${b.switching.uploads} uploads)`);
+target(b.idle === 0, `idle viewer draws nothing: ${b.idle} frames in 1 s`);
+const text = lines.join('\n');
+console.log('\n' + text);
+writeFileSync(new URL('last-run.md', GENERATED), text + '\n');
