@@ -1,6 +1,7 @@
 import type { MeshData } from '../mesh/mesh-data';
 import type { ColorSource } from '../settings';
 import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
+import { packNormals } from '../mesh/pack-normals';
 
 /**
  * The mesh on the GPU: one VAO over positions, normals and the colour streams and a triangle index
@@ -28,7 +29,8 @@ export class MeshBuffers {
     this.vao = gl.createVertexArray()!;
     gl.bindVertexArray(this.vao);
     this.attribute(POSITION_LOCATION, mesh.positions, 3, gl.FLOAT, false);
-    this.attribute(NORMAL_LOCATION, mesh.normals, 3, gl.FLOAT, false);
+    // 4 bytes a normal instead of 12: the surface fits in 20 bytes a triangle
+    this.attribute(NORMAL_LOCATION, packNormals(mesh.normals), 4, gl.INT_2_10_10_10_REV, true);
     this.fileColors = mesh.fileColors ? this.buffer(gl.ARRAY_BUFFER, mesh.fileColors) : null;
     this.noiseGrey = mesh.noise; // uploaded on first use: most views never show it
     this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.indices); // stays bound to the VAO
@@ -49,7 +51,7 @@ export class MeshBuffers {
     return b;
   }
 
-  private attribute(loc: number, data: Float32Array, size: number, type: number, normalized: boolean): void {
+  private attribute(loc: number, data: ArrayBufferView, size: number, type: number, normalized: boolean): void {
     const gl = this.gl;
     this.buffer(gl.ARRAY_BUFFER, data);
     gl.enableVertexAttribArray(loc);
@@ -60,7 +62,8 @@ export class MeshBuffers {
   bind(source: ColorSource): void {
     const gl = this.gl;
     gl.bindVertexArray(this.vao);
-    const effective = source === 'file' && !this.fileColors ? 'none' : source;
+    // 'normal' computes the albedo in the shader: the attribute is not read
+    const effective = (source === 'file' && !this.fileColors) || source === 'normal' ? 'none' : source;
     if (effective !== this.colorSource) {
       this.colorSource = effective;
       if (effective === 'none') {

@@ -3,10 +3,12 @@ import { triangulate } from './triangulate';
 import { normalizeAll, vertexNormals } from './normals';
 import { polygonEdges } from './edges';
 import { fractalNoise } from './noise';
+import { quantizeNormals } from './pack-normals';
 
 /** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
 export interface MeshData {
   positions: Float32Array;
+  /** Unit normals, snapped to the 10-bit grid the GPU stores them on (see pack-normals.ts). */
   normals: Float32Array;
   /** RGBA 0..255 per vertex: the file's vertex colours, or its face colours spread per face. */
   fileColors?: Uint8Array;
@@ -83,6 +85,7 @@ export function prepareMesh(off: OffMesh): MeshData {
     fileColors = c;
     colors = 'face';
   }
+  quantizeNormals(normals); // what the GPU's packed 10:10:10 normals decode to
   const { center, radius } = bounds(positions);
   const noise = new Uint8Array(positions.length / 3);
   // noise on the normalised shape, so its grain is the same for every model size

@@ -105,7 +105,8 @@ describe('normals', () => {
     let found = 0;
     for (let v = 0; v < off.vertexCount; v++) {
       if (off.positions[v * 3] > 0 && off.positions[v * 3 + 1] > 0 && off.positions[v * 3 + 2] > 0 && m.stats.colors === 'none') {
-        for (let c = 0; c < 3; c++) expect(m.normals[v * 3 + c]).toBeCloseTo(1 / Math.sqrt(3), 5);
+        // (to the 1/511 grid the normals are stored on)
+        for (let c = 0; c < 3; c++) expect(m.normals[v * 3 + c]).toBeCloseTo(1 / Math.sqrt(3), 3);
         found++;
       }
     }
@@ -141,5 +142,18 @@ describe('edges and mesh data', () => {
     expect(max).toBeCloseTo(m.radius, 6);
     for (const g of m.noise.subarray(0, 50)) expect(g).toBeGreaterThanOrEqual(0);
     expect(new Set(m.noise).size).toBeGreaterThan(20); // noise varies over the surface
+  });
+});
+
+describe('packed normals', () => {
+  it('10:10:10 snorm: the quantised floats pack back to the same bits and stay unit length within 0.3%', async () => {
+    const { packNormals, quantizeNormals } = await import('../../src/mesh/pack-normals');
+    const n = new Float32Array([0, 0, 1, 0.6, -0.8, 0, -1, 0, 0, 0.577, 0.577, -0.577]);
+    const bits = packNormals(n);
+    quantizeNormals(n);
+    expect(Array.from(packNormals(n))).toEqual(Array.from(bits));
+    expect(bits[0]).toBe(511 << 20);
+    expect(bits[2]).toBe((-511 & 1023) | 0);
+    for (let i = 0; i < n.length; i += 3) expect(Math.abs(Math.hypot(n[i], n[i + 1], n[i + 2]) - 1)).toBeLessThan(0.003);
   });
 });
