@@ -379,17 +379,13 @@ export class Viewer extends EventTarget {
 
   /** Gives the WebGL context back (off-screen viewers: browsers keep only about 16 alive). */
   suspend(): void {
-    const gl = this.renderer?.gl;
-    if (gl && !gl.isContextLost()) (this.loseExt ??= gl.getExtension('WEBGL_lose_context'))?.loseContext();
+    this.renderer?.releaseContext();
   }
 
   /** Takes a context again after suspend(); everything is rebuilt from the kept mesh data. */
   resume(): void {
-    const gl = this.renderer?.gl;
-    if (gl && gl.isContextLost()) this.loseExt?.restoreContext();
+    this.renderer?.reacquireContext();
   }
-
-  private loseExt: WEBGL_lose_context | null = null;
 
   private readonly onLost = (e: Event): void => {
     e.preventDefault(); // without this the browser never restores the context
@@ -413,7 +409,7 @@ export class Viewer extends EventTarget {
     this.canvas.removeEventListener('webglcontextlost', this.onLost);
     this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
     this.renderer?.dispose();
-    this.renderer?.gl.getExtension('WEBGL_lose_context')?.loseContext();
+    this.renderer?.releaseContext(); // frees the context at once instead of waiting for garbage collection
     this.renderer = null;
     for (const w of this.idleWaiters.splice(0)) w();
     this.root.remove();

@@ -108,7 +108,11 @@ export class Renderer {
     gl.viewport(0, 0, width, height);
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    if (!this.buffers) return;
+    if (!this.buffers) {
+      // no mesh yet (it is still loading): compile the programs now, off the first frame's path
+      for (const p of panes) this.cache.get(VERT, FRAG, surfaceDefines(p.settings));
+      return;
+    }
     const many = panes.length > 1;
     if (many) gl.enable(gl.SCISSOR_TEST);
     for (const p of panes) {
@@ -208,6 +212,18 @@ export class Renderer {
     const out = new Uint8Array(width * height * 4);
     this.gl.readPixels(0, 0, width, height, this.gl.RGBA, this.gl.UNSIGNED_BYTE, out);
     return out;
+  }
+
+  private loseExt: WEBGL_lose_context | null = null;
+
+  /** Loses the context on purpose (WEBGL_lose_context), freeing it for other viewers. */
+  releaseContext(): void {
+    if (!this.gl.isContextLost()) (this.loseExt ??= this.gl.getExtension('WEBGL_lose_context'))?.loseContext();
+  }
+
+  /** Asks for the context back after releaseContext(); `webglcontextrestored` follows, then restore(). */
+  reacquireContext(): void {
+    if (this.gl.isContextLost()) this.loseExt?.restoreContext();
   }
 
   /** After webglcontextrestored: every GPU object is rebuilt from the kept mesh data and sources. */
