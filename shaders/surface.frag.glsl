@@ -4,6 +4,12 @@ in vec3 vWorldPos;
 in vec3 vNormal;
 in vec3 vVertexColor;
 SHADED_COLOR in vec3 vColor;
+#if WIRE
+in vec3 vBary;
+flat in uint vSides;
+uniform vec3 uEdgeColor;
+uniform float uWireHalfWidth; // device pixels
+#endif
 
 #include "lib/scene.glsl"
 
@@ -37,5 +43,17 @@ void main() {
 #else
   vec3 n = fragmentNormal();
   fragColor = vec4(phongIllumination(n, vWorldPos, albedoOf(vVertexColor, n)), 1.0);
+#endif
+#if WIRE
+  // The wireframe in the surface pass: the distance to each side in pixels is the barycentric
+  // coordinate of the opposite corner over its screen-space gradient. Only polygon sides count
+  // (a quad's diagonal is not one); hidden edges are hidden by the surface's own depth test.
+  vec3 gx = dFdx(vBary), gy = dFdy(vBary);
+  vec3 px = vBary / max(sqrt(gx * gx + gy * gy), vec3(1e-8));
+  float d = 1e9;
+  if ((vSides & 1u) != 0u) d = min(d, px.z); // side corner 0 → 1, opposite corner 2
+  if ((vSides & 2u) != 0u) d = min(d, px.x); // side 1 → 2
+  if ((vSides & 4u) != 0u) d = min(d, px.y); // side 2 → 0
+  if (d < uWireHalfWidth) fragColor = vec4(uEdgeColor, 1.0);
 #endif
 }

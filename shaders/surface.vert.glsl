@@ -1,4 +1,8 @@
+#if WIRE
+#include "lib/pull.glsl"
+#else
 #include "lib/attributes.glsl"
+#endif
 #include "lib/varyings.glsl"
 
 uniform mat4 uModel;
@@ -12,6 +16,10 @@ out vec3 vWorldPos;
 out vec3 vNormal;
 out vec3 vVertexColor;
 SHADED_COLOR out vec3 vColor;
+#if WIRE
+out vec3 vBary;
+flat out uint vSides;
+#endif
 
 #if GOURAUD || FLAT
 #include "lib/lighting.glsl"
@@ -19,6 +27,9 @@ SHADED_COLOR out vec3 vColor;
 #endif
 
 void main() {
+#if WIRE
+  vSides = pullVertex(vBary);
+#endif
   vec3 position = aPosition;
 #if ANIMATE
   // a travelling wave along the normal; the normals are left as they are (an approximation)

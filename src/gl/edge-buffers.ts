@@ -1,5 +1,4 @@
-/** Texture width for data fetched by index (height grows with the count). */
-const TEX_WIDTH = 2048;
+import { dataTexture } from './data-texture';
 
 /**
  * The wireframe's GPU side: the polygon edges (two vertex indices per texel, RG32UI) and the
@@ -16,30 +15,8 @@ export class EdgeBuffers {
   constructor(private readonly gl: WebGL2RenderingContext, positions: Float32Array, edges: Uint32Array) {
     this.count = edges.length / 2;
     this.vao = gl.createVertexArray()!; // empty: WebGL2 still wants one bound
-    this.positions = this.texture(positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
-    this.edges = this.texture(edges, 2, gl.RG32UI, gl.RG_INTEGER, gl.UNSIGNED_INT);
-  }
-
-  private texture(data: Float32Array | Uint32Array, comps: number, internal: number, format: number, type: number): WebGLTexture {
-    const gl = this.gl;
-    const n = data.length / comps;
-    const w = Math.min(TEX_WIDTH, Math.max(1, n));
-    const h = Math.max(1, Math.ceil(n / w));
-    let texels = data;
-    if (w * h * comps !== data.length) {
-      texels = new (data.constructor as Float32ArrayConstructor | Uint32ArrayConstructor)(w * h * comps);
-      texels.set(data);
-    }
-    const t = gl.createTexture()!;
-    gl.bindTexture(gl.TEXTURE_2D, t);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-    gl.texImage2D(gl.TEXTURE_2D, 0, internal, w, h, 0, format, type, texels);
-    gl.bindTexture(gl.TEXTURE_2D, null);
-    return t;
+    this.positions = dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
+    this.edges = dataTexture(gl, edges, 2, gl.RG32UI, gl.RG_INTEGER, gl.UNSIGNED_INT);
   }
 
   /** Binds the empty VAO, the positions on unit 0 and the edges on unit 1; the caller draws 6 × count vertices. */

@@ -5,6 +5,7 @@ import { surfaceDefines, allSurfaceVariants } from '../shading/variants';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers } from './mesh-buffers';
 import { EdgeBuffers } from './edge-buffers';
+import { PullBuffers, PULL_UNITS } from './pull-buffers';
 import { ProgramCache } from './program-cache';
 import type { Program } from './program';
 
@@ -38,6 +39,8 @@ export class Renderer {
   private cache: ProgramCache;
   private buffers: MeshBuffers | null = null;
   private edges: EdgeBuffers | null = null;
+  private boundary: EdgeBuffers | null = null;
+  private pull: PullBuffers | null = null;
   private mesh: MeshData | null = null;
   private readonly sources: Record<string, string>;
 
@@ -66,8 +69,7 @@ export class Renderer {
     this.uploads++;
     this.buffers?.dispose();
     this.buffers = next;
-    this.edges?.dispose();
-    this.edges = null; // built on first use: a viewer that never shows the wireframe pays nothing
+    this.disposeWire();
     this.mesh = mesh;
   }
 
@@ -131,42 +133,57 @@ export class Renderer {
     if (s.cull) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
-    const hasEdges = s.wire !== 'off' && this.buffers!.edgeCount > 0;
-    // Edges over faces: push the faces back by a slope-scaled depth offset, so a visible edge always
-    // wins the depth test against the faces it lies on (no z-fighting) and hidden ones still lose.
-    if (hasEdges) {
+    const mesh = this.mesh!;
+    const wire = this.buffers!.edgeCount > 0 ? s.wire : 'off';
+    // The overlay draws interior edges inside the surface pass (WIRE variant); only the border of an
+    // open mesh, which has a face on one side alone, is drawn as quads on top, over faces pushed
+    // back by a slope-scaled depth offset so a visible edge always wins the depth test.
+    const quads = wire === 'only' ? 'all' : wire === 'overlay' && mesh.boundaryEdges.length > 0 ? 'boundary' : null;
+    if (quads) {
       gl.enable(gl.POLYGON_OFFSET_FILL);
       gl.polygonOffset(1, 1);
     }
-    if (s.wire !== 'only') this.drawSurface(s, m, time);
+    if (wire !== 'only') this.drawSurface(s, m, time, dpr);
     else if (!s.backedges) {
       // hidden-line removal: the surface in the depth buffer only
       gl.colorMask(false, false, false, false);
-      this.drawSurface(s, m, time);
+      this.drawSurface({ ...s, wire: 'off' }, m, time, dpr);
       gl.colorMask(true, true, true, true);
     }
     gl.disable(gl.POLYGON_OFFSET_FILL);
-    if (hasEdges) {
-      if (s.wire === 'only' && s.backedges) gl.disable(gl.DEPTH_TEST);
-      this.drawEdges(s, m, width, height, dpr);
+    if (quads) {
+      if (wire === 'only' && s.backedges) gl.disable(gl.DEPTH_TEST);
+      this.drawEdges(s, m, width, height, dpr, quads);
     }
   }
 
-  private drawSurface(s: Settings, m: FrameMatrices, time: number): void {
+  private drawSurface(s: Settings, m: FrameMatrices, time: number, dpr: number): void {
     const gl = this.gl;
     const buffers = this.buffers!;
     const p = this.cache.get(VERT, FRAG, surfaceDefines(s));
     gl.useProgram(p.program);
     setUniforms(gl, p, s, m, time, this.mesh?.radius ?? 1);
+    if (s.wire === 'overlay' && buffers.triangleCount > 0) {
+      this.pull ??= new PullBuffers(gl, this.mesh!);
+      this.pull.bind(s.colors);
+      for (const [name, unit] of Object.entries(PULL_UNITS)) gl.uniform1i(p.uniform(`uPull${name[0].toUpperCase()}${name.slice(1)}`), unit);
+      gl.uniform3fv(p.uniform('uEdgeColor'), edgeColor(s));
+      gl.uniform1f(p.uniform('uWireHalfWidth'), (s.wirewidth * dpr) / 2);
+      gl.drawArrays(gl.TRIANGLES, 0, this.pull.corners);
+      return;
+    }
     buffers.bind(s.colors);
     if (buffers.triangleCount > 0) gl.drawElements(gl.TRIANGLES, buffers.triangleCount * 3, gl.UNSIGNED_INT, 0);
     else gl.drawArrays(gl.POINTS, 0, buffers.vertexCount); // a point cloud
   }
 
-  private drawEdges(s: Settings, m: FrameMatrices, width: number, height: number, dpr: number): void {
+  private drawEdges(s: Settings, m: FrameMatrices, width: number, height: number, dpr: number, which: 'all' | 'boundary'): void {
     const gl = this.gl;
-    if (!this.edges && this.mesh) this.edges = new EdgeBuffers(gl, this.mesh.positions, this.mesh.edges);
-    if (!this.edges) return;
+    const mesh = this.mesh!;
+    // built on first use: a viewer that never shows the wireframe pays nothing
+    const edges = which === 'all'
+      ? (this.edges ??= new EdgeBuffers(gl, mesh.positions, mesh.edges))
+      : (this.boundary ??= new EdgeBuffers(gl, mesh.positions, mesh.boundaryEdges));
     const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
     gl.useProgram(p.program);
     gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
@@ -176,9 +193,9 @@ export class Renderer {
     gl.uniform3fv(p.uniform('uEdgeColor'), edgeColor(s));
     gl.uniform1i(p.uniform('uPositions'), 0);
     gl.uniform1i(p.uniform('uEdges'), 1);
-    this.edges.bind();
+    edges.bind();
     gl.disable(gl.CULL_FACE);
-    gl.drawArrays(gl.TRIANGLES, 0, 6 * this.edges.count);
+    gl.drawArrays(gl.TRIANGLES, 0, 6 * edges.count);
   }
 
   /** Draws into an offscreen framebuffer of any size (Save PNG at 2x/4x) and returns its RGBA rows, bottom first. */
@@ -230,15 +247,21 @@ export class Renderer {
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
     this.buffers = null;
-    this.edges = null;
+    this.edges = this.boundary = this.pull = null; // their GL objects went with the old context
     if (this.mesh) this.setMesh(this.mesh);
+  }
+
+  private disposeWire(): void {
+    this.edges?.dispose();
+    this.boundary?.dispose();
+    this.pull?.dispose();
+    this.edges = this.boundary = this.pull = null;
   }
 
   dispose(): void {
     this.buffers?.dispose();
     this.buffers = null;
-    this.edges?.dispose();
-    this.edges = null;
+    this.disposeWire();
     this.cache.dispose();
     this.mesh = null;
   }

@@ -7,7 +7,7 @@ export type WorkerReply =
 
 /** The buffers of a MeshData, for postMessage's transfer list (moved, not copied). */
 export function meshTransferables(m: MeshData): ArrayBuffer[] {
-  const views = [m.positions, m.normals, m.fileColors, m.noise, m.indices, m.edges];
+  const views = [m.positions, m.normals, m.fileColors, m.noise, m.indices, m.edges, m.boundaryEdges, m.sideFlags];
   const out = new Set<ArrayBuffer>();
   for (const v of views) if (v && v.buffer instanceof ArrayBuffer) out.add(v.buffer);
   return [...out];

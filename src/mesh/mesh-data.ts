@@ -1,7 +1,7 @@
 import type { OffMesh } from '../off/off-mesh';
 import { triangulate } from './triangulate';
 import { normalizeAll, vertexNormals } from './normals';
-import { polygonEdges } from './edges';
+import { edgeSets, triangleSideFlags } from './edges';
 import { fractalNoise } from './noise';
 import { quantizeNormals } from './pack-normals';
 
@@ -18,6 +18,10 @@ export interface MeshData {
   indices: Uint32Array;
   /** Polygon edges as vertex pairs (no triangulation diagonals). */
   edges: Uint32Array;
+  /** The edges used by only one polygon (the border of an open mesh). */
+  boundaryEdges: Uint32Array;
+  /** Per triangle, which of its sides are polygon sides (bits 0..2, see triangleSideFlags). */
+  sideFlags: Uint8Array;
   /** Bounding-box centre (in `positions` space) and the radius around it that holds every vertex. */
   center: [number, number, number];
   radius: number;
@@ -52,7 +56,8 @@ export function prepareMesh(off: OffMesh): MeshData {
   }
   let positions = off.positions;
   let indices = tri.indices;
-  let edges = polygonEdges(off.faceStarts, off.faceIndices);
+  let { edges, boundary } = edgeSets(off.faceStarts, off.faceIndices);
+  let sideFlags = triangleSideFlags(tri.indices, tri.triangleFace, off.faceStarts, off.faceIndices);
   let fileColors: Uint8Array | undefined;
   let colors: MeshStats['colors'] = 'none';
   if (off.vertexColors) {
@@ -78,8 +83,11 @@ export function prepareMesh(off: OffMesh): MeshData {
     const cornerStarts = off.faceStarts;
     const identity = new Uint32Array(nc);
     for (let k = 0; k < nc; k++) identity[k] = k;
-    indices = triangulate(p, cornerStarts, identity).indices;
+    const split = triangulate(p, cornerStarts, identity);
+    indices = split.indices;
+    sideFlags = triangleSideFlags(indices, split.triangleFace, cornerStarts, identity);
     edges = remapEdges(edges, corners, off.vertexCount);
+    boundary = remapEdges(boundary, corners, off.vertexCount);
     positions = p;
     normals = n;
     fileColors = c;
@@ -98,7 +106,7 @@ export function prepareMesh(off: OffMesh): MeshData {
     noise[i] = Math.round(255 * Math.min(1, Math.max(0.15, g)));
   }
   return {
-    positions, normals, fileColors, noise, indices, edges, center, radius,
+    positions, normals, fileColors, noise, indices, edges, boundaryEdges: boundary, sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: edges.length / 2,
       degenerateFaces: degenerate, colors, normalsFromFile: fromFile,

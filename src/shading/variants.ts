@@ -3,10 +3,10 @@ import type { Defines } from './assemble';
 
 /** Every 0/1 flag the surface shaders know, always defined (tested with #if, never #ifdef). */
 export const SURFACE_FLAGS = [
-  'GOURAUD', 'FLAT', 'FACET', 'BLINN', 'TOON', 'COLOR_NORMAL', 'ANIMATE', 'DEBUG_NORMAL', 'DEBUG_LIGHT', 'DEBUG_VIEW',
+  'GOURAUD', 'FLAT', 'FACET', 'BLINN', 'TOON', 'COLOR_NORMAL', 'ANIMATE', 'DEBUG_NORMAL', 'DEBUG_LIGHT', 'DEBUG_VIEW', 'WIRE',
 ] as const;
 
-type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug'>;
+type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'>;
 
 const bit = (b: boolean): 0 | 1 => (b ? 1 : 0);
 
@@ -23,6 +23,8 @@ export function surfaceDefines(s: VariantSettings): Defines {
     DEBUG_NORMAL: bit(s.debug === 'normal'),
     DEBUG_LIGHT: bit(s.debug === 'light'),
     DEBUG_VIEW: bit(s.debug === 'view'),
+    // the overlay wireframe is drawn inside the surface pass (edges alone use the edge program)
+    WIRE: bit(s.wire === 'overlay'),
   };
 }
 
@@ -35,6 +37,7 @@ export function allSurfaceVariants(): Defines[] {
         for (const colors of ['file', 'normal'] as const)
           for (const anim of [false, true])
             for (const debug of ['none', 'normal', 'light', 'view'] as const)
-              out.push(surfaceDefines({ shading, specular, toon, colors, anim, debug }));
+              for (const wire of ['off', 'overlay'] as const)
+                out.push(surfaceDefines({ shading, specular, toon, colors, anim, debug, wire }));
   return out;
 }

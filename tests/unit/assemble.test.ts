@@ -37,7 +37,7 @@ describe('shader assembly', () => {
   });
   it('variant keys are canonical', () => {
     expect(variantKey({ B: 1, A: 0 })).toBe(variantKey({ A: 0, B: 1 }));
-    const base = { shading: 'phong', specular: 'phong', toon: 0, colors: 'file', anim: false, debug: 'none' } as const;
+    const base = { shading: 'phong', specular: 'phong', toon: 0, colors: 'file', anim: false, debug: 'none', wire: 'off' } as const;
     expect(variantKey(surfaceDefines({ ...base, shading: 'gouraud' }))).not.toBe(variantKey(surfaceDefines(base)));
   });
   it('the real shaders assemble for every variant, with every flag defined', () => {

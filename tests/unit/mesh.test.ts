@@ -157,3 +157,25 @@ describe('packed normals', () => {
     for (let i = 0; i < n.length; i += 3) expect(Math.abs(Math.hypot(n[i], n[i + 1], n[i + 2]) - 1)).toBeLessThan(0.003);
   });
 });
+
+describe('wireframe data', () => {
+  it('a quad split in two: the diagonal is flagged as no polygon side, the four sides are', async () => {
+    const { triangleSideFlags, edgeSets } = await import('../../src/mesh/edges');
+    const p = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0]);
+    const starts = Uint32Array.of(0, 4);
+    const idx = Uint32Array.of(0, 1, 2, 3);
+    const t = triangulate(p, starts, idx);
+    const flags = triangleSideFlags(t.indices, t.triangleFace, starts, idx);
+    let sides = 0;
+    for (let k = 0; k < 2; k++) for (let b = 0; b < 3; b++) if (flags[k] & (1 << b)) sides++;
+    expect(sides).toBe(4); // 6 triangle sides, 2 of them the shared diagonal
+    expect(edgeSets(starts, idx).boundary.length / 2).toBe(4); // an open quad: all four are boundary
+  });
+  it('a closed cube has no boundary edges; triangles of a triangle mesh have all sides flagged', () => {
+    const m = prepareMesh(parseOff(readFileSync(join(__dirname, '../../public/models/cube.off'))));
+    expect(m.boundaryEdges.length).toBe(0);
+    const s = prepareMesh(parseOff(readFileSync(join(__dirname, '../../public/models/sphere-low.off'))));
+    expect(Array.from(new Set(s.sideFlags))).toEqual([7]);
+    expect(Array.from(m.sideFlags).every((f) => f !== 0 && f !== 7)).toBe(true);
+  });
+});
