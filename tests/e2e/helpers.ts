@@ -9,6 +9,9 @@ import { RayCaster, toByte, type Hit, type Material, type Scene, type V3 } from 
 export async function openApp(page: Page, hash: string): Promise<void> {
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
+  // a new hash on the same page is a same-document navigation that would race the hashchange
+  // handler: load the page afresh every time
+  if (page.url() !== 'about:blank') await page.goto('about:blank');
   await page.goto(`./#${hash}`);
   await page.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
   await page.evaluate(() => (window as any).shadingLab.viewer.ready());
