@@ -124,6 +124,12 @@ console.log('  first frames done');
   browserRows.heap = await ours.evaluate(() => performance.memory?.usedJSHeapSize ?? 0);
   await ours.close();
 
+  // the compare layout: 4 panes of the 100k mesh, one frame per light drag event
+  const grid = await page(`${base}dist/index.html?embed#model=${model(files.ico100k)}&layout=compare&panes=gouraud,phong,blinn,toon`);
+  await grid.waitForFunction(() => window.firstFrame !== undefined, null, { timeout: 120_000 });
+  browserRows.grid = await frames(grid, frameExpr.replace('v.render();', 'v.set({ light: [Math.random() * 90, 30] }); v.render();'));
+  await grid.close();
+
   const three = await page(`${base}bench/pages/three.html`);
   await three.evaluate(() => window.threeBench.load('/bench/generated/ico-1m.off'));
   browserRows.threePhong = await frames(three, '() => window.threeBench.frame()');
@@ -158,6 +164,7 @@ out(`| ours, Phong shading | ${f(solid)} | ${x(solid, b.raw).toFixed(2)}x |`);
 out(`| ours, Gouraud shading | ${f(b.gouraud)} | ${x(b.gouraud, b.raw).toFixed(2)}x |`);
 out(`| ours, wireframe overlay | ${f(b.overlay)} | ${x(b.overlay, b.raw).toFixed(2)}x (${x(b.overlay, solid).toFixed(2)}x our solid frame) |`);
 out(`| three.js MeshPhongMaterial | ${f(b.threePhong)} | ${x(b.threePhong, b.raw).toFixed(2)}x |`);
+out(`| ours, compare layout, 4 panes of the 100k mesh, light moved every frame | ${f(b.grid)} | ${(1000 / b.grid.median).toFixed(1)} frames/s |`);
 out(`| three.js wireframe: true | ${f(b.threeWire)} | ${x(b.threeWire, b.raw).toFixed(2)}x (${x(b.threeWire, b.threePhong).toFixed(2)}x its solid frame) |`);
 out('');
 out('| first frame after navigation, 1M OFF | time | vs raw page | longest main-thread task |');

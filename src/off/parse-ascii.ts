@@ -4,9 +4,13 @@ import type { VertexLayout } from './header';
 import type { WarningSet } from './off-mesh';
 import { writeColormap, writeGrey, writeRgba } from './color';
 
-/** Parsed data before recentring (positions still in float64). */
+/**
+ * Parsed data before recentring. Positions are stored in float32 relative to `base` (the first
+ * vertex, kept in float64), so a mesh far from the origin keeps its precision without a float64 copy.
+ */
 export interface RawMesh {
-  positions: Float64Array;
+  positions: Float32Array;
+  base: [number, number, number];
   vertexCount: number;
   faceStarts: Uint32Array;
   faceIndices: Uint32Array;
@@ -62,7 +66,8 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   const { nv, nf } = counts;
   const dim = layout.dim;
   const need = dim + (layout.normal ? 3 : 0) + (layout.texcoord ? 2 : 0);
-  const positions = new Float64Array(nv * 3);
+  const positions = new Float32Array(nv * 3);
+  const base: [number, number, number] = [0, 0, 0];
   const normals = layout.normal ? new Float32Array(nv * 3) : undefined;
   let colors = layout.color ? new Float32Array(nv * 4) : undefined;
   let badVertex: Uint8Array | undefined;
@@ -113,9 +118,14 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
       y /= w;
       z /= w;
     }
-    positions[i * 3] = x;
-    positions[i * 3 + 1] = y;
-    positions[i * 3 + 2] = z;
+    if (i === 0 && Number.isFinite(x + y + z)) {
+      base[0] = x;
+      base[1] = y;
+      base[2] = z;
+    }
+    positions[i * 3] = x - base[0];
+    positions[i * 3 + 1] = y - base[1];
+    positions[i * 3 + 2] = z - base[2];
     if (!Number.isFinite(x + y + z)) {
       badVertex ??= new Uint8Array(nv);
       badVertex[i] = 1;
@@ -221,6 +231,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   }
   return {
     positions,
+    base,
     vertexCount: nv,
     faceStarts: kept === nf ? starts : starts.slice(0, kept + 1),
     faceIndices: len === indices.length ? indices : indices.slice(0, len),

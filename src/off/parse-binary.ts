@@ -37,7 +37,7 @@ function tryLayout(view: DataView, layout: VertexLayout, le: boolean, ncolor: bo
   if (nv < 0 || nf < 0) return `negative counts ${nv} ${nf}`;
   const floats = layout.dim + (layout.normal ? 3 : 0) + (layout.color ? 4 : 0) + (layout.texcoord ? 2 : 0);
   if (12 + nv * floats * 4 + nf * 16 > size) return `counts ${nv} vertices and ${nf} faces do not fit in ${size} bytes`;
-  const positions = new Float64Array(nv * 3);
+  const positions = new Float32Array(nv * 3); // binary data is float32 already: no base needed
   const normals = layout.normal ? new Float32Array(nv * 3) : undefined;
   const colors = layout.color ? new Float32Array(nv * 4) : undefined;
   let p = 12;
@@ -79,5 +79,5 @@ function tryLayout(view: DataView, layout: VertexLayout, le: boolean, ncolor: bo
     }
   }
   if (p !== size) return `${size - p} bytes left after the last face`;
-  return { positions, vertexCount: nv, faceStarts: starts, faceIndices: Uint32Array.from(indices), vertexColors: colors, faceColors, vertexNormals: normals };
+  return { positions, base: [0, 0, 0], vertexCount: nv, faceStarts: starts, faceIndices: Uint32Array.from(indices), vertexColors: colors, faceColors, vertexNormals: normals };
 }

@@ -33,27 +33,33 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   return finish(raw, layout.keyword, layout.binary, warnings);
 }
 
-/** Recentres on the bounding box in float64, then stores float32 (far-out files keep their precision). */
+/**
+ * Recentres on the bounding box: the positions arrive relative to the first vertex (`raw.base`,
+ * float64), so the shift left to do is within the mesh's own extent and float32 keeps its precision
+ * even for a mesh far from the origin.
+ */
 function finish(raw: RawMesh, header: string, binary: boolean, warnings: WarningSet): OffMesh {
-  const p = raw.positions;
+  const positions = raw.positions;
   const nv = raw.vertexCount;
   const min = [Infinity, Infinity, Infinity];
   const max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < nv; i++) {
     if (raw.badVertex && raw.badVertex[i]) continue;
     for (let c = 0; c < 3; c++) {
-      const v = p[i * 3 + c];
+      const v = positions[i * 3 + c];
       if (v < min[c]) min[c] = v;
       if (v > max[c]) max[c] = v;
     }
   }
-  const origin: [number, number, number] = [0, 0, 0];
-  if (min[0] <= max[0]) for (let c = 0; c < 3; c++) origin[c] = (min[c] + max[c]) / 2;
-  const positions = new Float32Array(nv * 3);
-  for (let i = 0; i < nv * 3; i += 3) {
-    positions[i] = p[i] - origin[0];
-    positions[i + 1] = p[i + 1] - origin[1];
-    positions[i + 2] = p[i + 2] - origin[2];
+  const shift = [0, 0, 0];
+  if (min[0] <= max[0]) for (let c = 0; c < 3; c++) shift[c] = (min[c] + max[c]) / 2;
+  const origin: [number, number, number] = [raw.base[0] + shift[0], raw.base[1] + shift[1], raw.base[2] + shift[2]];
+  if (shift[0] !== 0 || shift[1] !== 0 || shift[2] !== 0) {
+    for (let i = 0; i < nv * 3; i += 3) {
+      positions[i] -= shift[0];
+      positions[i + 1] -= shift[1];
+      positions[i + 2] -= shift[2];
+    }
   }
   // nan/inf vertices are used by no face (their faces were dropped): park them at the centre
   if (raw.badVertex) for (let i = 0; i < nv; i++) if (raw.badVertex[i]) positions.fill(0, i * 3, i * 3 + 3);

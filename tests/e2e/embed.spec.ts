@@ -179,3 +179,33 @@ test('an off-screen viewer gives its context back and restores it when scrolled 
   const px = await elementPixels(page, '#v-controls');
   expect(px.w).toBeGreaterThan(100);
 });
+
+test('an embedded viewer does not take the page\'s keys without focus, and takes them with it', async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 900 });
+  await openEmbed(page);
+  await page.evaluate(() => {
+    (window as any).pageKeys = [];
+    document.addEventListener('keydown', (e) => (window as any).pageKeys.push(e.key));
+  });
+  const shading = () => page.evaluate(() => (document.querySelector('#v-phong') as any).settings.shading);
+  await page.locator('body').focus();
+  await page.keyboard.press('s');
+  expect(await shading()).toBe('phong');
+  expect(await page.evaluate(() => (window as any).pageKeys)).toEqual(['s']);
+  await page.locator('#v-phong canvas').focus();
+  await page.keyboard.press('s');
+  expect(await shading()).toBe('flat');
+});
+
+test('without WebGL2 the element shows a message, not a blank box', async ({ page }) => {
+  await page.addInitScript(() => {
+    const orig = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      return type === 'webgl2' ? null : (orig as any).call(this, type, ...rest);
+    } as typeof orig;
+  });
+  await openEmbed(page);
+  const msg = page.locator('#v-gouraud .sl-message');
+  await expect(msg).toBeVisible();
+  await expect(msg).toContainText('cannot create a WebGL2 context');
+});

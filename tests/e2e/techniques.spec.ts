@@ -147,7 +147,7 @@ test('headlight: orbiting around a sphere leaves the image unchanged; without it
   expect((await orbit(0)).max).toBeGreaterThan(100);
 });
 
-test('vertex colours multiply the diffuse and ambient albedo (CPU reference)', async ({ page }) => {
+test('vertex colours, normal as colour and noise multiply the diffuse and ambient albedo (CPU reference)', async ({ page }) => {
   await openApp(page, `model=sphere-colors&shading=phong&${BASE}&colors=file`);
   const g = await grab(page);
   const mesh = bundledMesh('sphere-colors');
@@ -163,6 +163,14 @@ test('vertex colours multiply the diffuse and ambient albedo (CPU reference)', a
     return phong(mat, n, scene.lightDir, s.hit.worldPos, scene.cameraPos, n.map((x) => x * 0.5 + 0.5) as V3);
   });
   expect(wn.max, wn.at).toBeLessThanOrEqual(2);
+  // fractal noise (the base code's colorize): the grey per vertex, interpolated, tints the albedo
+  await set(page, { colors: 'noise' });
+  const gz = await grab(page);
+  const grey = new Uint8Array(mesh.noise.length * 4);
+  mesh.noise.forEach((g, i) => grey.set([g, g, g, 255], i * 4));
+  const wz = worst(gz, list, (s) => phongShadingAt(rc, scene, mat, s.hit, undefined, interpolatedColor(grey, scene, s.hit)));
+  expect(wz.max, wz.at).toBeLessThanOrEqual(2);
+  expect(maxDiff(gz, gn)).toBeGreaterThan(40);
 });
 
 test('face colours of a COFF-style file show per face', async ({ page }) => {
