@@ -13,6 +13,8 @@ import { MessageBox } from './ui/message-box';
 import { ProgressBox } from './ui/progress-box';
 import { HelpOverlay } from './ui/help-overlay';
 import { shortcutFor } from './ui/keys';
+import { PaneLabels } from './ui/pane-labels';
+import { exportFileName, pixelsToPng } from './ui/png-export';
 
 /** What the panel shows about the current model. */
 export interface ViewerStats extends MeshStats {
@@ -40,6 +42,7 @@ export class Viewer extends EventTarget {
   private readonly message: MessageBox;
   private readonly progress: ProgressBox;
   readonly help: HelpOverlay;
+  private readonly labels: PaneLabels;
   private abort: AbortController | null = null;
   private readonly gizmo: HTMLElement;
   private readonly resize: ResizeObserver;
@@ -70,6 +73,7 @@ export class Viewer extends EventTarget {
     this.message = new MessageBox(this.root);
     this.progress = new ProgressBox(this.root);
     this.help = new HelpOverlay(this.root);
+    this.labels = new PaneLabels(this.root);
     // keys act only while this viewer has focus: an embedded viewer must not take a course page's keys
     this.canvas.addEventListener('keydown', this.onKey);
     this.canvas.addEventListener('pointerdown', () => this.canvas.focus({ preventScroll: true }));
@@ -248,29 +252,10 @@ export class Viewer extends EventTarget {
 
   private paneViews(width: number, height: number): PaneView[] {
     const panes = this.panes(width, height);
-    this.placeLabels(panes, width, height);
+    this.labels.place(panes, width, height);
     return panes.map((p) => ({ ...p, matrices: this.matrices(p) }));
   }
 
-  /** A label over each pane of a layout (DOM, so it stays sharp and selectable). */
-  private placeLabels(panes: Pane[], width: number, height: number): void {
-    const labels = panes.length > 1 ? panes : [];
-    while (this.labels.length > labels.length) this.labels.pop()!.remove();
-    labels.forEach((p, i) => {
-      let el = this.labels[i];
-      if (!el) {
-        el = document.createElement('div');
-        el.className = 'sl-pane-label';
-        this.root.append(el);
-        this.labels.push(el);
-      }
-      el.textContent = p.label;
-      el.style.left = `${(p.x / width) * 100}%`;
-      el.style.top = `${((height - p.y - p.h) / height) * 100}%`;
-    });
-  }
-
-  private readonly labels: HTMLElement[] = [];
 
   /** Draws and returns the canvas pixels (RGBA, bottom row first). */
   readPixels(): { width: number; height: number; data: Uint8Array } {
@@ -339,42 +324,12 @@ export class Viewer extends EventTarget {
     const panes = this.panes(w, h);
     const views = panes.map((p) => ({ ...p, matrices: this.matrices(p) }));
     const pixels = this.renderer.drawOffscreen(views, w, h, this.animationTime(), dpr);
-    const out = document.createElement('canvas');
-    out.width = w;
-    out.height = h;
-    const ctx = out.getContext('2d')!;
-    const img = ctx.createImageData(w, h);
-    // readPixels rows run bottom-up; an image runs top-down
-    for (let y = 0; y < h; y++) img.data.set(pixels.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
-    ctx.putImageData(img, 0, 0);
-    if (panes.length > 1) {
-      // the labels go into the saved grid too
-      ctx.font = `${13 * dpr}px system-ui, sans-serif`;
-      ctx.textBaseline = 'top';
-      for (const p of panes) {
-        const top = h - p.y - p.h;
-        const tw = ctx.measureText(p.label).width;
-        ctx.fillStyle = 'rgba(16, 19, 26, 0.75)';
-        ctx.fillRect(p.x + 6 * dpr, top + 6 * dpr, tw + 12 * dpr, 20 * dpr);
-        ctx.fillStyle = '#e8e8e8';
-        ctx.fillText(p.label, p.x + 12 * dpr, top + 10 * dpr);
-      }
-    }
-    return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'));
+    return pixelsToPng(pixels, w, h, panes.length > 1 ? panes : [], dpr);
   }
 
   /** A file name for Save PNG: model and mode, e.g. `bunny-phong-blinn-toon3.png`. */
   fileName(scale = 1): string {
-    const s = this.state;
-    const model = (this.stats?.name ?? s.model).replace(/\.off$/i, '').replace(/[^\w-]+/g, '_');
-    const parts = [model, s.shading];
-    if (s.specular === 'blinn') parts.push('blinn');
-    if (s.toon) parts.push(`toon${s.toon}`);
-    if (s.term !== 'total') parts.push(s.term);
-    if (s.wire !== 'off') parts.push(`wire-${s.wire}`);
-    if (s.layout !== 'single') parts.push(s.layout);
-    if (scale !== 1) parts.push(`${scale}x`);
-    return `${parts.join('-')}.png`;
+    return exportFileName(this.state, this.stats?.name ?? this.state.model, scale);
   }
 
   /** Gives the WebGL context back (off-screen viewers: browsers keep only about 16 alive). */
