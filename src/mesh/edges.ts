@@ -1,56 +1,78 @@
 /**
  * The unique edges of the polygons as in the file (a quad gives its four sides, never the diagonal the
- * triangulation adds), as vertex pairs. Open addressing on (min, max) pairs: no per-edge objects.
+ * triangulation adds), as vertex pairs, smaller vertex first.
  */
 export function polygonEdges(faceStarts: Uint32Array, faceIndices: Uint32Array): Uint32Array {
   return edgeSets(faceStarts, faceIndices).edges;
 }
 
-/** The unique polygon edges, and among them the boundary edges (used by exactly one polygon). */
+/**
+ * The unique polygon edges, and among them the boundary edges (used by exactly one polygon).
+ * A counting sort by the smaller vertex: each vertex's bucket holds the few larger vertices it
+ * shares an edge with, deduplicated in place. Linear time, no hash table, cache-friendly.
+ */
 export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { edges: Uint32Array; boundary: Uint32Array } {
-  const total = faceIndices.length;
-  let size = 16;
-  while (size < total * 2) size *= 2;
-  const mask = size - 1;
-  const ka = new Int32Array(size).fill(-1);
-  const kb = new Int32Array(size);
-  const out = new Uint32Array(total * 2);
-  const uses = new Uint8Array(total); // per unique edge, saturating at 2
-  const slot = new Int32Array(size); // hash slot → unique edge number
-  let count = 0;
-  for (let f = 0; f + 1 < faceStarts.length; f++) {
+  let nv = 0;
+  for (let i = 0; i < faceIndices.length; i++) if (faceIndices[i] >= nv) nv = faceIndices[i] + 1;
+  const start = new Uint32Array(nv + 1);
+  const faces = faceStarts.length - 1;
+  // pass 1: count the edges by their smaller vertex
+  for (let f = 0; f < faces; f++) {
     const s = faceStarts[f], e = faceStarts[f + 1];
     for (let i = s; i < e; i++) {
-      let a = faceIndices[i], b = faceIndices[i + 1 < e ? i + 1 : s];
+      const a = faceIndices[i], b = faceIndices[i + 1 < e ? i + 1 : s];
+      if (a !== b) start[(a < b ? a : b) + 1]++;
+    }
+  }
+  for (let v = 0; v < nv; v++) start[v + 1] += start[v];
+  // pass 2: each bucket gets the larger vertices
+  const fill = start.slice(0, nv);
+  const other = new Uint32Array(start[nv]);
+  for (let f = 0; f < faces; f++) {
+    const s = faceStarts[f], e = faceStarts[f + 1];
+    for (let i = s; i < e; i++) {
+      const a = faceIndices[i], b = faceIndices[i + 1 < e ? i + 1 : s];
       if (a === b) continue;
-      if (a > b) { const t = a; a = b; b = t; }
-      let h = (Math.imul(a, 0x9e3779b1) ^ Math.imul(b, 0x85ebca77)) & mask;
-      for (;;) {
-        if (ka[h] === -1) {
-          ka[h] = a; kb[h] = b;
-          slot[h] = count;
-          out[count * 2] = a; out[count * 2 + 1] = b;
-          uses[count] = 1;
-          count++;
-          break;
-        }
-        if (ka[h] === a && kb[h] === b) {
-          uses[slot[h]] = 2;
-          break;
-        }
-        h = (h + 1) & mask;
+      if (a < b) other[fill[a]++] = b;
+      else other[fill[b]++] = a;
+    }
+  }
+  // pass 3: deduplicate inside each bucket, counting uses (1: boundary)
+  const uses = new Uint8Array(other.length);
+  let count = 0;
+  for (let v = 0; v < nv; v++) {
+    const s = start[v], e = start[v + 1];
+    let w = s; // unique entries are compacted to s..w
+    for (let i = s; i < e; i++) {
+      const b = other[i];
+      let j = s;
+      while (j < w && other[j] !== b) j++;
+      if (j < w) uses[j] = 2;
+      else {
+        other[w] = b;
+        uses[w] = 1;
+        w++;
+      }
+    }
+    count += w - s;
+    for (let i = w; i < e; i++) uses[i] = 0; // the rest of the bucket is not an edge
+  }
+  const edges = new Uint32Array(count * 2);
+  let nb = 0;
+  for (let i = 0; i < uses.length; i++) if (uses[i] === 1) nb++;
+  const boundary = new Uint32Array(nb * 2);
+  for (let v = 0, k = 0, q = 0; v < nv; v++) {
+    for (let i = start[v]; i < start[v + 1]; i++) {
+      if (uses[i] === 0) continue;
+      edges[k++] = v;
+      edges[k++] = other[i];
+      if (uses[i] === 1) {
+        boundary[q++] = v;
+        boundary[q++] = other[i];
       }
     }
   }
-  let nb = 0;
-  for (let e = 0; e < count; e++) if (uses[e] === 1) nb++;
-  const boundary = new Uint32Array(nb * 2);
-  for (let e = 0, k = 0; e < count; e++) {
-    if (uses[e] !== 1) continue;
-    boundary[k++] = out[e * 2];
-    boundary[k++] = out[e * 2 + 1];
-  }
-  return { edges: out.slice(0, count * 2), boundary };
+  return { edges, boundary };
 }
 
 /**
