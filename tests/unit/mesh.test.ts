@@ -179,3 +179,27 @@ describe('wireframe data', () => {
     expect(Array.from(m.sideFlags).every((f) => f !== 0 && f !== 7)).toBe(true);
   });
 });
+
+describe('edge sets against a naive count', () => {
+  it('every corpus mesh: the same unique edges and boundary edges as a Map of sorted pairs', async () => {
+    const { edgeSets } = await import('../../src/mesh/edges');
+    const dir = join(__dirname, '../../../shared/off/corpus');
+    for (const name of ['cgal_non_manifold_face_graph.off', 'geomview_br2_comments_colors.off', 'vcg_fertility_quad.off', 'libigl_cow.off']) {
+      const off = parseOff(readFileSync(join(dir, name)));
+      const count = new Map<string, number>();
+      for (let f = 0; f + 1 < off.faceStarts.length; f++) {
+        const s = off.faceStarts[f], e = off.faceStarts[f + 1];
+        for (let i = s; i < e; i++) {
+          const a = off.faceIndices[i], b = off.faceIndices[i + 1 < e ? i + 1 : s];
+          if (a === b) continue;
+          const k = a < b ? `${a},${b}` : `${b},${a}`;
+          count.set(k, (count.get(k) ?? 0) + 1);
+        }
+      }
+      const pairs = (u: Uint32Array) => Array.from({ length: u.length / 2 }, (_, i) => `${u[i * 2]},${u[i * 2 + 1]}`).sort();
+      const got = edgeSets(off.faceStarts, off.faceIndices);
+      expect(pairs(got.edges), name).toEqual([...count.keys()].sort());
+      expect(pairs(got.boundary), name).toEqual([...count].filter(([, n]) => n === 1).map(([k]) => k).sort());
+    }
+  });
+});
