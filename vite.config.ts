@@ -7,4 +7,6 @@ export default defineConfig({
   preview: { port: 4173, strictPort: true },
   build: { target: 'es2022' },
   worker: { format: 'es' },
+  // the dev server's dependency scan starts from the app page only (not bench/ or public/ pages)
+  optimizeDeps: { entries: ['index.html'] },
 });
