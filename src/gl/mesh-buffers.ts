@@ -1,4 +1,4 @@
-import type { MeshData } from '../mesh/mesh-data';
+import { greyToRgba, type MeshData } from '../mesh/mesh-data';
 import type { ColorSource } from '../settings';
 import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
 import { packNormals } from '../mesh/pack-normals';
@@ -12,7 +12,6 @@ export class MeshBuffers {
   readonly triangleCount: number;
   readonly vertexCount: number;
   readonly edgeCount: number;
-  readonly hasFileColors: boolean;
   private readonly gl: WebGL2RenderingContext;
   private readonly vao: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
@@ -38,7 +37,6 @@ export class MeshBuffers {
     this.triangleCount = mesh.indices.length / 3;
     this.vertexCount = mesh.positions.length / 3;
     this.edgeCount = mesh.edges.length / 2;
-    this.hasFileColors = !!mesh.fileColors;
   }
 
   private buffer(target: number, data: ArrayBufferView): WebGLBuffer {
@@ -69,13 +67,7 @@ export class MeshBuffers {
       if (effective === 'none') {
         gl.disableVertexAttribArray(COLOR_LOCATION);
       } else {
-        if (effective === 'noise' && !this.noise) {
-          // the noise grey is stored as RGBA bytes so it binds like a colour
-          const n = this.noiseGrey;
-          const grey = new Uint8Array(n.length * 4);
-          for (let i = 0; i < n.length; i++) grey.fill(n[i], i * 4, i * 4 + 3), (grey[i * 4 + 3] = 255);
-          this.noise = this.buffer(gl.ARRAY_BUFFER, grey);
-        }
+        if (effective === 'noise' && !this.noise) this.noise = this.buffer(gl.ARRAY_BUFFER, greyToRgba(this.noiseGrey));
         gl.bindBuffer(gl.ARRAY_BUFFER, effective === 'file' ? this.fileColors : this.noise);
         gl.enableVertexAttribArray(COLOR_LOCATION);
         gl.vertexAttribPointer(COLOR_LOCATION, 4, gl.UNSIGNED_BYTE, true, 0, 0);

@@ -1,4 +1,4 @@
-import type { MeshData } from '../mesh/mesh-data';
+import { greyToRgba, type MeshData } from '../mesh/mesh-data';
 import { dataTexture } from './data-texture';
 
 /** Texture units of the wireframe-in-the-surface pass (shaders/lib/pull.glsl). */
@@ -49,13 +49,8 @@ export class PullBuffers {
     }
     const which = source === 'file' && this.mesh.fileColors ? 'file' : source === 'noise' ? 'noise' : null;
     if (which && !this.colors[which]) {
-      let rgba = this.mesh.fileColors;
-      if (which === 'noise') {
-        const n = this.mesh.noise;
-        rgba = new Uint8Array(n.length * 4);
-        for (let i = 0; i < n.length; i++) rgba.fill(n[i], i * 4, i * 4 + 3), (rgba[i * 4 + 3] = 255);
-      }
-      const t = dataTexture(gl, rgba!, 4, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
+      const rgba = which === 'noise' ? greyToRgba(this.mesh.noise) : this.mesh.fileColors!;
+      const t = dataTexture(gl, rgba, 4, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
       this.textures.push(t);
       this.colors[which] = t;
     }

@@ -94,11 +94,6 @@ export class Renderer {
     }
   }
 
-  /** Draws one view filling the drawing buffer; `time` is the animation time in seconds. */
-  draw(s: Settings, m: FrameMatrices, width: number, height: number, time = 0, dpr = 1): void {
-    this.drawPanes([{ settings: s, matrices: m, x: 0, y: 0, w: width, h: height }], width, height, time, dpr);
-  }
-
   /**
    * Draws several views of the same mesh into one context (viewport + scissor per pane): the
    * compare and terms layouts, and the single view as one pane.

@@ -121,6 +121,16 @@ function remapEdges(edges: Uint32Array, corners: Uint32Array, nv: number): Uint3
   return edges.map((v) => firstCorner[v]);
 }
 
+/** The noise greys as RGBA bytes (alpha 255), so they bind and sample like a colour. */
+export function greyToRgba(grey: Uint8Array): Uint8Array {
+  const out = new Uint8Array(grey.length * 4);
+  for (let i = 0; i < grey.length; i++) {
+    out[i * 4] = out[i * 4 + 1] = out[i * 4 + 2] = grey[i];
+    out[i * 4 + 3] = 255;
+  }
+  return out;
+}
+
 function toBytes(c: Float32Array): Uint8Array {
   const out = new Uint8Array(c.length);
   for (let i = 0; i < c.length; i++) out[i] = Math.round(c[i] * 255);
