@@ -1,9 +1,17 @@
 #include "lib/varyings.glsl"
 
+#if NEEDS_WORLD_POS
 in vec3 vWorldPos;
+#endif
+#if NEEDS_NORMAL
 in vec3 vNormal;
+#endif
+#if NEEDS_VERTEX_COLOR
 in vec3 vVertexColor;
+#endif
+#if NEEDS_COLOR
 SHADED_COLOR in vec3 vColor;
+#endif
 #if WIRE
 in vec3 vBary;
 flat in uint vSides;
@@ -15,11 +23,12 @@ uniform float uWireHalfWidth; // device pixels
 
 out vec4 fragColor;
 
-#if !(GOURAUD || FLAT)
+#if FRAGMENT_LIGHTING
 #include "lib/lighting.glsl"
 #include "lib/albedo.glsl"
 #endif
 
+#if FRAGMENT_LIGHTING || DEBUG_NORMAL
 // the normal this fragment is shaded with
 vec3 fragmentNormal() {
 #if FACET
@@ -30,6 +39,7 @@ vec3 fragmentNormal() {
   return normalize(vNormal);
 #endif
 }
+#endif
 
 void main() {
 #if DEBUG_NORMAL
@@ -38,11 +48,16 @@ void main() {
   fragColor = vec4(-uLightDir * 0.5 + 0.5, 1.0); // l towards the light, as a colour
 #elif DEBUG_VIEW
   fragColor = vec4(normalize(uCameraPos - vWorldPos) * 0.5 + 0.5, 1.0); // e, from inverse(view)
-#elif GOURAUD || FLAT
-  fragColor = vec4(vColor, 1.0);
+#elif NEEDS_COLOR
+  fragColor = vec4(vColor, 1.0); // lit per vertex, or not lit at all
 #else
   vec3 n = fragmentNormal();
-  fragColor = vec4(phongIllumination(n, vWorldPos, albedoOf(vVertexColor, n)), 1.0);
+#if NEEDS_VERTEX_COLOR
+  vec3 albedo = albedoOf(vVertexColor, n);
+#else
+  vec3 albedo = albedoOf(vec3(1.0), n);
+#endif
+  fragColor = vec4(phongIllumination(n, vWorldPos, albedo), 1.0);
 #endif
 #if WIRE
   // The wireframe in the surface pass: the distance to each side in pixels is the barycentric

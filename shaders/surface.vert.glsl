@@ -12,17 +12,27 @@ uniform float uPointSize;
 uniform float uTime;        // seconds (a setting, so tests can fix it)
 uniform vec3 uWave;         // amplitude (model radii), speed (cycles per second), model radius
 
+#if NEEDS_WORLD_POS
 out vec3 vWorldPos;
+#endif
+#if NEEDS_NORMAL
 out vec3 vNormal;
+#endif
+#if NEEDS_VERTEX_COLOR
 out vec3 vVertexColor;
+#endif
+#if NEEDS_COLOR
 SHADED_COLOR out vec3 vColor;
+#endif
 #if WIRE
 out vec3 vBary;
 flat out uint vSides;
 #endif
 
-#if GOURAUD || FLAT
+#if VERTEX_LIGHTING
 #include "lib/lighting.glsl"
+#endif
+#if VERTEX_LIGHTING || UNLIT
 #include "lib/albedo.glsl"
 #endif
 
@@ -38,15 +48,21 @@ void main() {
 #endif
   vec4 world = uModel * vec4(position, 1.0);
   vec3 n = normalize(uNormalMatrix * aNormal);
-#if GOURAUD || FLAT
+#if VERTEX_LIGHTING
   // the illumination model per vertex; Gouraud interpolates the colour, flat keeps the provoking vertex's
   vColor = phongIllumination(n, world.xyz, albedoOf(aColor.rgb, n));
-#else
-  vColor = aColor.rgb;
+#elif UNLIT
+  vColor = albedoOf(aColor.rgb, n); // the surface colour, no light at all
 #endif
+#if NEEDS_VERTEX_COLOR
   vVertexColor = aColor.rgb;
+#endif
+#if NEEDS_NORMAL
   vNormal = n;
+#endif
+#if NEEDS_WORLD_POS
   vWorldPos = world.xyz;
+#endif
   gl_PointSize = uPointSize;
   gl_Position = uViewProj * world;
 }

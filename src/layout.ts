@@ -1,8 +1,8 @@
 import type { Settings } from './settings';
 
 /** A pane name of `panes=`: a shading of the `shading` key, or `blinn` / `toon`. */
-export type PaneName = 'gouraud' | 'phong' | 'flat' | 'facet' | 'blinn' | 'toon';
-export const PANE_NAMES: PaneName[] = ['gouraud', 'phong', 'flat', 'facet', 'blinn', 'toon'];
+export type PaneName = 'gouraud' | 'phong' | 'flat' | 'facet' | 'unlit' | 'blinn' | 'toon';
+export const PANE_NAMES: PaneName[] = ['gouraud', 'phong', 'flat', 'facet', 'unlit', 'blinn', 'toon'];
 
 export interface Pane {
   label: string;
@@ -16,13 +16,13 @@ export interface Pane {
 }
 
 const PANE_LABELS: Record<PaneName, string> = {
-  gouraud: 'Gouraud', phong: 'Phong', flat: 'flat (flat qualifier)', facet: 'flat (face normal)', blinn: 'Blinn-Phong', toon: 'toon',
+  gouraud: 'Gouraud', phong: 'Phong', flat: 'flat (flat qualifier)', facet: 'flat (face normal)', unlit: 'unlit', blinn: 'Blinn-Phong', toon: 'toon',
 };
 
 /** What a pane changes: only the technique, never the camera, the light or the material. */
 function technique(name: PaneName, s: Settings): Partial<Settings> {
   switch (name) {
-    case 'gouraud': case 'phong': case 'flat': case 'facet':
+    case 'gouraud': case 'phong': case 'flat': case 'facet': case 'unlit':
       return { shading: name, specular: 'phong', toon: 0 };
     case 'blinn':
       return { shading: 'phong', specular: 'blinn', toon: 0 };

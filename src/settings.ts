@@ -5,8 +5,11 @@
 
 import { PANE_NAMES, type PaneName } from './layout';
 
-/** flat: the GLSL `flat` qualifier (provoking vertex); facet: the face normal from derivatives. */
-export type Shading = 'gouraud' | 'phong' | 'flat' | 'facet';
+/**
+ * flat: the GLSL `flat` qualifier (provoking vertex); facet: the face normal from derivatives;
+ * unlit: the surface colour alone, no lighting (what a mesh looks like before any shading).
+ */
+export type Shading = 'gouraud' | 'phong' | 'flat' | 'facet' | 'unlit';
 export type ColorSource = 'none' | 'file' | 'noise' | 'normal';
 export type Term = 'total' | 'ambient' | 'diffuse' | 'specular';
 export type DebugView = 'none' | 'normal' | 'light' | 'view';
@@ -139,7 +142,7 @@ function round(v: number): number {
 
 const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   model: text,
-  shading: oneOf('gouraud', 'phong', 'flat', 'facet'),
+  shading: oneOf('gouraud', 'phong', 'flat', 'facet', 'unlit'),
   specular: oneOf('phong', 'blinn'),
   toon: toonLevels,
   headlight: bool,

@@ -1,3 +1,12 @@
+// What each stage computes, and so which varyings a variant passes (each one costs interpolation
+// set-up per triangle, which counts on meshes of a million small triangles).
+#define VERTEX_LIGHTING (GOURAUD || FLAT)
+#define FRAGMENT_LIGHTING (!(GOURAUD || FLAT || UNLIT))
+#define NEEDS_WORLD_POS (FRAGMENT_LIGHTING || DEBUG_VIEW)
+#define NEEDS_NORMAL ((FRAGMENT_LIGHTING || DEBUG_NORMAL) && !FACET)
+#define NEEDS_VERTEX_COLOR (FRAGMENT_LIGHTING && VERTEX_COLOR)
+#define NEEDS_COLOR (VERTEX_LIGHTING || UNLIT)
+
 // The lab's flat shading: the `flat` qualifier turns interpolation off, so the whole triangle takes
 // the value of its provoking vertex, which WebGL2 fixes as the LAST vertex of the triangle.
 #if FLAT

@@ -107,7 +107,7 @@ export class Renderer {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     if (!this.buffers) {
       // no mesh yet (it is still loading): compile the programs now, off the first frame's path
-      for (const p of panes) this.cache.get(VERT, FRAG, surfaceDefines(p.settings));
+      for (const p of panes) for (const colors of [true, false]) this.cache.get(VERT, FRAG, surfaceDefines(p.settings, colors));
       return;
     }
     const many = panes.length > 1;
@@ -155,7 +155,7 @@ export class Renderer {
   private drawSurface(s: Settings, m: FrameMatrices, time: number, dpr: number): void {
     const gl = this.gl;
     const buffers = this.buffers!;
-    const p = this.cache.get(VERT, FRAG, surfaceDefines(s));
+    const p = this.cache.get(VERT, FRAG, surfaceDefines(s, !!this.mesh?.fileColors));
     gl.useProgram(p.program);
     setUniforms(gl, p, s, m, time, this.mesh?.radius ?? 1);
     if (s.wire === 'overlay' && buffers.triangleCount > 0) {

@@ -1,23 +1,31 @@
 import type { Settings } from '../settings';
-import type { Defines } from './assemble';
+import { variantKey, type Defines } from './assemble';
 
 /** Every 0/1 flag the surface shaders know, always defined (tested with #if, never #ifdef). */
 export const SURFACE_FLAGS = [
-  'GOURAUD', 'FLAT', 'FACET', 'BLINN', 'TOON', 'COLOR_NORMAL', 'ANIMATE', 'DEBUG_NORMAL', 'DEBUG_LIGHT', 'DEBUG_VIEW', 'WIRE',
+  'GOURAUD', 'FLAT', 'FACET', 'UNLIT', 'BLINN', 'TOON', 'VERTEX_COLOR', 'COLOR_NORMAL', 'ANIMATE', 'DEBUG_NORMAL', 'DEBUG_LIGHT', 'DEBUG_VIEW', 'WIRE',
 ] as const;
 
 type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'>;
 
 const bit = (b: boolean): 0 | 1 => (b ? 1 : 0);
 
-/** Settings → the surface program's defines. Uniform-only settings (terms, N, headlight) are not here. */
-export function surfaceDefines(s: VariantSettings): Defines {
+/**
+ * Settings → the surface program's defines. Uniform-only settings (terms, N, headlight) are not here.
+ * `fileColors`: whether the mesh has colours of its own; without them (or with `colors=none`) the
+ * albedo is white and no colour is passed from vertex to fragment.
+ */
+export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
+  const unlit = s.shading === 'unlit';
   return {
     GOURAUD: bit(s.shading === 'gouraud'),
     FLAT: bit(s.shading === 'flat'),
     FACET: bit(s.shading === 'facet'),
-    BLINN: bit(s.specular === 'blinn'),
-    TOON: bit(s.toon > 0),
+    UNLIT: bit(unlit),
+    // no lighting, no lobe and no bands: one unlit program whatever these say
+    BLINN: bit(s.specular === 'blinn' && !unlit),
+    TOON: bit(s.toon > 0 && !unlit),
+    VERTEX_COLOR: bit((s.colors === 'file' && fileColors) || s.colors === 'noise'),
     COLOR_NORMAL: bit(s.colors === 'normal'),
     ANIMATE: bit(s.anim),
     DEBUG_NORMAL: bit(s.debug === 'normal'),
@@ -30,14 +38,16 @@ export function surfaceDefines(s: VariantSettings): Defines {
 
 /** Every define combination the UI can reach (for the "every variant links" test). */
 export function allSurfaceVariants(): Defines[] {
-  const out: Defines[] = [];
-  for (const shading of ['gouraud', 'phong', 'flat', 'facet'] as const)
+  const out = new Map<string, Defines>();
+  for (const shading of ['gouraud', 'phong', 'flat', 'facet', 'unlit'] as const)
     for (const specular of ['phong', 'blinn'] as const)
       for (const toon of [0, 3])
-        for (const colors of ['file', 'normal'] as const)
+        for (const colors of ['none', 'file', 'normal'] as const)
           for (const anim of [false, true])
             for (const debug of ['none', 'normal', 'light', 'view'] as const)
-              for (const wire of ['off', 'overlay'] as const)
-                out.push(surfaceDefines({ shading, specular, toon, colors, anim, debug, wire }));
-  return out;
+              for (const wire of ['off', 'overlay'] as const) {
+                const d = surfaceDefines({ shading, specular, toon, colors, anim, debug, wire });
+                out.set(variantKey(d), d);
+              }
+  return [...out.values()];
 }

@@ -7,14 +7,14 @@ export interface Shortcut {
   apply?: (s: Settings) => Partial<Settings>;
 }
 
-const SHADINGS: Settings['shading'][] = ['gouraud', 'phong', 'flat', 'facet'];
+const SHADINGS: Settings['shading'][] = ['gouraud', 'phong', 'flat', 'facet', 'unlit'];
 const WIRES: Settings['wire'][] = ['off', 'overlay', 'only'];
 const next = <T>(list: T[], v: T): T => list[(list.indexOf(v) + 1) % list.length];
 
 export const SHORTCUTS: Shortcut[] = [
   { keys: ['+', '='], label: 'shininess up (smaller highlight)', apply: (s) => ({ shininess: Math.min(1024, Math.round(s.shininess * 1.25 + 1)) }) },
   { keys: ['-', '_'], label: 'shininess down (larger highlight)', apply: (s) => ({ shininess: Math.max(1, Math.round((s.shininess - 1) / 1.25)) }) },
-  { keys: ['s'], label: 'next shading: Gouraud, Phong, flat, facet', apply: (s) => ({ shading: next(SHADINGS, s.shading) }) },
+  { keys: ['s'], label: 'next shading: Gouraud, Phong, flat, facet, unlit', apply: (s) => ({ shading: next(SHADINGS, s.shading) }) },
   { keys: ['b'], label: 'Phong / Blinn-Phong specular', apply: (s) => ({ specular: s.specular === 'phong' ? 'blinn' : 'phong' }) },
   { keys: ['w'], label: 'wireframe: off, overlay, edges only', apply: (s) => ({ wire: next(WIRES, s.wire) }) },
   { keys: ['h'], label: 'headlight on/off', apply: (s) => ({ headlight: !s.headlight }) },

@@ -173,6 +173,35 @@ test('vertex colours, normal as colour and noise multiply the diffuse and ambien
   expect(maxDiff(gz, gn)).toBeGreaterThan(40);
 });
 
+test('unlit: the albedo alone (the file colours, or white), over exactly the pixels the mesh covers', async ({ page }) => {
+  await openApp(page, `model=sphere-colors&shading=unlit&${BASE}&colors=file`);
+  const g = await grab(page);
+  const mesh = bundledMesh('sphere-colors');
+  const { scene, rc } = setup(g, mesh);
+  const list = samples(rc, g, 8);
+  expect(list.length).toBeGreaterThan(500);
+  const w = worst(g, list, (s) => interpolatedColor(mesh.fileColors!, scene, s.hit));
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
+  // without colours: white wherever a pixel-centre ray hits the mesh, the background elsewhere
+  await set(page, { colors: 'none', light: [120, -30], ka: 0.9 }); // light and material change nothing
+  const gw = await grab(page);
+  let covered = 0, wrong = 0;
+  for (let y = 0; y < gw.height; y += 2) {
+    for (let x = 0; x < gw.width; x += 2) {
+      const hit = rc.cast(x, y) !== null;
+      const p = pixel(gw, x, y);
+      const white = p.every((c) => c === 255), black = p.every((c) => c === 0);
+      if (hit) covered++;
+      if (hit ? !white : !black) wrong++;
+    }
+  }
+  expect(covered).toBeGreaterThan(2000);
+  expect(wrong / covered, `${wrong} of ${covered}`).toBeLessThan(0.01); // silhouette pixels only
+  // and Phong of the same view is not flat: the lighting is what unlit leaves out
+  await set(page, { shading: 'phong', ka: 0.1 });
+  expect(maxDiff(await grab(page), gw)).toBeGreaterThan(100);
+});
+
 test('face colours of a COFF-style file show per face', async ({ page }) => {
   await openApp(page, `model=cube-face-colors&cam=35,25,4&shading=facet&${BASE}&ks=0&colors=file`);
   const g = await grab(page);

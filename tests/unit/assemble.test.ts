@@ -45,8 +45,10 @@ describe('shader assembly', () => {
       expect(Object.keys(d).sort()).toEqual([...SURFACE_FLAGS].sort());
       for (const entry of ['surface.vert.glsl', 'surface.frag.glsl']) {
         const { source } = assemble(entry, SHADER_SOURCES, d);
+        // a name in #if is a flag, or a macro the shaders define from flags (a typo would read as 0)
+        const known = [...Object.keys(d), ...[...source.matchAll(/^#define (\w+) \(/gm)].map((m) => m[1])];
         for (const m of source.matchAll(/^#(?:el)?if (.*)$/gm)) {
-          for (const name of m[1].match(/[A-Za-z_]\w*/g) ?? []) expect(Object.keys(d)).toContain(name);
+          for (const name of m[1].match(/[A-Za-z_]\w*/g) ?? []) expect(known).toContain(name);
         }
         expect(source).not.toMatch(/#ifdef/);
       }
