@@ -47,6 +47,8 @@ export class Viewer extends EventTarget {
   private readonly gizmo: HTMLElement;
   private readonly resize: ResizeObserver;
   private rafId = 0;
+  private dirty = false;
+  private warmedUp = false;
   private loading: Promise<void> | null = null;
   private loadToken = 0;
   private loadedModel = '';
@@ -78,6 +80,11 @@ export class Viewer extends EventTarget {
     this.canvas.addEventListener('keydown', this.onKey);
     this.canvas.addEventListener('pointerdown', () => this.canvas.focus({ preventScroll: true }));
     try {
+      // sized before the context exists: a later resize waits for the GPU to reallocate the buffers
+      this.sizeCanvas();
+      // hidden (but laid out) until the GPU has set the context up: a shown canvas is read back
+      // by a software compositor every frame it changes, and a new one would wait for that set-up
+      this.canvas.style.visibility = 'hidden';
       this.renderer = new Renderer(this.canvas, SHADER_SOURCES);
       this.controls = new PointerControls(this.canvas, {
         settings: () => this.state,
@@ -94,6 +101,7 @@ export class Viewer extends EventTarget {
     }
     this.canvas.addEventListener('webglcontextlost', this.onLost);
     this.canvas.addEventListener('webglcontextrestored', this.onRestored);
+    this.paintBackground();
     this.resize = new ResizeObserver(() => this.requestRender());
     this.resize.observe(this.canvas);
     this.loadModel(this.state.model);
@@ -110,6 +118,7 @@ export class Viewer extends EventTarget {
     this.state = { ...this.state, ...partial };
     if (partial.model !== undefined && partial.model !== before.model) this.loadModel(partial.model);
     this.placeGizmo();
+    this.paintBackground();
     this.requestRender();
     this.dispatchEvent(new CustomEvent('change', { detail: this.settings }));
   }
@@ -189,15 +198,78 @@ export class Viewer extends EventTarget {
     if (this.loading) return this.ready();
   }
 
+  /**
+   * Frames that draw at least this many triangles (summed over panes, edges counted twice) are drawn
+   * offscreen and shown once the GPU has finished them, so the page stays responsive while a slow
+   * GPU (or SwiftShader) draws a large mesh. Lighter frames draw straight to the canvas.
+   */
+  deferAbove = 150_000;
+
   requestRender(): void {
-    if (this.rafId || this.disposed) return;
-    this.rafId = requestAnimationFrame(() => {
-      this.rafId = 0;
-      this.render();
-    });
+    this.dirty = true;
+    this.schedule();
   }
 
-  /** Draws now (tests read pixels right after, in the same task). */
+  private schedule(): void {
+    if (this.rafId || this.disposed) return;
+    this.rafId = requestAnimationFrame(this.tick);
+  }
+
+  /**
+   * One animation frame: show a deferred frame the GPU has finished, or draw the current state if it
+   * changed. Nothing here waits for the GPU: while programs compile or a deferred frame is drawn,
+   * the canvas keeps its last image and the next frame looks again.
+   */
+  private readonly tick = (): void => {
+    this.rafId = 0;
+    const r = this.renderer;
+    if (!r || this.disposed || r.gl.isContextLost()) return this.render();
+    if (!r.started) return this.schedule();
+    if (this.canvas.style.visibility) {
+      this.canvas.style.visibility = ''; // alone in its frame: its first read back waits for nothing else
+      return this.schedule();
+    }
+    if (r.inFlight) {
+      if (!r.present()) return this.schedule();
+      this.frameShown();
+      // the next frame is drawn in the next tick, so this one's presentation does not wait for it
+      if (this.dirty) this.schedule();
+      return;
+    }
+    if (!this.dirty) return;
+    const { width, height } = this.sizeCanvas();
+    const views = this.paneViews(width, height);
+    if (!r.hasMesh && this.loading) {
+      // the first model is loading (the canvas shows its CSS background, the same colour): ready
+      // the copy deferred frames are shown with, then compile; the load draws when it lands
+      if (!this.warmedUp) {
+        // the copy that shows deferred frames, run once offscreen: the first time costs the
+        // driver a compile, and the canvas is not waiting for it
+        this.warmedUp = true;
+        r.warmUp(width, height);
+        return this.schedule();
+      }
+      if (!r.prepare(views)) return this.schedule();
+      return;
+    }
+    if (!r.prepare(views)) return this.schedule();
+    if (r.frameCost(views) < this.deferAbove) return this.render();
+    this.dirty = false;
+    this.drawing(() => r.drawDeferred(views, width, height, this.animationTime(), window.devicePixelRatio || 1));
+    this.schedule();
+  };
+
+  private drawing(draw: () => void): void {
+    try {
+      draw();
+    } catch (e) {
+      if (!(e instanceof ShaderCompileError)) throw e;
+      this.message.show(e.message, 'error');
+      this.dispatchEvent(new CustomEvent('error', { detail: e }));
+    }
+  }
+
+  /** Draws now, straight to the canvas (tests read pixels right after, in the same task). */
   render(): void {
     if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) {
       // nothing can be drawn (no WebGL2, or an off-screen viewer that gave its context back):
@@ -205,20 +277,22 @@ export class Viewer extends EventTarget {
       if (!this.loading) for (const w of this.idleWaiters.splice(0)) w();
       return;
     }
+    const r = this.renderer;
+    r.cancelDeferred(); // an older deferred image must not land over this one
+    this.dirty = false;
     const { width, height } = this.sizeCanvas();
-    try {
-      this.renderer.drawPanes(this.paneViews(width, height), width, height, this.animationTime(), window.devicePixelRatio || 1);
-    } catch (e) {
-      if (!(e instanceof ShaderCompileError)) throw e;
-      this.message.show(e.message, 'error');
-      this.dispatchEvent(new CustomEvent('error', { detail: e }));
-    }
+    this.drawing(() => r.drawPanes(this.paneViews(width, height), width, height, this.animationTime(), window.devicePixelRatio || 1));
+    this.frameShown();
+  }
+
+  private frameShown(): void {
     this.frame++;
     this.root.dataset.frame = String(this.frame);
+    this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
+    // `ready` waits for the frame that shows the current state: not one that changed while drawing
+    if (!this.loading && !this.dirty) for (const w of this.idleWaiters.splice(0)) w();
     // a running animation is the one case that draws continuously; a still viewer draws nothing
     if (this.state.anim && this.state.time < 0) this.requestRender();
-    this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
-    if (!this.loading) for (const w of this.idleWaiters.splice(0)) w();
   }
 
   /**
@@ -285,6 +359,12 @@ export class Viewer extends EventTarget {
       this.canvas.height = h;
     }
     return { width: w, height: h };
+  }
+
+  /** The canvas's CSS background is the clear colour: what shows before the first frame lands. */
+  private paintBackground(): void {
+    const [r, g, b] = this.state.bg.map((c) => Math.round(c * 255));
+    this.root.style.backgroundColor = this.canvas.style.backgroundColor = `rgb(${r}, ${g}, ${b})`;
   }
 
   /** The light gizmo: a dot where the light direction meets the view (shown while dragging). */

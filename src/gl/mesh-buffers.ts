@@ -1,7 +1,6 @@
 import { greyToRgba, type MeshData } from '../mesh/mesh-data';
 import type { ColorSource } from '../settings';
 import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
-import { packNormals } from '../mesh/pack-normals';
 
 /**
  * The mesh on the GPU: one VAO over positions, normals and the colour streams and a triangle index
@@ -29,7 +28,7 @@ export class MeshBuffers {
     gl.bindVertexArray(this.vao);
     this.attribute(POSITION_LOCATION, mesh.positions, 3, gl.FLOAT, false);
     // 4 bytes a normal instead of 12: the surface fits in 20 bytes a triangle
-    this.attribute(NORMAL_LOCATION, packNormals(mesh.normals), 4, gl.INT_2_10_10_10_REV, true);
+    this.attribute(NORMAL_LOCATION, mesh.packedNormals, 4, gl.INT_2_10_10_10_REV, true);
     this.fileColors = mesh.fileColors ? this.buffer(gl.ARRAY_BUFFER, mesh.fileColors) : null;
     this.noiseGrey = mesh.noise; // uploaded on first use: most views never show it
     this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.indices); // stays bound to the VAO

@@ -50,6 +50,8 @@ export class Renderer {
     this.gl = gl;
     this.sources = sources;
     this.cache = new ProgramCache(gl, sources);
+    this.startup = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
   }
 
   /** How many programs were compiled and linked so far. */
@@ -94,6 +96,200 @@ export class Renderer {
     }
   }
 
+  /** Whether a mesh is on the GPU. */
+  get hasMesh(): boolean {
+    return this.buffers !== null;
+  }
+
+  /**
+   * Starts compiling every program these panes draw with (both colour variants while no mesh is
+   * known) and tells, without waiting, whether all are ready: until then the viewer keeps its last
+   * image rather than block the page while the driver compiles.
+   */
+  prepare(panes: PaneView[]): boolean {
+    const before = this.cache.compiles;
+    const programs: Program[] = [];
+    for (const p of panes) {
+      const colors = this.mesh ? [!!this.mesh.fileColors] : [true, false];
+      for (const c of colors) programs.push(this.cache.prepare(VERT, FRAG, surfaceDefines(p.settings, c)));
+      if (p.settings.wire === 'only' || (p.settings.wire === 'overlay' && (this.mesh?.boundaryEdges.length ?? 0) > 0)) {
+        programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', {}));
+      }
+    }
+    // Asking the driver anything waits for every command before the question. So new compiles get
+    // a fence, and only once the GPU has taken them in is the (then quick) completion status asked.
+    if (this.cache.compiles !== before) {
+      this.cancelSync('compiled');
+      this.compiled = this.gl.fenceSync(this.gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      this.gl.flush();
+    }
+    if (!this.passed('compiled')) return false;
+    if (!programs.every((p) => p.complete)) return false;
+    // done compiling: check them and read their uniforms now, while the GPU has nothing queued (at
+    // the first draw the question would wait behind the mesh's upload); a failure shows at that draw
+    for (const p of programs) {
+      try {
+        p.finish();
+      } catch {
+        // reported by the draw that uses it
+      }
+    }
+    return true;
+  }
+
+  /**
+   * False until the GPU has set the new context up: the first resize of the canvas, or any
+   * question to the driver, would wait for that (a tenth of a second under SwiftShader).
+   */
+  get started(): boolean {
+    return this.passed('startup');
+  }
+
+  private startup: WebGLSync | null = null;
+  private compiled: WebGLSync | null = null;
+
+  /** Whether the GPU has passed the named fence (deleted once passed); true when there is none. */
+  private passed(name: 'startup' | 'compiled'): boolean {
+    const gl = this.gl;
+    const sync = this[name];
+    if (!sync) return true;
+    if (gl.getSyncParameter(sync, gl.SYNC_STATUS) !== gl.SIGNALED) return false;
+    gl.deleteSync(sync);
+    this[name] = null;
+    return true;
+  }
+
+  private cancelSync(name: 'startup' | 'compiled'): void {
+    const sync = this[name];
+    if (sync) this.gl.deleteSync(sync);
+    this[name] = null;
+  }
+
+  /** Triangles (and edge quads) a frame of these panes draws: what decides whether it is deferred. */
+  frameCost(panes: PaneView[]): number {
+    const b = this.buffers;
+    if (!b) return 0;
+    let cost = 0;
+    for (const p of panes) cost += b.triangleCount + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
+    return cost;
+  }
+
+  private back: { fb: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } | null = null;
+  private fence: WebGLSync | null = null;
+
+  /** A deferred frame is being drawn by the GPU and is not shown yet. */
+  get inFlight(): boolean {
+    return this.fence !== null;
+  }
+
+  /**
+   * Draws the panes into an offscreen image and returns at once; `present()` shows it once the GPU
+   * is done. The canvas is not touched meanwhile, so the page never waits for a long draw: where the
+   * browser composites in software it reads the canvas back every frame it changes, and that read
+   * would wait for the whole draw (half a second for a million triangles under SwiftShader).
+   */
+  drawDeferred(panes: PaneView[], width: number, height: number, time = 0, dpr = 1): void {
+    const gl = this.gl;
+    const back = this.backBuffer(width, height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, back.fb);
+    try {
+      this.drawPanes(panes, width, height, time, dpr);
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    }
+    this.fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
+  }
+
+  /**
+   * Runs, offscreen, what showing a deferred frame runs (a clear, a copy, a read back), so that
+   * their first-use cost (SwiftShader compiles each routine on first use) is not paid while the
+   * page waits for a frame. Touches no canvas pixel; reads into a buffer nobody waits for.
+   */
+  warmUp(width: number, height: number): void {
+    const gl = this.gl;
+    const back = this.backBuffer(width, height);
+    const fb = gl.createFramebuffer()!;
+    const rb = gl.createRenderbuffer()!;
+    gl.bindRenderbuffer(gl.RENDERBUFFER, rb);
+    // RGB8, like the drawing buffer of a context without alpha, so the copy to it is the one warmed
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGB8, 4, 4);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, back.fb);
+    gl.disable(gl.SCISSOR_TEST);
+    gl.clearColor(0, 0, 0, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, back.fb);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, fb);
+    gl.blitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    const pbo = gl.createBuffer()!;
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
+    gl.bufferData(gl.PIXEL_PACK_BUFFER, 64, gl.STREAM_READ);
+    gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, 0);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.deleteBuffer(pbo);
+    gl.deleteFramebuffer(fb);
+    gl.deleteRenderbuffer(rb);
+    gl.flush();
+  }
+
+  /** Forgets a deferred frame not shown yet (a direct draw replaces it). */
+  cancelDeferred(): void {
+    if (this.fence) this.gl.deleteSync(this.fence);
+    this.fence = null;
+  }
+
+  /** Copies the deferred image to the canvas if the GPU has finished it; false while it has not. */
+  present(): boolean {
+    const gl = this.gl;
+    if (!this.fence || !this.back) return true;
+    if (gl.getSyncParameter(this.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return false;
+    gl.deleteSync(this.fence);
+    this.fence = null;
+    this.blitBack();
+    return true;
+  }
+
+  private blitBack(): void {
+    const gl = this.gl;
+    const { fb, width, height } = this.back!;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+
+  private backBuffer(width: number, height: number) {
+    const gl = this.gl;
+    if (this.back && this.back.width === width && this.back.height === height) return this.back;
+    this.disposeBack();
+    const fb = gl.createFramebuffer()!;
+    const color = gl.createRenderbuffer()!;
+    const depth = gl.createRenderbuffer()!;
+    gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    return (this.back = { fb, color, depth, width, height });
+  }
+
+  private disposeBack(): void {
+    const gl = this.gl;
+    if (this.fence) gl.deleteSync(this.fence);
+    this.fence = null;
+    if (!this.back) return;
+    gl.deleteFramebuffer(this.back.fb);
+    gl.deleteRenderbuffer(this.back.color);
+    gl.deleteRenderbuffer(this.back.depth);
+    this.back = null;
+  }
+
   /**
    * Draws several views of the same mesh into one context (viewport + scissor per pane): the
    * compare and terms layouts, and the single view as one pane.
@@ -105,11 +301,7 @@ export class Renderer {
     gl.viewport(0, 0, width, height);
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    if (!this.buffers) {
-      // no mesh yet (it is still loading): compile the programs now, off the first frame's path
-      for (const p of panes) for (const colors of [true, false]) this.cache.get(VERT, FRAG, surfaceDefines(p.settings, colors));
-      return;
-    }
+    if (!this.buffers) return;
     const many = panes.length > 1;
     if (many) gl.enable(gl.SCISSOR_TEST);
     for (const p of panes) {
@@ -241,6 +433,8 @@ export class Renderer {
   /** After webglcontextrestored: every GPU object is rebuilt from the kept mesh data and sources. */
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
+    this.back = null; // its objects and the fences went with the old context
+    this.fence = this.startup = this.compiled = null;
     this.buffers = null;
     this.edges = this.boundary = this.pull = null; // their GL objects went with the old context
     if (this.mesh) this.setMesh(this.mesh);
@@ -257,6 +451,9 @@ export class Renderer {
     this.buffers?.dispose();
     this.buffers = null;
     this.disposeWire();
+    this.disposeBack();
+    this.cancelSync('startup');
+    this.cancelSync('compiled');
     this.cache.dispose();
     this.mesh = null;
   }

@@ -1,7 +1,7 @@
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
 import { prepareMesh, type MeshData } from '../mesh/mesh-data';
-import type { WorkerReply } from './worker-protocol';
+import { ChunkAssembler, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
 /** A loaded model: mesh data plus what the panel shows. */
 export interface LoadedMesh {
@@ -65,7 +65,25 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
     if (/text\/html/i.test(res.headers.get('content-type') ?? '')) {
       throw new LoadError(name, `could not fetch ${source} (the server sent an HTML page, not an OFF file: is the path right?)`);
     }
-    bytes = await readBody(res, name, signal, onProgress);
+    const total = Number(res.headers.get('content-length') ?? 0);
+    if (WORKERS && typeof Worker !== 'undefined' && (total === 0 || total > WORKER_BYTES)) {
+      // A large (or unannounced) file: the worker downloads it again itself, because the thread
+      // that reads a response is the one that copies it in (a long task for tens of megabytes).
+      // Only the headers came here; the second request is usually served from the same connection.
+      void res.body?.cancel();
+      return inWorker({ url: res.url || source }, name, t0, signal, onProgress);
+    }
+    if (!res.body || !onProgress) bytes = await res.arrayBuffer();
+    else {
+      const whole = new ChunkAssembler(total);
+      await readBody(res.body, name, signal, (chunk, loaded) => {
+        whole.add(chunk);
+        onProgress('fetch', loaded, total);
+      });
+      bytes = whole.done();
+    }
+  } else if (source instanceof File && WORKERS && typeof Worker !== 'undefined' && source.size > WORKER_BYTES) {
+    return inWorker({ file: source }, name, t0, signal);
   } else if (source instanceof ArrayBuffer) bytes = source.slice(0); // the worker takes its buffer: keep the caller's
   else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
   else bytes = await source.arrayBuffer();
@@ -73,7 +91,8 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
   onProgress?.('parse', size, size);
   const worker = WORKERS && size > WORKER_BYTES && typeof Worker !== 'undefined';
-  const { mesh, warnings } = worker ? await inWorker(bytes, name, signal) : onThisThread(bytes, name);
+  if (worker) return inWorker({ bytes }, name, t0, signal);
+  const { mesh, warnings } = onThisThread(bytes, name);
   return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker };
 }
 
@@ -87,35 +106,25 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
   }
 }
 
-/** The body with progress; one copy into a buffer of the announced size when there is one. */
-async function readBody(res: Response, name: string, signal: AbortSignal | undefined, onProgress: LoadOptions['onProgress']): Promise<ArrayBuffer> {
-  const total = Number(res.headers.get('content-length') ?? 0);
-  if (!res.body || !onProgress) return res.arrayBuffer();
-  const reader = res.body.getReader();
-  const chunks: Uint8Array[] = [];
+/** Reads a body to its end, chunk by chunk; a failure is a LoadError. */
+async function readBody(body: ReadableStream<Uint8Array>, name: string, signal: AbortSignal | undefined, onChunk: (chunk: Uint8Array, loaded: number) => void): Promise<void> {
+  const reader = body.getReader();
   let loaded = 0;
   try {
     for (;;) {
       const { done, value } = await reader.read();
-      if (done) break;
-      chunks.push(value);
+      if (done) return;
       loaded += value.length;
-      onProgress('fetch', loaded, total);
+      onChunk(value, loaded);
     }
   } catch (e) {
     if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
     throw new LoadError(name, `download failed (${(e as Error).message})`);
   }
-  const out = new Uint8Array(loaded);
-  let o = 0;
-  for (const c of chunks) {
-    out.set(c, o);
-    o += c.length;
-  }
-  return out.buffer;
 }
 
-function inWorker(bytes: ArrayBuffer, name: string, signal?: AbortSignal): Promise<{ mesh: MeshData; warnings: string[] }> {
+/** Parses (and for a URL, downloads) in a worker, which sends the typed arrays back (moved). */
+function inWorker(req: WorkerRequest, name: string, t0: number, signal?: AbortSignal, onProgress?: LoadOptions['onProgress']): Promise<LoadedMesh> {
   return new Promise((resolve, reject) => {
     const worker = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
     signal?.addEventListener('abort', () => {
@@ -123,15 +132,16 @@ function inWorker(bytes: ArrayBuffer, name: string, signal?: AbortSignal): Promi
       reject(new LoadError(name, 'loading cancelled'));
     }, { once: true });
     worker.onmessage = (ev: MessageEvent<WorkerReply>) => {
-      worker.terminate();
       const r = ev.data;
-      if (r.ok) resolve({ mesh: r.mesh, warnings: r.warnings });
+      if ('progress' in r) return onProgress?.(r.progress, r.loaded, r.total);
+      worker.terminate();
+      if (r.ok) resolve({ name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true });
       else reject(new LoadError(name, r.message, r.line));
     };
     worker.onerror = (ev) => {
       worker.terminate();
       reject(new LoadError(name, `the loader worker failed (${ev.message})`));
     };
-    worker.postMessage({ bytes }, [bytes]);
+    worker.postMessage(req, 'bytes' in req ? [req.bytes] : []);
   });
 }

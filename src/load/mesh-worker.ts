@@ -1,23 +1,54 @@
 /// <reference lib="webworker" />
-// Parses and prepares a mesh off the main thread; the typed arrays are transferred, not copied.
+// Fetches (a large download) or reads (a dropped file), parses and prepares a mesh off the main thread;
+// the typed arrays are transferred back, not copied.
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
 import { prepareMesh } from '../mesh/mesh-data';
-import { meshTransferables, type WorkerReply } from './worker-protocol';
+import { ChunkAssembler, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
-self.onmessage = (ev: MessageEvent<{ bytes: ArrayBuffer }>) => {
-  let reply: WorkerReply;
+const post = (reply: WorkerReply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(reply, transfer);
+const fail = (message: string) => post({ ok: false, line: 0, column: 0, detail: message, message });
+
+self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
+  const req = ev.data;
+  if ('bytes' in req) return parse(req.bytes);
+  if ('file' in req) return parse(await req.file.arrayBuffer());
+  let res: Response;
+  try {
+    res = await fetch(req.url);
+  } catch (e) {
+    return fail(`could not fetch ${req.url} (${(e as Error).message})`);
+  }
+  if (!res.ok || !res.body) return fail(`could not fetch ${req.url} (HTTP ${res.status})`);
+  const total = Number(res.headers.get('content-length') ?? 0);
+  const whole = new ChunkAssembler(total);
+  const reader = res.body.getReader();
+  let shown = 0;
+  try {
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      const loaded = whole.add(value);
+      // a message every 1% or so is plenty for a progress bar
+      if (loaded - shown >= Math.max(1 << 18, total / 100)) post({ progress: 'fetch', loaded: (shown = loaded), total });
+    }
+  } catch (e) {
+    return fail(`download failed (${(e as Error).message})`);
+  }
+  const bytes = whole.done();
+  post({ progress: 'parse', loaded: bytes.byteLength, total: bytes.byteLength });
+  parse(bytes);
+};
+
+function parse(bytes: ArrayBuffer): void {
   try {
     const t0 = performance.now();
-    const off = parseOff(new Uint8Array(ev.data.bytes));
+    const off = parseOff(new Uint8Array(bytes));
     const t1 = performance.now();
     const mesh = prepareMesh(off);
-    reply = { ok: true, mesh, warnings: off.warnings, parseMs: t1 - t0, prepareMs: performance.now() - t1 };
-    (self as unknown as Worker).postMessage(reply, meshTransferables(mesh));
+    post({ ok: true, mesh, warnings: off.warnings, bytes: bytes.byteLength, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
   } catch (e) {
-    reply = e instanceof OffParseError
-      ? { ok: false, line: e.line, column: e.column, detail: e.detail, message: e.message }
-      : { ok: false, line: 0, column: 0, detail: String((e as Error)?.message ?? e), message: String((e as Error)?.message ?? e) };
-    (self as unknown as Worker).postMessage(reply);
+    if (e instanceof OffParseError) post({ ok: false, line: e.line, column: e.column, detail: e.detail, message: e.message });
+    else fail(String((e as Error)?.message ?? e));
   }
-};
+}

@@ -1,14 +1,46 @@
 import type { MeshData } from '../mesh/mesh-data';
 
-/** What the mesh worker sends back. */
+/**
+ * What the mesh worker is sent: the bytes (moved, not copied), a dropped File, or the URL of a large
+ * download, which the worker fetches itself: a browser copies a response into the page on the
+ * thread that reads it, and for tens of megabytes that alone is a long task.
+ */
+export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string };
+
+/** What the mesh worker sends back: download progress, then one reply. */
 export type WorkerReply =
-  | { ok: true; mesh: MeshData; warnings: string[]; parseMs: number; prepareMs: number }
+  | { progress: 'fetch' | 'parse'; loaded: number; total: number }
+  | { ok: true; mesh: MeshData; warnings: string[]; bytes: number; parseMs: number; prepareMs: number }
   | { ok: false; line: number; column: number; detail: string; message: string };
 
 /** The buffers of a MeshData, for postMessage's transfer list (moved, not copied). */
 export function meshTransferables(m: MeshData): ArrayBuffer[] {
-  const views = [m.positions, m.normals, m.fileColors, m.noise, m.indices, m.edges, m.boundaryEdges, m.sideFlags];
+  const views = [m.positions, m.normals, m.packedNormals, m.fileColors, m.noise, m.indices, m.edges, m.boundaryEdges, m.sideFlags];
   const out = new Set<ArrayBuffer>();
   for (const v of views) if (v && v.buffer instanceof ArrayBuffer) out.add(v.buffer);
   return [...out];
+}
+
+/** Chunks into one buffer: of the announced size when there is one, else grown by doubling. */
+export class ChunkAssembler {
+  private out: Uint8Array;
+  private loaded = 0;
+  constructor(total: number) {
+    this.out = new Uint8Array(total > 0 ? total : 1 << 20);
+  }
+
+  add(chunk: Uint8Array): number {
+    if (this.loaded + chunk.length > this.out.length) {
+      const grown = new Uint8Array(Math.max(this.out.length * 2, this.loaded + chunk.length));
+      grown.set(this.out.subarray(0, this.loaded));
+      this.out = grown;
+    }
+    this.out.set(chunk, this.loaded);
+    return (this.loaded += chunk.length);
+  }
+
+  /** The bytes received (the buffer itself when it is exactly full). */
+  done(): ArrayBuffer {
+    return this.loaded === this.out.length ? (this.out.buffer as ArrayBuffer) : (this.out.slice(0, this.loaded).buffer as ArrayBuffer);
+  }
 }

@@ -3,13 +3,18 @@ import { triangulate } from './triangulate';
 import { normalizeAll, vertexNormals } from './normals';
 import { edgeSets, triangleSideFlags } from './edges';
 import { fractalNoise } from './noise';
-import { quantizeNormals } from './pack-normals';
+import { packNormals, quantizeNormals } from './pack-normals';
 
 /** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
 export interface MeshData {
   positions: Float32Array;
   /** Unit normals, snapped to the 10-bit grid the GPU stores them on (see pack-normals.ts). */
   normals: Float32Array;
+  /**
+   * The same normals as the GPU stores them, 10:10:10:2 (4 bytes a vertex): packed where the mesh
+   * is prepared (a worker for large files), so the upload on the main thread is a copy and no more.
+   */
+  packedNormals: Int32Array;
   /** RGBA 0..255 per vertex: the file's vertex colours, or its face colours spread per face. */
   fileColors?: Uint8Array;
   /** Grey 0..255 per vertex from fractal noise (the base code's `colorize`). */
@@ -106,7 +111,7 @@ export function prepareMesh(off: OffMesh): MeshData {
     noise[i] = Math.round(255 * Math.min(1, Math.max(0.15, g)));
   }
   return {
-    positions, normals, fileColors, noise, indices, edges, boundaryEdges: boundary, sideFlags, center, radius,
+    positions, normals, packedNormals: packNormals(normals), fileColors, noise, indices, edges, boundaryEdges: boundary, sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: edges.length / 2,
       degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
