@@ -193,7 +193,9 @@ export class Viewer extends EventTarget {
     while (this.loading) await this.loading;
     await new Promise<void>((resolve) => {
       this.idleWaiters.push(resolve);
-      this.requestRender();
+      // a frame already on its way will do; otherwise draw one (a still viewer has none scheduled)
+      if (this.dirty || this.renderer?.inFlight) this.schedule();
+      else this.requestRender();
     });
     if (this.loading) return this.ready();
   }

@@ -1,0 +1,83 @@
+import { expect, test, type Page } from '@playwright/test';
+import { BASE, openApp } from './helpers';
+
+// Large frames are drawn offscreen and shown once a fence says the GPU is done (the page never
+// waits for a long draw); large files are fetched and parsed in the worker. These tests force the
+// deferred path on a small mesh (deferAbove = 0) and check it shows exactly what a direct frame does.
+
+/** What the page shows: a screenshot of the canvas (the composited frame, not a readPixels). */
+const shown = (page: Page) => page.locator('canvas').screenshot();
+
+/** Sets settings with deferred frames forced; resolves once shown, with whether a frame was in flight. */
+function setDeferred(page: Page, partial: object): Promise<{ inFlight: boolean; frames: number }> {
+  return page.evaluate(async (p) => {
+    const v = (window as any).shadingLab.viewer;
+    v.deferAbove = 0;
+    const f0 = v.frame;
+    v.set(p);
+    // this callback runs after the viewer's own in the same frame: the draw is issued, and no
+    // fence can have signalled within the task that issued it
+    const inFlight = await new Promise<boolean>((r) => requestAnimationFrame(() => r(v.renderer.inFlight)));
+    await v.ready();
+    return { inFlight, frames: v.frame - f0 };
+  }, partial);
+}
+
+test('a deferred frame shows exactly what a direct frame of the same state shows', async ({ page }) => {
+  await openApp(page, `model=sphere&shading=phong&${BASE}`);
+  const direct = await shown(page);
+  const other = await setDeferred(page, { light: [30, 10] });
+  expect(other.inFlight).toBe(true);
+  const moved = await shown(page);
+  expect(moved.equals(direct)).toBe(false); // the screenshots can tell a change
+  const back = await setDeferred(page, { light: [-40, 35] });
+  expect(back).toEqual({ inFlight: true, frames: 1 });
+  expect((await shown(page)).equals(direct)).toBe(true);
+});
+
+test('a change made while a deferred frame is drawn is shown next, and ready waits for it', async ({ page }) => {
+  await openApp(page, `model=sphere&shading=phong&${BASE}&light=30,10`);
+  const target = await shown(page);
+  await openApp(page, `model=sphere&shading=phong&${BASE}`);
+  const r = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    v.deferAbove = 0;
+    v.set({ light: [-80, 60] });
+    await new Promise((res) => requestAnimationFrame(res));
+    const inFlight = v.renderer.inFlight;
+    v.set({ light: [30, 10] }); // while the first is drawn
+    await v.ready();
+    return { inFlight, settled: !v.renderer.inFlight };
+  });
+  expect(r).toEqual({ inFlight: true, settled: true });
+  expect((await shown(page)).equals(target)).toBe(true);
+});
+
+/** An OFF grid of quads a little over 1 MB (above the worker threshold). */
+function bigGrid(): string {
+  const n = 200;
+  const lines = ['OFF', `${(n + 1) * (n + 1)} ${n * n} 0`];
+  for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) lines.push(`${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${(0.1 * Math.sin(i / 9) * Math.cos(j / 7)).toFixed(6)}`);
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+    const a = j * (n + 1) + i;
+    lines.push(`4 ${a} ${a + 1} ${a + n + 2} ${a + n + 1}`);
+  }
+  return lines.join('\n') + '\n';
+}
+
+test('a large URL is downloaded and parsed by the worker; a large dropped file is read there too', async ({ page }) => {
+  const body = bigGrid();
+  expect(body.length).toBeGreaterThan(1 << 20);
+  await page.route('**/big-grid.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await openApp(page, 'model=cube');
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'big-grid.off' }));
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats?.name === 'big-grid.off', null, { timeout: 30_000 });
+  const stats = await page.evaluate(() => (window as any).shadingLab.viewer.stats);
+  expect(stats).toMatchObject({ faces: 40000, triangles: 80000, edges: 80400, worker: true, bytes: body.length });
+  const dropped = await page.evaluate(async (text) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new File([text.replace('0.100000', '0.200000')], 'dropped.off'));
+    return v.stats;
+  }, body);
+  expect(dropped).toMatchObject({ name: 'dropped.off', faces: 40000, worker: true });
+});
