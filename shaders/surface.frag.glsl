@@ -50,6 +50,8 @@ void main() {
   fragColor = vec4(normalize(uCameraPos - vWorldPos) * 0.5 + 0.5, 1.0); // e, from inverse(view)
 #elif NEEDS_COLOR
   fragColor = vec4(vColor, 1.0); // lit per vertex, or not lit at all
+#elif UNLIT
+  fragColor = vec4(1.0); // not lit, no colours: white, a constant
 #else
   vec3 n = fragmentNormal();
 #if NEEDS_VERTEX_COLOR

@@ -51,8 +51,8 @@ void main() {
 #if VERTEX_LIGHTING
   // the illumination model per vertex; Gouraud interpolates the colour, flat keeps the provoking vertex's
   vColor = phongIllumination(n, world.xyz, albedoOf(aColor.rgb, n));
-#elif UNLIT
-  vColor = albedoOf(aColor.rgb, n); // the surface colour, no light at all
+#elif NEEDS_COLOR
+  vColor = albedoOf(aColor.rgb, n); // unlit: the surface colour, no light at all
 #endif
 #if NEEDS_VERTEX_COLOR
   vVertexColor = aColor.rgb;

@@ -5,7 +5,7 @@
 #define NEEDS_WORLD_POS (FRAGMENT_LIGHTING || DEBUG_VIEW)
 #define NEEDS_NORMAL ((FRAGMENT_LIGHTING || DEBUG_NORMAL) && !FACET)
 #define NEEDS_VERTEX_COLOR (FRAGMENT_LIGHTING && VERTEX_COLOR)
-#define NEEDS_COLOR (VERTEX_LIGHTING || UNLIT)
+#define NEEDS_COLOR (VERTEX_LIGHTING || (UNLIT && (VERTEX_COLOR || COLOR_NORMAL)))
 
 // The lab's flat shading: the `flat` qualifier turns interpolation off, so the whole triangle takes
 // the value of its provoking vertex, which WebGL2 fixes as the LAST vertex of the triangle.

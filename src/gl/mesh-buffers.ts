@@ -1,4 +1,4 @@
-import { greyToRgba, type MeshData } from '../mesh/mesh-data';
+import { greyToRgba, meshNoise, type MeshData } from '../mesh/mesh-data';
 import type { ColorSource } from '../settings';
 import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
 
@@ -16,7 +16,7 @@ export class MeshBuffers {
   private readonly buffers: WebGLBuffer[] = [];
   private readonly fileColors: WebGLBuffer | null;
   private noise: WebGLBuffer | null = null;
-  private readonly noiseGrey: Uint8Array;
+  private readonly mesh: MeshData;
   /** Bytes uploaded for the surface (positions, normals, colours, indices), for the memory figure. */
   bytes = 0;
   private colorSource: ColorSource | null = null;
@@ -30,7 +30,7 @@ export class MeshBuffers {
     // 4 bytes a normal instead of 12: the surface fits in 20 bytes a triangle
     this.attribute(NORMAL_LOCATION, mesh.packedNormals, 4, gl.INT_2_10_10_10_REV, true);
     this.fileColors = mesh.fileColors ? this.buffer(gl.ARRAY_BUFFER, mesh.fileColors) : null;
-    this.noiseGrey = mesh.noise; // uploaded on first use: most views never show it
+    this.mesh = mesh; // the noise colours are made and uploaded on first use: most views never show them
     this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.indices); // stays bound to the VAO
     gl.bindVertexArray(null);
     this.triangleCount = mesh.indices.length / 3;
@@ -66,7 +66,7 @@ export class MeshBuffers {
       if (effective === 'none') {
         gl.disableVertexAttribArray(COLOR_LOCATION);
       } else {
-        if (effective === 'noise' && !this.noise) this.noise = this.buffer(gl.ARRAY_BUFFER, greyToRgba(this.noiseGrey));
+        if (effective === 'noise' && !this.noise) this.noise = this.buffer(gl.ARRAY_BUFFER, greyToRgba(meshNoise(this.mesh)));
         gl.bindBuffer(gl.ARRAY_BUFFER, effective === 'file' ? this.fileColors : this.noise);
         gl.enableVertexAttribArray(COLOR_LOCATION);
         gl.vertexAttribPointer(COLOR_LOCATION, 4, gl.UNSIGNED_BYTE, true, 0, 0);

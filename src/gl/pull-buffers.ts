@@ -1,4 +1,4 @@
-import { greyToRgba, type MeshData } from '../mesh/mesh-data';
+import { greyToRgba, meshNoise, type MeshData } from '../mesh/mesh-data';
 import { dataTexture } from './data-texture';
 
 /** Texture units of the wireframe-in-the-surface pass (shaders/lib/pull.glsl). */
@@ -49,7 +49,7 @@ export class PullBuffers {
     }
     const which = source === 'file' && this.mesh.fileColors ? 'file' : source === 'noise' ? 'noise' : null;
     if (which && !this.colors[which]) {
-      const rgba = which === 'noise' ? greyToRgba(this.mesh.noise) : this.mesh.fileColors!;
+      const rgba = which === 'noise' ? greyToRgba(meshNoise(this.mesh)) : this.mesh.fileColors!;
       const t = dataTexture(gl, rgba, 4, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
       this.textures.push(t);
       this.colors[which] = t;

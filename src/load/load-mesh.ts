@@ -1,7 +1,8 @@
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
 import { prepareMesh, type MeshData } from '../mesh/mesh-data';
-import { ChunkAssembler, type WorkerReply, type WorkerRequest } from './worker-protocol';
+import type { WorkerReply, WorkerRequest } from './worker-protocol';
+import { fetchBytes } from './fetch-bytes';
 
 /** A loaded model: mesh data plus what the panel shows. */
 export interface LoadedMesh {
@@ -34,7 +35,7 @@ export type MeshSource = string | File | ArrayBuffer | Uint8Array;
  */
 const WORKERS = typeof __SL_WORKERS__ === 'undefined' || __SL_WORKERS__;
 
-/** Files above this size are parsed in a worker, so the page stays responsive. */
+/** Files and buffers above this size are parsed in a worker (URLs always are, where workers exist). */
 const WORKER_BYTES = 1 << 20;
 
 /** Resolves a bundled model name (`bunny`) or a URL relative to the page. */
@@ -52,37 +53,17 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   const { signal, onProgress } = opts;
   const t0 = performance.now();
   let bytes: ArrayBuffer;
+  const workers = WORKERS && typeof Worker !== 'undefined';
   if (typeof source === 'string') {
-    let res: Response;
+    // the worker downloads it too: the thread that reads a response is the one that copies it in,
+    // and for tens of megabytes that copy alone would be a long task on the page's thread
+    if (workers) return inWorker({ url: new URL(source, document.baseURI).href }, name, t0, signal, onProgress);
     try {
-      res = await fetch(source, { signal });
+      bytes = await fetchBytes(source, signal, (loaded, total) => onProgress?.('fetch', loaded, total));
     } catch (e) {
-      if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
-      throw new LoadError(name, `could not fetch ${source} (${(e as Error).message})`);
+      throw new LoadError(name, (e as Error).message);
     }
-    if (!res.ok) throw new LoadError(name, `could not fetch ${source} (HTTP ${res.status})`);
-    // dev servers and SPA hosts answer a missing file with their index page
-    if (/text\/html/i.test(res.headers.get('content-type') ?? '')) {
-      throw new LoadError(name, `could not fetch ${source} (the server sent an HTML page, not an OFF file: is the path right?)`);
-    }
-    const total = Number(res.headers.get('content-length') ?? 0);
-    if (WORKERS && typeof Worker !== 'undefined' && (total === 0 || total > WORKER_BYTES)) {
-      // A large (or unannounced) file: the worker downloads it again itself, because the thread
-      // that reads a response is the one that copies it in (a long task for tens of megabytes).
-      // Only the headers came here; the second request is usually served from the same connection.
-      void res.body?.cancel();
-      return inWorker({ url: res.url || source }, name, t0, signal, onProgress);
-    }
-    if (!res.body || !onProgress) bytes = await res.arrayBuffer();
-    else {
-      const whole = new ChunkAssembler(total);
-      await readBody(res.body, name, signal, (chunk, loaded) => {
-        whole.add(chunk);
-        onProgress('fetch', loaded, total);
-      });
-      bytes = whole.done();
-    }
-  } else if (source instanceof File && WORKERS && typeof Worker !== 'undefined' && source.size > WORKER_BYTES) {
+  } else if (source instanceof File && workers && source.size > WORKER_BYTES) {
     return inWorker({ file: source }, name, t0, signal);
   } else if (source instanceof ArrayBuffer) bytes = source.slice(0); // the worker takes its buffer: keep the caller's
   else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
@@ -90,7 +71,7 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   const size = bytes.byteLength;
   if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
   onProgress?.('parse', size, size);
-  const worker = WORKERS && size > WORKER_BYTES && typeof Worker !== 'undefined';
+  const worker = workers && size > WORKER_BYTES;
   if (worker) return inWorker({ bytes }, name, t0, signal);
   const { mesh, warnings } = onThisThread(bytes, name);
   return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker };
@@ -103,23 +84,6 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
   } catch (e) {
     if (e instanceof OffParseError) throw new LoadError(name, e.message, e.line);
     throw new LoadError(name, (e as Error).message);
-  }
-}
-
-/** Reads a body to its end, chunk by chunk; a failure is a LoadError. */
-async function readBody(body: ReadableStream<Uint8Array>, name: string, signal: AbortSignal | undefined, onChunk: (chunk: Uint8Array, loaded: number) => void): Promise<void> {
-  const reader = body.getReader();
-  let loaded = 0;
-  try {
-    for (;;) {
-      const { done, value } = await reader.read();
-      if (done) return;
-      loaded += value.length;
-      onChunk(value, loaded);
-    }
-  } catch (e) {
-    if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
-    throw new LoadError(name, `download failed (${(e as Error).message})`);
   }
 }
 

@@ -1,10 +1,11 @@
 /// <reference lib="webworker" />
-// Fetches (a large download) or reads (a dropped file), parses and prepares a mesh off the main thread;
+// Fetches (a URL) or reads (a dropped file), parses and prepares a mesh off the main thread;
 // the typed arrays are transferred back, not copied.
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
 import { prepareMesh } from '../mesh/mesh-data';
-import { ChunkAssembler, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
+import { fetchBytes } from './fetch-bytes';
+import { meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
 const post = (reply: WorkerReply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(reply, transfer);
 const fail = (message: string) => post({ ok: false, line: 0, column: 0, detail: message, message });
@@ -13,29 +14,16 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
   const req = ev.data;
   if ('bytes' in req) return parse(req.bytes);
   if ('file' in req) return parse(await req.file.arrayBuffer());
-  let res: Response;
-  try {
-    res = await fetch(req.url);
-  } catch (e) {
-    return fail(`could not fetch ${req.url} (${(e as Error).message})`);
-  }
-  if (!res.ok || !res.body) return fail(`could not fetch ${req.url} (HTTP ${res.status})`);
-  const total = Number(res.headers.get('content-length') ?? 0);
-  const whole = new ChunkAssembler(total);
-  const reader = res.body.getReader();
+  let bytes: ArrayBuffer;
   let shown = 0;
   try {
-    for (;;) {
-      const { done, value } = await reader.read();
-      if (done) break;
-      const loaded = whole.add(value);
+    bytes = await fetchBytes(req.url, undefined, (loaded, total) => {
       // a message every 1% or so is plenty for a progress bar
       if (loaded - shown >= Math.max(1 << 18, total / 100)) post({ progress: 'fetch', loaded: (shown = loaded), total });
-    }
+    });
   } catch (e) {
-    return fail(`download failed (${(e as Error).message})`);
+    return fail((e as Error).message);
   }
-  const bytes = whole.done();
   post({ progress: 'parse', loaded: bytes.byteLength, total: bytes.byteLength });
   parse(bytes);
 };

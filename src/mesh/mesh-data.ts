@@ -17,8 +17,8 @@ export interface MeshData {
   packedNormals: Int32Array;
   /** RGBA 0..255 per vertex: the file's vertex colours, or its face colours spread per face. */
   fileColors?: Uint8Array;
-  /** Grey 0..255 per vertex from fractal noise (the base code's `colorize`). */
-  noise: Uint8Array;
+  /** Grey 0..255 per vertex from fractal noise, once shown: read it through meshNoise(). */
+  noise?: Uint8Array;
   /** Triangles (32-bit indices). Empty for a point cloud. */
   indices: Uint32Array;
   /** Polygon edges as vertex pairs (no triangulation diagonals). */
@@ -100,6 +100,22 @@ export function prepareMesh(off: OffMesh): MeshData {
   }
   quantizeNormals(normals); // what the GPU's packed 10:10:10 normals decode to
   const { center, radius } = bounds(positions);
+  return {
+    positions, normals, packedNormals: packNormals(normals), fileColors, indices, edges, boundaryEdges: boundary, sideFlags, center, radius,
+    stats: {
+      vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: edges.length / 2,
+      degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
+    },
+  };
+}
+
+/**
+ * The fractal-noise grey of each vertex (the base code's `colorize`), computed the first time it is
+ * shown and kept: most views never show it, and for a million vertices it costs a tenth of a second.
+ */
+export function meshNoise(mesh: MeshData): Uint8Array {
+  if (mesh.noise) return mesh.noise;
+  const { positions, center, radius } = mesh;
   const noise = new Uint8Array(positions.length / 3);
   // noise on the normalised shape, so its grain is the same for every model size
   for (let i = 0; i < noise.length; i++) {
@@ -110,13 +126,7 @@ export function prepareMesh(off: OffMesh): MeshData {
     const g = 0.6 + 1.8 * (fractalNoise(x, y, z) - 0.5);
     noise[i] = Math.round(255 * Math.min(1, Math.max(0.15, g)));
   }
-  return {
-    positions, normals, packedNormals: packNormals(normals), fileColors, noise, indices, edges, boundaryEdges: boundary, sideFlags, center, radius,
-    stats: {
-      vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: edges.length / 2,
-      degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
-    },
-  };
+  return (mesh.noise = noise);
 }
 
 /** Edges over original vertices → the same edges over the first corner copy of each vertex. */

@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
+import { meshNoise } from '../../src/mesh/mesh-data';
 import {
   corners, faceNormal, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, toByte, type V3,
 } from '../reference/cpu-phong';
@@ -166,8 +167,9 @@ test('vertex colours, normal as colour and noise multiply the diffuse and ambien
   // fractal noise (the base code's colorize): the grey per vertex, interpolated, tints the albedo
   await set(page, { colors: 'noise' });
   const gz = await grab(page);
-  const grey = new Uint8Array(mesh.noise.length * 4);
-  mesh.noise.forEach((g, i) => grey.set([g, g, g, 255], i * 4));
+  const noise = meshNoise(mesh);
+  const grey = new Uint8Array(noise.length * 4);
+  noise.forEach((g, i) => grey.set([g, g, g, 255], i * 4));
   const wz = worst(gz, list, (s) => phongShadingAt(rc, scene, mat, s.hit, undefined, interpolatedColor(grey, scene, s.hit)));
   expect(wz.max, wz.at).toBeLessThanOrEqual(2);
   expect(maxDiff(gz, gn)).toBeGreaterThan(40);

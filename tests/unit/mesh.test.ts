@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { earClip, triangulate } from '../../src/mesh/triangulate';
 import { vertexNormals } from '../../src/mesh/normals';
 import { polygonEdges } from '../../src/mesh/edges';
-import { prepareMesh } from '../../src/mesh/mesh-data';
+import { meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import { parseOff } from '../../src/off/parse-off';
 
 /** Signed area of a 2D triangle. */
@@ -140,8 +140,8 @@ describe('edges and mesh data', () => {
       max = Math.max(max, Math.hypot(m.positions[i] - m.center[0], m.positions[i + 1] - m.center[1], m.positions[i + 2] - m.center[2]));
     }
     expect(max).toBeCloseTo(m.radius, 6);
-    for (const g of m.noise.subarray(0, 50)) expect(g).toBeGreaterThanOrEqual(0);
-    expect(new Set(m.noise).size).toBeGreaterThan(20); // noise varies over the surface
+    for (const g of meshNoise(m).subarray(0, 50)) expect(g).toBeGreaterThanOrEqual(0);
+    expect(new Set(meshNoise(m)).size).toBeGreaterThan(20); // noise varies over the surface
   });
 });
 
