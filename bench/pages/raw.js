@@ -32,7 +32,9 @@ let count = 0;
 window.rawBench = {
   async load(url) {
     const bytes = new Uint8Array(await (await fetch(url)).arrayBuffer());
+    window.rawTimes = { fetched: performance.now() };
     const { positions, indices } = minimalScan(bytes);
+    window.rawTimes.scanned = performance.now();
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
     const b = gl.createBuffer();

@@ -20,17 +20,56 @@ export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?:
   }
   const total = Number(res.headers.get('content-length') ?? 0);
   if (!res.body) return res.arrayBuffer();
-  const whole = new ChunkAssembler(total);
-  const reader = res.body.getReader();
   try {
-    for (;;) {
-      const { done, value } = await reader.read();
-      if (done) break;
-      onProgress?.(whole.add(value), total);
-    }
+    return (total > 0 && (await readInto(res.body, total, onProgress))) || (await readChunks(res.body, total, onProgress));
   } catch (e) {
     if (signal?.aborted) throw new Error('loading cancelled');
     throw new Error(`download failed (${(e as Error).message})`);
   }
-  return whole.done();
+}
+
+/** Chunk by chunk into a buffer that grows as needed. */
+async function readChunks(body: ReadableStream<Uint8Array>, total: number, onProgress?: (loaded: number, total: number) => void): Promise<ArrayBuffer> {
+  const whole = new ChunkAssembler(total);
+  const reader = body.getReader();
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) return whole.done();
+    onProgress?.(whole.add(value), total);
+  }
+}
+
+/**
+ * Straight into one buffer of the announced size (a BYOB reader: the browser writes where we say,
+ * in as large pieces as have arrived; no chunk objects, no copies). Null, with nothing read, where
+ * the stream has no BYOB reader; a body longer than announced is read on by readChunks's rules.
+ */
+async function readInto(body: ReadableStream<Uint8Array>, total: number, onProgress?: (loaded: number, total: number) => void): Promise<ArrayBuffer | null> {
+  let reader: ReadableStreamBYOBReader;
+  try {
+    reader = body.getReader({ mode: 'byob' });
+  } catch {
+    return null;
+  }
+  let buffer = new ArrayBuffer(total);
+  let loaded = 0;
+  while (loaded < total) {
+    const { done, value } = await reader.read(new Uint8Array(buffer, loaded, total - loaded));
+    if (done || !value) break;
+    buffer = value.buffer as ArrayBuffer; // the read moved the buffer: this is it now
+    loaded += value.byteLength;
+    onProgress?.(loaded, total);
+  }
+  if (loaded < total) return buffer.slice(0, loaded); // shorter than announced
+  const more = await reader.read(new Uint8Array(1 << 16));
+  if (more.done) return buffer;
+  // longer than announced: keep what came, then the rest as chunks
+  const whole = new ChunkAssembler(total * 2);
+  whole.add(new Uint8Array(buffer));
+  whole.add(more.value!);
+  for (;;) {
+    const { done, value } = await reader.read(new Uint8Array(1 << 16));
+    if (done || !value) return whole.done();
+    onProgress?.(whole.add(value), total);
+  }
 }
