@@ -45,9 +45,9 @@ app.addEventListener('drop', (e) => {
   if (f) void viewer.load(f);
 });
 
-// the benchmark's "first frame after navigation": the first frame that shows a loaded model
+// the benchmark's "first frame after navigation": the first frame that shows a model
 viewer.addEventListener('frame', () => {
-  if (viewer.stats && (window as any).firstFrame === undefined) (window as any).firstFrame = performance.now();
+  if (viewer.showsMesh && (window as any).firstFrame === undefined) (window as any).firstFrame = performance.now();
 });
 
 // tests and the browser console reach the viewer here

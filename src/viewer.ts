@@ -8,7 +8,7 @@ import { paneLayout, type Pane } from './layout';
 import { ShaderCompileError } from './gl/program';
 import { SHADER_SOURCES } from './shading/sources';
 import { loadMesh, LoadError, modelUrl, type MeshSource } from './load/load-mesh';
-import type { MeshStats } from './mesh/mesh-data';
+import type { MeshData, MeshStats } from './mesh/mesh-data';
 import { MessageBox } from './ui/message-box';
 import { ProgressBox } from './ui/progress-box';
 import { HelpOverlay } from './ui/help-overlay';
@@ -107,6 +107,11 @@ export class Viewer extends EventTarget {
     this.loadModel(this.state.model);
   }
 
+  /** Whether a model is on the GPU (the first frame that shows one may already be on screen). */
+  get showsMesh(): boolean {
+    return this.renderer?.hasMesh ?? false;
+  }
+
   /** A copy of the current settings. */
   get settings(): Settings {
     return structuredClone(this.state);
@@ -147,11 +152,22 @@ export class Viewer extends EventTarget {
         : [`Parsing ${label}…`, null];
       if (visible && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
     };
-    const job = loadMesh(source, label, { signal: abort.signal, onProgress }).then(
+    let early: MeshData | null = null;
+    // a worker load hands the mesh over before its edges are found: draw it at once
+    const onMesh = (mesh: MeshData) => {
+      if (token !== this.loadToken || this.disposed) return;
+      early = mesh;
+      this.progress.hide();
+      this.renderer?.setMesh(mesh);
+      this.bounds = { center: mesh.center, radius: mesh.radius };
+      this.requestRender();
+    };
+    const job = loadMesh(source, label, { signal: abort.signal, onProgress, onMesh }).then(
       (r) => {
         if (token !== this.loadToken || this.disposed) return;
         this.progress.hide();
-        this.renderer?.setMesh(r.mesh);
+        if (early === r.mesh) this.renderer?.edgesChanged();
+        else this.renderer?.setMesh(r.mesh);
         this.bounds = { center: r.mesh.center, radius: r.mesh.radius };
         this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
         if (model !== undefined) this.loadedModel = model;

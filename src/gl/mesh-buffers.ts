@@ -10,7 +10,6 @@ import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations'
 export class MeshBuffers {
   readonly triangleCount: number;
   readonly vertexCount: number;
-  readonly edgeCount: number;
   private readonly gl: WebGL2RenderingContext;
   private readonly vao: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
@@ -35,7 +34,11 @@ export class MeshBuffers {
     gl.bindVertexArray(null);
     this.triangleCount = mesh.indices.length / 3;
     this.vertexCount = mesh.positions.length / 3;
-    this.edgeCount = mesh.edges.length / 2;
+  }
+
+  /** Polygon edges of the mesh (0 until a worker load has found them). */
+  get edgeCount(): number {
+    return this.mesh.edges.length / 2;
   }
 
   private buffer(target: number, data: ArrayBufferView): WebGLBuffer {

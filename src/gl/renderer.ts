@@ -75,6 +75,11 @@ export class Renderer {
     this.mesh = mesh;
   }
 
+  /** The mesh's polygon edges arrived (after its first frame): the wireframe is built from them. */
+  edgesChanged(): void {
+    this.disposeWire();
+  }
+
   /** Builds every program the UI can reach (surface variants and the edge program); returns how many. */
   compileAll(): number {
     const all: Defines[] = allSurfaceVariants();

@@ -47,6 +47,11 @@ export interface LoadOptions {
   signal?: AbortSignal;
   /** Called while fetching (bytes so far, total or 0 when unknown) and once parsing starts. */
   onProgress?: (stage: 'fetch' | 'parse', loaded: number, total: number) => void;
+  /**
+   * Called, for a load in the worker, as soon as the mesh can be drawn: its polygon edges are still
+   * being found (empty until the load resolves, which fills them in).
+   */
+  onMesh?: (mesh: MeshData) => void;
 }
 
 export async function loadMesh(source: MeshSource, name: string, opts: LoadOptions = {}): Promise<LoadedMesh> {
@@ -57,14 +62,14 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   if (typeof source === 'string') {
     // the worker downloads it too: the thread that reads a response is the one that copies it in,
     // and for tens of megabytes that copy alone would be a long task on the page's thread
-    if (workers) return inWorker({ url: new URL(source, document.baseURI).href }, name, t0, signal, onProgress);
+    if (workers) return inWorker({ url: new URL(source, document.baseURI).href }, name, t0, opts);
     try {
       bytes = await fetchBytes(source, signal, (loaded, total) => onProgress?.('fetch', loaded, total));
     } catch (e) {
       throw new LoadError(name, (e as Error).message);
     }
   } else if (source instanceof File && workers && source.size > WORKER_BYTES) {
-    return inWorker({ file: source }, name, t0, signal);
+    return inWorker({ file: source }, name, t0, opts);
   } else if (source instanceof ArrayBuffer) bytes = source.slice(0); // the worker takes its buffer: keep the caller's
   else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
   else bytes = await source.arrayBuffer();
@@ -72,7 +77,7 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
   onProgress?.('parse', size, size);
   const worker = workers && size > WORKER_BYTES;
-  if (worker) return inWorker({ bytes }, name, t0, signal);
+  if (worker) return inWorker({ bytes }, name, t0, opts);
   const { mesh, warnings } = onThisThread(bytes, name);
   return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker };
 }
@@ -87,9 +92,15 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
   }
 }
 
-/** Parses (and for a URL, downloads) in a worker, which sends the typed arrays back (moved). */
-function inWorker(req: WorkerRequest, name: string, t0: number, signal?: AbortSignal, onProgress?: LoadOptions['onProgress']): Promise<LoadedMesh> {
+/**
+ * Parses (and for a URL, downloads) in a worker, which sends the typed arrays back (moved): first
+ * the mesh, handed to `onMesh` so it can be drawn at once, then its polygon edges; the load ends
+ * with the edges in the mesh.
+ */
+function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOptions): Promise<LoadedMesh> {
+  const { signal, onProgress, onMesh } = opts;
   return new Promise((resolve, reject) => {
+    let first: LoadedMesh | null = null;
     const worker = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
     signal?.addEventListener('abort', () => {
       worker.terminate();
@@ -98,9 +109,19 @@ function inWorker(req: WorkerRequest, name: string, t0: number, signal?: AbortSi
     worker.onmessage = (ev: MessageEvent<WorkerReply>) => {
       const r = ev.data;
       if ('progress' in r) return onProgress?.(r.progress, r.loaded, r.total);
+      if ('edges' in r) {
+        worker.terminate();
+        if (!first) return reject(new LoadError(name, 'the loader worker sent edges before a mesh'));
+        Object.assign(first.mesh, r.edges);
+        first.mesh.stats.edges = r.edges.edges.length / 2;
+        return resolve(first);
+      }
+      if (r.ok) {
+        first = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
+        return onMesh?.(r.mesh);
+      }
       worker.terminate();
-      if (r.ok) resolve({ name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true });
-      else reject(new LoadError(name, r.message, r.line));
+      reject(new LoadError(name, r.message, r.line));
     };
     worker.onerror = (ev) => {
       worker.terminate();

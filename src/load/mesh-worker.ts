@@ -3,7 +3,7 @@
 // the typed arrays are transferred back, not copied.
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
-import { prepareMesh } from '../mesh/mesh-data';
+import { prepareMeshInStages } from '../mesh/mesh-data';
 import { fetchBytes } from './fetch-bytes';
 import { meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
@@ -33,8 +33,12 @@ function parse(bytes: ArrayBuffer): void {
     const t0 = performance.now();
     const off = parseOff(new Uint8Array(bytes));
     const t1 = performance.now();
-    const mesh = prepareMesh(off);
+    const { mesh, edges } = prepareMeshInStages(off);
     post({ ok: true, mesh, warnings: off.warnings, bytes: bytes.byteLength, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
+    // the page draws the mesh meanwhile; the wireframe's edges follow
+    const t2 = performance.now();
+    const e = edges();
+    post({ edges: e, edgesMs: performance.now() - t2 }, [e.edges.buffer as ArrayBuffer, e.boundaryEdges.buffer as ArrayBuffer]);
   } catch (e) {
     if (e instanceof OffParseError) post({ ok: false, line: e.line, column: e.column, detail: e.detail, message: e.message });
     else fail(String((e as Error)?.message ?? e));

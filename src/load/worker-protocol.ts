@@ -1,4 +1,4 @@
-import type { MeshData } from '../mesh/mesh-data';
+import type { EdgeData, MeshData } from '../mesh/mesh-data';
 
 /**
  * What the mesh worker is sent: the bytes (moved, not copied), a dropped File, or the URL of a large
@@ -7,10 +7,14 @@ import type { MeshData } from '../mesh/mesh-data';
  */
 export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string };
 
-/** What the mesh worker sends back: download progress, then one reply. */
+/**
+ * What the mesh worker sends back: download progress, then the mesh (enough to draw; its edges
+ * empty), then its polygon edges, or an error.
+ */
 export type WorkerReply =
   | { progress: 'fetch' | 'parse'; loaded: number; total: number }
   | { ok: true; mesh: MeshData; warnings: string[]; bytes: number; parseMs: number; prepareMs: number }
+  | { edges: EdgeData; edgesMs: number }
   | { ok: false; line: number; column: number; detail: string; message: string };
 
 /** The buffers of a MeshData, for postMessage's transfer list (moved, not copied). */

@@ -49,6 +49,20 @@ export interface MeshStats {
  * copies of its corners (normals stay the smooth vertex normals, so shading is unchanged).
  */
 export function prepareMesh(off: OffMesh): MeshData {
+  const { mesh, edges } = prepareMeshInStages(off);
+  return Object.assign(mesh, edges());
+}
+
+/** The polygon edges of a MeshData: not needed to draw the first frame. */
+export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges'>;
+
+/**
+ * prepareMesh in two steps: what the first frame needs (its edges empty), then, on demand, the
+ * polygon edges (a counting sort over every corner: the costliest step after parsing). It reads
+ * only the OffMesh, so it still runs after the first step's arrays were transferred away. The worker posts the first before it computes the second, so a large
+ * file shows a quarter of a second sooner; the viewer adds the edges when they arrive.
+ */
+export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () => EdgeData } {
   const tri = triangulate(off.positions, off.faceStarts, off.faceIndices);
   const fromFile = !!off.vertexNormals;
   let normals: Float32Array;
@@ -61,10 +75,13 @@ export function prepareMesh(off: OffMesh): MeshData {
   }
   let positions = off.positions;
   let indices = tri.indices;
-  let { edges, boundary } = edgeSets(off.faceStarts, off.faceIndices);
-  let sideFlags = triangleSideFlags(tri.indices, tri.triangleFace, off.faceStarts, off.faceIndices);
   let fileColors: Uint8Array | undefined;
   let colors: MeshStats['colors'] = 'none';
+  let sideFlags = triangleSideFlags(tri.indices, tri.triangleFace, off.faceStarts, off.faceIndices);
+  let edges = (): EdgeData => {
+    const { edges, boundary } = edgeSets(off.faceStarts, off.faceIndices);
+    return { edges, boundaryEdges: boundary };
+  };
   if (off.vertexColors) {
     fileColors = toBytes(off.vertexColors);
     colors = 'vertex';
@@ -90,9 +107,11 @@ export function prepareMesh(off: OffMesh): MeshData {
     for (let k = 0; k < nc; k++) identity[k] = k;
     const split = triangulate(p, cornerStarts, identity);
     indices = split.indices;
-    sideFlags = triangleSideFlags(indices, split.triangleFace, cornerStarts, identity);
-    edges = remapEdges(edges, corners, off.vertexCount);
-    boundary = remapEdges(boundary, corners, off.vertexCount);
+    sideFlags = triangleSideFlags(split.indices, split.triangleFace, cornerStarts, identity);
+    edges = () => {
+      const { edges, boundary } = edgeSets(off.faceStarts, off.faceIndices);
+      return { edges: remapEdges(edges, corners, off.vertexCount), boundaryEdges: remapEdges(boundary, corners, off.vertexCount) };
+    };
     positions = p;
     normals = n;
     fileColors = c;
@@ -100,11 +119,22 @@ export function prepareMesh(off: OffMesh): MeshData {
   }
   quantizeNormals(normals); // what the GPU's packed 10:10:10 normals decode to
   const { center, radius } = bounds(positions);
-  return {
-    positions, normals, packedNormals: packNormals(normals), fileColors, indices, edges, boundaryEdges: boundary, sideFlags, center, radius,
+  const none = new Uint32Array(0);
+  const mesh: MeshData = {
+    positions, normals, packedNormals: packNormals(normals), fileColors, indices,
+    edges: none, boundaryEdges: none, sideFlags, center, radius,
     stats: {
-      vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: edges.length / 2,
+      vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
       degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
+    },
+  };
+  const later = edges;
+  return {
+    mesh,
+    edges: () => {
+      const e = later();
+      mesh.stats.edges = e.edges.length / 2;
+      return e;
     },
   };
 }

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { BASE, openApp } from './helpers';
+import { BASE, grab, openApp } from './helpers';
 
 // Large frames are drawn offscreen and shown once a fence says the GPU is done (the page never
 // waits for a long draw); large files are fetched and parsed in the worker. These tests force the
@@ -69,11 +69,16 @@ test('a large URL is downloaded and parsed by the worker; a large dropped file i
   const body = bigGrid();
   expect(body.length).toBeGreaterThan(1 << 20);
   await page.route('**/big-grid.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
-  await openApp(page, 'model=cube');
+  await openApp(page, 'model=cube&wire=overlay&cam=0,-50,1.2');
   await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'big-grid.off' }));
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats?.name === 'big-grid.off', null, { timeout: 30_000 });
   const stats = await page.evaluate(() => (window as any).shadingLab.viewer.stats);
   expect(stats).toMatchObject({ faces: 40000, triangles: 80000, edges: 80400, worker: true, bytes: body.length });
+  // the worker sends the mesh first and its edges after: once ready, the overlay shows them
+  const g = await grab(page);
+  let edgePixels = 0;
+  for (let i = 0; i < g.data.length; i += 4) if (g.data[i] === 0x14 && g.data[i + 1] === 0x14 && g.data[i + 2] === 0x1a) edgePixels++;
+  expect(edgePixels).toBeGreaterThan(5000);
   const dropped = await page.evaluate(async (text) => {
     const v = (window as any).shadingLab.viewer;
     await v.load(new File([text.replace('0.100000', '0.200000')], 'dropped.off'));
