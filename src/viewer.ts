@@ -16,6 +16,9 @@ import { shortcutFor } from './ui/keys';
 import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
 
+/** Bytes of a mesh upload sent per task. */
+const UPLOAD_SLICE = 4 << 20;
+
 /** What the panel shows about the current model. */
 export interface ViewerStats extends MeshStats {
   name: string;
@@ -160,14 +163,17 @@ export class Viewer extends EventTarget {
       this.progress.hide();
       this.renderer?.setMesh(mesh);
       this.bounds = { center: mesh.center, radius: mesh.radius };
-      this.requestRender();
+      this.pumpUpload();
     };
     const job = loadMesh(source, label, { signal: abort.signal, onProgress, onMesh }).then(
       (r) => {
         if (token !== this.loadToken || this.disposed) return;
         this.progress.hide();
         if (early === r.mesh) this.renderer?.edgesChanged();
-        else this.renderer?.setMesh(r.mesh);
+        else {
+          this.renderer?.setMesh(r.mesh);
+          this.pumpUpload();
+        }
         this.bounds = { center: r.mesh.center, radius: r.mesh.radius };
         this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
         if (model !== undefined) this.loadedModel = model;
@@ -223,6 +229,17 @@ export class Viewer extends EventTarget {
    */
   deferAbove = 150_000;
 
+  /**
+   * Feeds a pending mesh upload to the GPU a slice per task (a few megabytes), then draws: a million
+   * triangles are 20 MB, and sent at once they would hold the page's thread for most of 0.1 s.
+   */
+  private pumpUpload(): void {
+    const r = this.renderer;
+    if (!r || this.disposed || r.gl.isContextLost()) return;
+    if (r.uploadStep(UPLOAD_SLICE)) this.requestRender();
+    else setTimeout(() => this.pumpUpload(), 0);
+  }
+
   requestRender(): void {
     this.dirty = true;
     this.schedule();
@@ -243,6 +260,7 @@ export class Viewer extends EventTarget {
     const r = this.renderer;
     if (!r || this.disposed || r.gl.isContextLost()) return this.render();
     if (!r.started) return this.schedule();
+    if (r.uploading) return; // the upload pump asks for the frame when the mesh is on the GPU
     if (this.canvas.style.visibility) {
       this.canvas.style.visibility = ''; // alone in its frame: its first read back waits for nothing else
       return this.schedule();
@@ -296,6 +314,7 @@ export class Viewer extends EventTarget {
       return;
     }
     const r = this.renderer;
+    r.uploadStep(); // what is loaded is what is drawn: finish a pending upload now
     r.cancelDeferred(); // an older deferred image must not land over this one
     this.dirty = false;
     const { width, height } = this.sizeCanvas();
@@ -415,6 +434,7 @@ export class Viewer extends EventTarget {
    */
   async toBlob(scale = 1): Promise<Blob> {
     if (!this.renderer) throw new Error('no WebGL2: nothing to save');
+    this.renderer.uploadStep(); // save what is loaded, not the model before it
     this.sizeCanvas();
     const w = this.canvas.width * scale;
     const h = this.canvas.height * scale;

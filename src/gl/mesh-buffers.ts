@@ -41,14 +41,45 @@ export class MeshBuffers {
     return this.mesh.edges.length / 2;
   }
 
+  /** Uploads still to do: a buffer's bytes, sent in slices by upload(). */
+  private readonly queue: { target: number; buffer: WebGLBuffer; data: Uint8Array; sent: number }[] = [];
+
+  /** Allocates the buffer now; its bytes go in slices (upload), so no single task copies them all. */
   private buffer(target: number, data: ArrayBufferView): WebGLBuffer {
     const gl = this.gl;
     const b = gl.createBuffer()!;
     gl.bindBuffer(target, b);
-    gl.bufferData(target, data, gl.STATIC_DRAW);
+    gl.bufferData(target, data.byteLength, gl.STATIC_DRAW);
+    this.queue.push({ target, buffer: b, data: new Uint8Array(data.buffer, data.byteOffset, data.byteLength), sent: 0 });
     this.buffers.push(b);
     this.bytes += data.byteLength;
     return b;
+  }
+
+  /**
+   * Sends up to `budget` bytes of what is not on the GPU yet (all of it by default); true once
+   * everything is. The browser copies each slice through a bounded staging area, so tens of
+   * megabytes in one go keep the page's thread waiting on the GPU process.
+   */
+  upload(budget = Infinity): boolean {
+    const gl = this.gl;
+    gl.bindVertexArray(null); // the element buffer binding below must not land in a VAO
+    while (this.queue.length && budget > 0) {
+      const q = this.queue[0];
+      const n = Math.min(q.data.length - q.sent, budget);
+      const target = q.target === gl.ELEMENT_ARRAY_BUFFER ? gl.COPY_WRITE_BUFFER : q.target;
+      gl.bindBuffer(target, q.buffer);
+      gl.bufferSubData(target, q.sent, q.data, q.sent, n);
+      q.sent += n;
+      budget -= n;
+      if (q.sent === q.data.length) this.queue.shift();
+    }
+    return this.queue.length === 0;
+  }
+
+  /** Whether every buffer has all its bytes. */
+  get uploaded(): boolean {
+    return this.queue.length === 0;
   }
 
   private attribute(loc: number, data: ArrayBufferView, size: number, type: number, normalized: boolean): void {
@@ -69,7 +100,11 @@ export class MeshBuffers {
       if (effective === 'none') {
         gl.disableVertexAttribArray(COLOR_LOCATION);
       } else {
-        if (effective === 'noise' && !this.noise) this.noise = this.buffer(gl.ARRAY_BUFFER, greyToRgba(meshNoise(this.mesh)));
+        if (effective === 'noise' && !this.noise) {
+          this.noise = this.buffer(gl.ARRAY_BUFFER, greyToRgba(meshNoise(this.mesh)));
+          this.upload();
+          gl.bindVertexArray(this.vao);
+        }
         gl.bindBuffer(gl.ARRAY_BUFFER, effective === 'file' ? this.fileColors : this.noise);
         gl.enableVertexAttribArray(COLOR_LOCATION);
         gl.vertexAttribPointer(COLOR_LOCATION, 4, gl.UNSIGNED_BYTE, true, 0, 0);

@@ -65,14 +65,35 @@ export class Renderer {
     return this.buffers?.bytes ?? 0;
   }
 
-  /** Uploads a mesh; the old one is released only once the new one is on the GPU. */
+  private pending: { buffers: MeshBuffers; mesh: MeshData } | null = null;
+
+  /**
+   * Starts uploading a mesh: its buffers are allocated now and filled by uploadStep() in slices,
+   * while the old mesh (if any) is still the one drawn; the old one is released once the new one
+   * is on the GPU.
+   */
   setMesh(mesh: MeshData): void {
-    const next = new MeshBuffers(this.gl, mesh);
+    this.pending?.buffers.dispose();
+    this.pending = { buffers: new MeshBuffers(this.gl, mesh), mesh };
     this.uploads++;
+  }
+
+  /** A mesh is still being uploaded. */
+  get uploading(): boolean {
+    return this.pending !== null;
+  }
+
+  /** Sends up to `budget` bytes of the pending mesh; true once it is on the GPU and drawn from. */
+  uploadStep(budget = Infinity): boolean {
+    const p = this.pending;
+    if (!p) return true;
+    if (!p.buffers.upload(budget)) return false;
+    this.pending = null;
     this.buffers?.dispose();
-    this.buffers = next;
+    this.buffers = p.buffers;
     this.disposeWire();
-    this.mesh = mesh;
+    this.mesh = p.mesh;
+    return true;
   }
 
   /** The mesh's polygon edges arrived (after its first frame): the wireframe is built from them. */
@@ -440,9 +461,13 @@ export class Renderer {
     this.cache = new ProgramCache(this.gl, this.sources);
     this.back = null; // its objects and the fences went with the old context
     this.fence = this.startup = this.compiled = null;
-    this.buffers = null;
+    const mesh = this.pending?.mesh ?? this.mesh;
+    this.buffers = this.pending = null;
     this.edges = this.boundary = this.pull = null; // their GL objects went with the old context
-    if (this.mesh) this.setMesh(this.mesh);
+    if (mesh) {
+      this.setMesh(mesh);
+      this.uploadStep();
+    }
   }
 
   private disposeWire(): void {
@@ -454,7 +479,8 @@ export class Renderer {
 
   dispose(): void {
     this.buffers?.dispose();
-    this.buffers = null;
+    this.pending?.buffers.dispose();
+    this.buffers = this.pending = null;
     this.disposeWire();
     this.disposeBack();
     this.cancelSync('startup');
