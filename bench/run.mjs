@@ -98,25 +98,38 @@ const model = (f) => `../bench/generated/${f.pathname.split('/').pop()}`;
 const browserRows = {};
 
 // first frame after navigation, 1M: ours vs raw (fetch + minimal scanner + upload + draw) vs three.js
-async function firstFrame(url, ready) {
-  const t = [];
-  let longest = 0;
-  const each = [];
-  for (let i = 0; i < (quick ? 1 : 3); i++) {
-    const p = await page(url);
-    await p.waitForFunction(ready, null, { timeout: 120_000 });
-    t.push(await p.evaluate(() => window.firstFrame));
-    const tasks = await p.evaluate(() => window.longTasks);
-    each.push(Math.max(0, ...tasks));
-    longest = Math.max(longest, ...tasks, 0);
-    await p.close();
-  }
-  t.sort((a, b) => a - b);
-  return { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], longest, each };
+// The page is not asked anything until its first frame: Playwright's evaluate and waitForFunction
+// inject a script of their own on first use, a long task (~80 ms here) that is not the page's. The
+// page's `window.firstFrame = t` reaches the bench through a binding; the long tasks counted are
+// those that started before that first frame.
+async function firstFrame(url) {
+  const p = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
+  let shown;
+  const first = new Promise((r) => (shown = r));
+  await p.exposeFunction('benchFirstFrame', (ms) => shown(ms));
+  await p.addInitScript(() => {
+    window.longTasks = [];
+    new PerformanceObserver((l) => l.getEntries().forEach((e) => window.longTasks.push([e.startTime, e.duration]))).observe({ type: 'longtask', buffered: true });
+    let v;
+    Object.defineProperty(window, 'firstFrame', { configurable: true, get: () => v, set: (ms) => { v = ms; window.benchFirstFrame(ms); } });
+  });
+  await p.goto(url);
+  const ms = await Promise.race([first, new Promise((_, no) => setTimeout(() => no(new Error(`no first frame: ${url}`)), 120_000))]);
+  const tasks = (await p.evaluate(() => window.longTasks)).filter(([start]) => start < ms).map(([, d]) => d);
+  await p.close();
+  return { ms, longest: Math.max(0, ...tasks) };
 }
-browserRows.firstOurs = await firstFrame(`${base}dist/index.html?embed#model=${model(files.ico1m)}`, () => window.firstFrame !== undefined);
-browserRows.firstRaw = await firstFrame(`${base}bench/pages/raw.html#model=/bench/generated/ico-1m.off`, () => window.firstFrame !== undefined);
-browserRows.firstThree = await firstFrame(`${base}bench/pages/three.html#model=/bench/generated/ico-1m.off`, () => window.firstFrame !== undefined);
+const firstUrls = {
+  firstOurs: `${base}dist/index.html?embed#model=${model(files.ico1m)}`,
+  firstRaw: `${base}bench/pages/raw.html#model=/bench/generated/ico-1m.off`,
+  firstThree: `${base}bench/pages/three.html#model=/bench/generated/ico-1m.off`,
+};
+const firstRuns = Object.fromEntries(Object.keys(firstUrls).map((k) => [k, []]));
+for (let i = 0; i < (quick ? 2 : 4); i++) for (const [k, url] of Object.entries(firstUrls)) firstRuns[k].push(await firstFrame(url)); // interleaved
+for (const [k, runs] of Object.entries(firstRuns)) {
+  const t = runs.map((r) => r.ms).sort((a, b) => a - b);
+  browserRows[k] = { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], longest: Math.max(...runs.map((r) => r.longest)), each: runs.map((r) => r.longest) };
+}
 console.log('  first frames done');
 
 // frame times at 1M: raw constant colour; ours Phong, Gouraud, overlay; three.js Phong and wireframe

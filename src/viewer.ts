@@ -262,7 +262,15 @@ export class Viewer extends EventTarget {
     if (!r.started) return this.schedule();
     if (r.uploading) return; // the upload pump asks for the frame when the mesh is on the GPU
     if (this.canvas.style.visibility) {
-      this.canvas.style.visibility = ''; // alone in its frame: its first read back waits for nothing else
+      // Before the canvas is first shown: run once, offscreen, what showing a frame runs (a clear,
+      // a copy, a read back: the first use of each costs SwiftShader a compile), and wait until
+      // the GPU is done with it. Then show the canvas, alone in its frame, so its first read back
+      // waits for nothing else.
+      if (!this.warmedUp) {
+        this.warmedUp = true;
+        r.warmUp(this.canvas.width, this.canvas.height);
+      }
+      if (r.warmed) this.canvas.style.visibility = '';
       return this.schedule();
     }
     if (r.inFlight) {
@@ -276,15 +284,8 @@ export class Viewer extends EventTarget {
     const { width, height } = this.sizeCanvas();
     const views = this.paneViews(width, height);
     if (!r.hasMesh && this.loading) {
-      // the first model is loading (the canvas shows its CSS background, the same colour): ready
-      // the copy deferred frames are shown with, then compile; the load draws when it lands
-      if (!this.warmedUp) {
-        // the copy that shows deferred frames, run once offscreen: the first time costs the
-        // driver a compile, and the canvas is not waiting for it
-        this.warmedUp = true;
-        r.warmUp(width, height);
-        return this.schedule();
-      }
+      // the first model is loading (the canvas shows its CSS background, the same colour):
+      // compile meanwhile; the load draws when it lands
       if (!r.prepare(views)) return this.schedule();
       return;
     }

@@ -173,9 +173,10 @@ export class Renderer {
 
   private startup: WebGLSync | null = null;
   private compiled: WebGLSync | null = null;
+  private warm: WebGLSync | null = null;
 
   /** Whether the GPU has passed the named fence (deleted once passed); true when there is none. */
-  private passed(name: 'startup' | 'compiled'): boolean {
+  private passed(name: 'startup' | 'compiled' | 'warm'): boolean {
     const gl = this.gl;
     const sync = this[name];
     if (!sync) return true;
@@ -185,7 +186,7 @@ export class Renderer {
     return true;
   }
 
-  private cancelSync(name: 'startup' | 'compiled'): void {
+  private cancelSync(name: 'startup' | 'compiled' | 'warm'): void {
     const sync = this[name];
     if (sync) this.gl.deleteSync(sync);
     this[name] = null;
@@ -251,14 +252,23 @@ export class Renderer {
     gl.blitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, gl.COLOR_BUFFER_BIT, gl.NEAREST);
     const pbo = gl.createBuffer()!;
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
-    gl.bufferData(gl.PIXEL_PACK_BUFFER, 64, gl.STREAM_READ);
+    gl.bufferData(gl.PIXEL_PACK_BUFFER, 128, gl.STREAM_READ);
     gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, 0);
-    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+    // and from the drawing buffer, as the compositor will when the canvas is first shown
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, 64);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
     gl.deleteBuffer(pbo);
     gl.deleteFramebuffer(fb);
     gl.deleteRenderbuffer(rb);
+    this.cancelSync('warm');
+    this.warm = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
     gl.flush();
+  }
+
+  /** The GPU has done warmUp()'s work (true when it was never asked). */
+  get warmed(): boolean {
+    return this.passed('warm');
   }
 
   /** Forgets a deferred frame not shown yet (a direct draw replaces it). */
@@ -460,7 +470,7 @@ export class Renderer {
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
     this.back = null; // its objects and the fences went with the old context
-    this.fence = this.startup = this.compiled = null;
+    this.fence = this.startup = this.compiled = this.warm = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
     this.edges = this.boundary = this.pull = null; // their GL objects went with the old context
@@ -485,6 +495,7 @@ export class Renderer {
     this.disposeBack();
     this.cancelSync('startup');
     this.cancelSync('compiled');
+    this.cancelSync('warm');
     this.cache.dispose();
     this.mesh = null;
   }
