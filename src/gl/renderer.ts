@@ -301,18 +301,9 @@ export class Renderer {
     const gl = this.gl;
     if (this.back && this.back.width === width && this.back.height === height) return this.back;
     this.disposeBack();
-    const fb = gl.createFramebuffer()!;
-    const color = gl.createRenderbuffer()!;
-    const depth = gl.createRenderbuffer()!;
-    gl.bindRenderbuffer(gl.RENDERBUFFER, color);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    const target = colorDepthTarget(gl, width, height);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    return (this.back = { fb, color, depth, width, height });
+    return (this.back = { ...target, width, height });
   }
 
   private disposeBack(): void {
@@ -426,16 +417,7 @@ export class Renderer {
     const gl = this.gl;
     const max = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number;
     if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
-    const fb = gl.createFramebuffer()!;
-    const color = gl.createRenderbuffer()!;
-    const depth = gl.createRenderbuffer()!;
-    gl.bindRenderbuffer(gl.RENDERBUFFER, color);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    const { fb, color, depth } = colorDepthTarget(gl, width, height);
     try {
       this.drawPanes(panes, width, height, time, dpr);
       return this.readPixels(width, height);
@@ -499,6 +481,21 @@ export class Renderer {
     this.cache.dispose();
     this.mesh = null;
   }
+}
+
+/** A framebuffer with RGBA8 colour and 24-bit depth renderbuffers, left bound. */
+function colorDepthTarget(gl: WebGL2RenderingContext, width: number, height: number) {
+  const fb = gl.createFramebuffer()!;
+  const color = gl.createRenderbuffer()!;
+  const depth = gl.createRenderbuffer()!;
+  gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+  gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+  gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+  gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+  gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+  return { fb, color, depth };
 }
 
 /** The edge colour: the default dark one reads on a lit surface, so edges alone take a light one. */
