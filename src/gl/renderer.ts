@@ -50,8 +50,7 @@ export class Renderer {
     this.gl = gl;
     this.sources = sources;
     this.cache = new ProgramCache(gl, sources);
-    this.startup = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-    gl.flush();
+    this.fenceNow('startup');
   }
 
   /** How many programs were compiled and linked so far. */
@@ -144,11 +143,7 @@ export class Renderer {
     }
     // Asking the driver anything waits for every command before the question. So new compiles get
     // a fence, and only once the GPU has taken them in is the (then quick) completion status asked.
-    if (this.cache.compiles !== before) {
-      this.cancelSync('compiled');
-      this.compiled = this.gl.fenceSync(this.gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-      this.gl.flush();
-    }
+    if (this.cache.compiles !== before) this.fenceNow('compiled');
     if (!this.passed('compiled')) return false;
     if (!programs.every((p) => p.complete)) return false;
     // done compiling: check them and read their uniforms now, while the GPU has nothing queued (at
@@ -174,9 +169,11 @@ export class Renderer {
   private startup: WebGLSync | null = null;
   private compiled: WebGLSync | null = null;
   private warm: WebGLSync | null = null;
+  /** The deferred frame being drawn. */
+  private drawn: WebGLSync | null = null;
 
   /** Whether the GPU has passed the named fence (deleted once passed); true when there is none. */
-  private passed(name: 'startup' | 'compiled' | 'warm'): boolean {
+  private passed(name: Fence): boolean {
     const gl = this.gl;
     const sync = this[name];
     if (!sync) return true;
@@ -186,7 +183,14 @@ export class Renderer {
     return true;
   }
 
-  private cancelSync(name: 'startup' | 'compiled' | 'warm'): void {
+  /** (Re)sets the named fence after every command so far, and sends them to the GPU. */
+  private fenceNow(name: Fence): void {
+    this.cancelSync(name);
+    this[name] = this.gl.fenceSync(this.gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    this.gl.flush();
+  }
+
+  private cancelSync(name: Fence): void {
     const sync = this[name];
     if (sync) this.gl.deleteSync(sync);
     this[name] = null;
@@ -202,11 +206,10 @@ export class Renderer {
   }
 
   private back: { fb: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } | null = null;
-  private fence: WebGLSync | null = null;
 
   /** A deferred frame is being drawn by the GPU and is not shown yet. */
   get inFlight(): boolean {
-    return this.fence !== null;
+    return this.drawn !== null;
   }
 
   /**
@@ -224,8 +227,7 @@ export class Renderer {
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     }
-    this.fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-    gl.flush();
+    this.fenceNow('drawn');
   }
 
   /**
@@ -239,7 +241,7 @@ export class Renderer {
     const fb = gl.createFramebuffer()!;
     const rb = gl.createRenderbuffer()!;
     gl.bindRenderbuffer(gl.RENDERBUFFER, rb);
-    // RGB8, like the drawing buffer of a context without alpha, so the copy to it is the one warmed
+    // RGB8, as the drawing buffer of a context without alpha may be, so that copy is warmed too
     gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGB8, 4, 4);
     gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb);
@@ -261,9 +263,7 @@ export class Renderer {
     gl.deleteBuffer(pbo);
     gl.deleteFramebuffer(fb);
     gl.deleteRenderbuffer(rb);
-    this.cancelSync('warm');
-    this.warm = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-    gl.flush();
+    this.fenceNow('warm');
   }
 
   /** The GPU has done warmUp()'s work (true when it was never asked). */
@@ -273,17 +273,13 @@ export class Renderer {
 
   /** Forgets a deferred frame not shown yet (a direct draw replaces it). */
   cancelDeferred(): void {
-    if (this.fence) this.gl.deleteSync(this.fence);
-    this.fence = null;
+    this.cancelSync('drawn');
   }
 
   /** Copies the deferred image to the canvas if the GPU has finished it; false while it has not. */
   present(): boolean {
-    const gl = this.gl;
-    if (!this.fence || !this.back) return true;
-    if (gl.getSyncParameter(this.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return false;
-    gl.deleteSync(this.fence);
-    this.fence = null;
+    if (!this.drawn) return true;
+    if (!this.passed('drawn')) return false;
     this.blitBack();
     return true;
   }
@@ -308,8 +304,7 @@ export class Renderer {
 
   private disposeBack(): void {
     const gl = this.gl;
-    if (this.fence) gl.deleteSync(this.fence);
-    this.fence = null;
+    this.cancelSync('drawn');
     if (!this.back) return;
     gl.deleteFramebuffer(this.back.fb);
     gl.deleteRenderbuffer(this.back.color);
@@ -452,7 +447,7 @@ export class Renderer {
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
     this.back = null; // its objects and the fences went with the old context
-    this.fence = this.startup = this.compiled = this.warm = null;
+    this.drawn = this.startup = this.compiled = this.warm = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
     this.edges = this.boundary = this.pull = null; // their GL objects went with the old context
@@ -475,13 +470,14 @@ export class Renderer {
     this.buffers = this.pending = null;
     this.disposeWire();
     this.disposeBack();
-    this.cancelSync('startup');
-    this.cancelSync('compiled');
-    this.cancelSync('warm');
+    for (const f of ['startup', 'compiled', 'warm'] as const) this.cancelSync(f);
     this.cache.dispose();
     this.mesh = null;
   }
 }
+
+/** The fences a renderer waits on without blocking (see passed()). */
+type Fence = 'startup' | 'compiled' | 'warm' | 'drawn';
 
 /** A framebuffer with RGBA8 colour and 24-bit depth renderbuffers, left bound. */
 function colorDepthTarget(gl: WebGL2RenderingContext, width: number, height: number) {
