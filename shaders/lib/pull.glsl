@@ -23,8 +23,12 @@ uint pullVertex(out vec3 bary) {
   int v = int(texelFetch(uPullIndices, pullTexel(corner, textureSize(uPullIndices, 0)), 0).r);
   aPosition = texelFetch(uPullPositions, pullTexel(v, textureSize(uPullPositions, 0)), 0).xyz;
   aNormal = texelFetch(uPullNormals, pullTexel(v, textureSize(uPullNormals, 0)), 0).xyz;
+#if VERTEX_COLOR
   ivec2 cs = textureSize(uPullColors, 0);
   aColor = texelFetch(uPullColors, pullTexel(cs.x * cs.y == 1 ? 0 : v, cs), 0);
+#else
+  aColor = vec4(1.0); // no colours: none fetched
+#endif
   int k = corner % 3;
   bary = vec3(k == 0, k == 1, k == 2);
   return texelFetch(uPullSides, pullTexel(corner / 3, textureSize(uPullSides, 0)), 0).r;
