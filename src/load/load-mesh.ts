@@ -1,6 +1,6 @@
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
-import { prepareMesh, type MeshData } from '../mesh/mesh-data';
+import { addEdges, prepareMesh, type MeshData } from '../mesh/mesh-data';
 import type { WorkerReply, WorkerRequest } from './worker-protocol';
 import { fetchBytes } from './fetch-bytes';
 
@@ -112,8 +112,7 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
       if ('edges' in r) {
         worker.terminate();
         if (!first) return reject(new LoadError(name, 'the loader worker sent edges before a mesh'));
-        Object.assign(first.mesh, r.edges);
-        first.mesh.stats.edges = r.edges.edges.length / 2;
+        addEdges(first.mesh, r.edges);
         return resolve(first);
       }
       if (r.ok) {

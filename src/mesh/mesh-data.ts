@@ -50,11 +50,18 @@ export interface MeshStats {
  */
 export function prepareMesh(off: OffMesh): MeshData {
   const { mesh, edges } = prepareMeshInStages(off);
-  return Object.assign(mesh, edges());
+  return addEdges(mesh, edges());
 }
 
 /** The polygon edges of a MeshData: not needed to draw the first frame. */
 export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges'>;
+
+/** Puts the edges found by prepareMeshInStages into its mesh (and their count into its stats). */
+export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
+  Object.assign(mesh, e);
+  mesh.stats.edges = e.edges.length / 2;
+  return mesh;
+}
 
 /**
  * prepareMesh in two steps: what the first frame needs (its edges empty), then, on demand, the
@@ -128,15 +135,7 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
       degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
     },
   };
-  const later = edges;
-  return {
-    mesh,
-    edges: () => {
-      const e = later();
-      mesh.stats.edges = e.edges.length / 2;
-      return e;
-    },
-  };
+  return { mesh, edges };
 }
 
 /**
