@@ -77,11 +77,6 @@ export class MeshBuffers {
     return this.queue.length === 0;
   }
 
-  /** Whether every buffer has all its bytes. */
-  get uploaded(): boolean {
-    return this.queue.length === 0;
-  }
-
   private attribute(loc: number, data: ArrayBufferView, size: number, type: number, normalized: boolean): void {
     const gl = this.gl;
     this.buffer(gl.ARRAY_BUFFER, data);
