@@ -156,7 +156,7 @@ export class Viewer extends EventTarget {
       if (visible && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
     };
     let early: MeshData | null = null;
-    // a worker load hands the mesh over before its edges are found: draw it at once
+    // a worker load hands the mesh over before its edges are found: upload and draw it at once
     const onMesh = (mesh: MeshData) => {
       if (token !== this.loadToken || this.disposed) return;
       early = mesh;
@@ -168,13 +168,9 @@ export class Viewer extends EventTarget {
     const job = loadMesh(source, label, { signal: abort.signal, onProgress, onMesh }).then(
       (r) => {
         if (token !== this.loadToken || this.disposed) return;
-        this.progress.hide();
+        // a worker load's mesh is up already and its edges just came; any other load uploads now
         if (early === r.mesh) this.renderer?.edgesChanged();
-        else {
-          this.renderer?.setMesh(r.mesh);
-          this.pumpUpload();
-        }
-        this.bounds = { center: r.mesh.center, radius: r.mesh.radius };
+        else onMesh(r.mesh);
         this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
         if (model !== undefined) this.loadedModel = model;
         this.message.hide();
