@@ -11,12 +11,10 @@ uniform mat4 uViewProj;
 uniform vec2 uViewport; // device pixels
 uniform float uWidth;   // device pixels
 
-ivec2 texel(int i, int w) {
-  return ivec2(i % w, i / w);
-}
+#include "lib/data-texel.glsl"
 
 vec3 fetchPosition(uint i) {
-  return texelFetch(uPositions, texel(int(i), textureSize(uPositions, 0).x), 0).xyz;
+  return texelFetch(uPositions, dataTexel(int(i)), 0).xyz;
 }
 
 void main() {
@@ -24,7 +22,7 @@ void main() {
   // two triangles over four corners: 0 = (a, left), 1 = (a, right), 2 = (b, left), 3 = (b, right)
   int ids[6] = int[6](0, 1, 2, 2, 1, 3);
   int c = ids[gl_VertexID - edge * 6];
-  uvec2 ab = texelFetch(uEdges, texel(edge, textureSize(uEdges, 0).x), 0).rg;
+  uvec2 ab = texelFetch(uEdges, dataTexel(edge), 0).rg;
   vec4 pa = uViewProj * uModel * vec4(fetchPosition(ab.x), 1.0);
   vec4 pb = uViewProj * uModel * vec4(fetchPosition(ab.y), 1.0);
   vec2 sa = pa.xy / pa.w * uViewport * 0.5;

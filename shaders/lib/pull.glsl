@@ -1,35 +1,32 @@
 // Vertex pulling, for the overlay wireframe drawn inside the surface pass (WIRE = 1): a plain
-// drawArrays of 3 corners per triangle, no attributes; corner gl_VertexID reads its vertex index,
-// then that vertex's position, normal and colour, from textures. Each triangle thus has corners of
-// its own, which carry the barycentric coordinates the fragment shader measures edges with.
+// drawArrays of 3 corners per triangle. Each corner's one attribute is its vertex index, with its
+// triangle's polygon sides in the top 3 bits; the vertex's position, normal and colour come from
+// textures. Each triangle thus has corners of its own, which carry the barycentric coordinates
+// the fragment shader measures edges with.
 
-uniform highp usampler2D uPullIndices; // R32UI: vertex index of corner c
+#include "lib/data-texel.glsl"
+
+layout(location = 3) in uint aCorner;   // vertex index | side flags << 29 (src/gl/pull-buffers.ts)
 uniform highp sampler2D uPullPositions; // RGB32F
 uniform highp sampler2D uPullNormals;   // RGB32F
 uniform lowp sampler2D uPullColors;     // RGBA8 (1 white texel when there is no colour source)
-uniform highp usampler2D uPullSides;    // R8UI: per triangle, which sides are polygon sides
 
 vec3 aPosition;
 vec3 aNormal;
 vec4 aColor;
 
-ivec2 pullTexel(int i, ivec2 size) {
-  return ivec2(i % size.x, i / size.x);
-}
-
 // Fills aPosition, aNormal, aColor for this corner; returns the triangle's side flags.
 uint pullVertex(out vec3 bary) {
-  int corner = gl_VertexID;
-  int v = int(texelFetch(uPullIndices, pullTexel(corner, textureSize(uPullIndices, 0)), 0).r);
-  aPosition = texelFetch(uPullPositions, pullTexel(v, textureSize(uPullPositions, 0)), 0).xyz;
-  aNormal = texelFetch(uPullNormals, pullTexel(v, textureSize(uPullNormals, 0)), 0).xyz;
+  ivec2 at = dataTexel(int(aCorner & 0x1fffffffu));
+  aPosition = texelFetch(uPullPositions, at, 0).xyz;
+  aNormal = texelFetch(uPullNormals, at, 0).xyz;
 #if VERTEX_COLOR
   ivec2 cs = textureSize(uPullColors, 0);
-  aColor = texelFetch(uPullColors, pullTexel(cs.x * cs.y == 1 ? 0 : v, cs), 0);
+  aColor = texelFetch(uPullColors, cs.x * cs.y == 1 ? ivec2(0) : at, 0);
 #else
   aColor = vec4(1.0); // no colours: none fetched
 #endif
-  int k = corner % 3;
+  int k = gl_VertexID % 3;
   bary = vec3(k == 0, k == 1, k == 2);
-  return texelFetch(uPullSides, pullTexel(corner / 3, textureSize(uPullSides, 0)), 0).r;
+  return aCorner >> 29;
 }

@@ -1,14 +1,29 @@
 import { greyToRgba, meshNoise, type MeshData } from '../mesh/mesh-data';
 import { dataTexture } from './data-texture';
+import { CORNER_LOCATION } from './locations';
 
 /** Texture units of the wireframe-in-the-surface pass (shaders/lib/pull.glsl). */
-export const PULL_UNITS = { indices: 2, positions: 3, normals: 4, colors: 5, sides: 6 } as const;
+export const PULL_UNITS = { positions: 3, normals: 4, colors: 5 } as const;
+
+/** Vertex indices below this fit the corner word beside the 3 side bits (2^29: half a billion). */
+export const MAX_PULL_VERTICES = 1 << 29;
 
 /**
- * The surface as textures, for the overlay wireframe drawn inside the surface pass: the shader
- * pulls corner t·3+k's vertex index, then its position, normal and colour, so every triangle has
- * its own three corners (and barycentric coordinates) without a de-indexed copy in buffers.
- * Built the first time the overlay is shown; about 33 bytes a triangle.
+ * The corner words of the overlay pass: corner t·3+k's vertex index, with triangle t's polygon
+ * sides (sideFlags, 3 bits) in bits 29..31. One attribute a corner instead of two texture reads.
+ */
+export function cornerWords(indices: Uint32Array, sideFlags: Uint8Array): Uint32Array {
+  const out = new Uint32Array(indices.length);
+  for (let c = 0; c < indices.length; c++) out[c] = (indices[c] | (sideFlags[(c / 3) | 0] << 29)) >>> 0;
+  return out;
+}
+
+/**
+ * The surface for the overlay wireframe drawn inside the surface pass: a buffer of corner words
+ * (vertex index and side flags, see cornerWords) and the vertices as textures, which the shader
+ * pulls by index, so every triangle has its own three corners (and barycentric coordinates)
+ * without a de-indexed copy of the vertices. Built the first time the overlay is shown; about
+ * 12 bytes a triangle and 24 a vertex.
  */
 export class PullBuffers {
   readonly corners: number;
@@ -19,17 +34,24 @@ export class PullBuffers {
 
   constructor(private readonly gl: WebGL2RenderingContext, private readonly mesh: MeshData) {
     this.corners = mesh.indices.length;
+    if (mesh.positions.length / 3 > MAX_PULL_VERTICES) throw new Error(`the overlay wireframe takes at most ${MAX_PULL_VERTICES} vertices`);
     this.vao = gl.createVertexArray()!;
-    this.add(PULL_UNITS.indices, mesh.indices, 1, gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT);
+    gl.bindVertexArray(this.vao);
+    this.corner = gl.createBuffer()!;
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.corner);
+    gl.bufferData(gl.ARRAY_BUFFER, cornerWords(mesh.indices, mesh.sideFlags), gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(CORNER_LOCATION);
+    gl.vertexAttribIPointer(CORNER_LOCATION, 1, gl.UNSIGNED_INT, 0, 0);
+    gl.bindVertexArray(null);
     this.add(PULL_UNITS.positions, mesh.positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
     this.add(PULL_UNITS.normals, mesh.normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
-    this.add(PULL_UNITS.sides, mesh.sideFlags, 1, gl.R8UI, gl.RED_INTEGER, gl.UNSIGNED_BYTE);
     // no colour source: one white texel for every vertex (the shader reads index 0 modulo 1)
     this.white = dataTexture(gl, new Uint8Array([255, 255, 255, 255]), 4, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
     this.textures.push(this.white);
   }
 
   private readonly white: WebGLTexture;
+  private readonly corner: WebGLBuffer;
 
   private units = new Map<number, WebGLTexture>();
 
@@ -63,6 +85,7 @@ export class PullBuffers {
     if (this.disposed) return;
     this.disposed = true;
     for (const t of this.textures) this.gl.deleteTexture(t);
+    this.gl.deleteBuffer(this.corner);
     this.gl.deleteVertexArray(this.vao);
   }
 }

@@ -65,3 +65,27 @@ describe('include once', () => {
     expect(lines[lines.indexOf('#line 3 1') + 1]).toBe('void main() {}');
   });
 });
+
+describe('data textures and the overlay corner words', () => {
+  it('the shaders address data textures with the width src/gl/data-texture.ts gives them', async () => {
+    const { DATA_TEX_WIDTH } = await import('../../src/gl/data-texture');
+    const m = /const int DATA_TEX_SHIFT = (\d+);/.exec(SHADER_SOURCES['lib/data-texel.glsl']);
+    expect(m).not.toBeNull();
+    expect(1 << Number(m![1])).toBe(DATA_TEX_WIDTH);
+    // every shader that fetches by index goes through dataTexel, not a division of its own
+    for (const file of ['lib/pull.glsl', 'edge.vert.glsl']) {
+      expect(SHADER_SOURCES[file]).toContain('#include "lib/data-texel.glsl"');
+      expect(SHADER_SOURCES[file]).not.toMatch(/size\.x|textureSize\([^)]*\)\.x/);
+    }
+  });
+  it('a corner word holds its vertex index and its triangle side flags, up to the largest index', async () => {
+    const { cornerWords, MAX_PULL_VERTICES } = await import('../../src/gl/pull-buffers');
+    const indices = new Uint32Array([0, 1, 2, MAX_PULL_VERTICES - 1, 5, 7, 3, 4, MAX_PULL_VERTICES - 2]);
+    const sides = new Uint8Array([7, 0, 5]);
+    const w = cornerWords(indices, sides);
+    for (let c = 0; c < indices.length; c++) {
+      expect(w[c] & (MAX_PULL_VERTICES - 1)).toBe(indices[c]); // what the shader's mask reads
+      expect(w[c] >>> 29).toBe(sides[Math.floor(c / 3)]); // and its shift
+    }
+  });
+});
