@@ -155,8 +155,9 @@ console.log('  first frames done');
     return { longest: Math.max(0, ...window.longTasks), frameMs: (performance.now() - t0) / 5 };
   });
   // Phong against a constant colour in the same page, same buffers: shading=unlit without colours
-  // draws the albedo (white) and reads nothing but the positions
-  browserRows.same = await pairedFrames(ours, { phong: { shading: 'phong' }, unlit: { shading: 'unlit' } }, quick ? 6 : 10);
+  // draws the albedo (white) and reads nothing but the positions. Gouraud beside them: one vec3
+  // varying and no per-pixel work, the least any interpolated shading can pass between the stages
+  browserRows.same = await pairedFrames(ours, { phong: { shading: 'phong' }, gouraud: { shading: 'gouraud' }, unlit: { shading: 'unlit' } }, quick ? 6 : 10);
   await ours.evaluate(() => window.shadingLab.viewer.set({ shading: 'phong' }));
   browserRows.phong = await frames(ours, frameExpr);
   const before = await ours.evaluate(() => window.shadingLab.viewer.renderStats);
@@ -224,6 +225,7 @@ out('|---|---|---|');
 out(`| raw WebGL2, constant colour | ${f(b.raw)} | 1.00x |`);
 out(`| ours, unlit (constant colour), same page as Phong, rounds interleaved | ${f(b.same.unlit)} | ${x(b.same.unlit, b.raw).toFixed(2)}x |`);
 out(`| ours, Phong, interleaved with unlit | ${f(b.same.phong)} | ${x(b.same.phong, b.raw).toFixed(2)}x (${b.same.phong.ratio.toFixed(2)}x unlit, median of per-round ratios) |`);
+out(`| ours, Gouraud (one vec3 varying), interleaved with unlit | ${f(b.same.gouraud)} | ${x(b.same.gouraud, b.raw).toFixed(2)}x (${b.same.gouraud.ratio.toFixed(2)}x unlit) |`);
 out(`| ours, Phong shading | ${f(solid)} | ${x(solid, b.raw).toFixed(2)}x |`);
 out(`| ours, Gouraud shading | ${f(b.gouraud)} | ${x(b.gouraud, b.raw).toFixed(2)}x |`);
 out(`| ours, wireframe overlay | ${f(b.overlay)} | ${x(b.overlay, b.raw).toFixed(2)}x (${x(b.overlay, solid).toFixed(2)}x our solid frame) |`);
@@ -250,7 +252,7 @@ target(x(r1m.ours, r1m.minimal) <= 1.3 && x(r4m.ours, r4m.minimal) <= 1.3, `pars
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(x(b.firstOurs, b.firstRaw) <= 1.1, `first frame ≤ 1.1x the minimal page: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x`);
-target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x); vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(x(b.overlay, solid) <= 1.5, `wireframe overlay ≤ 1.5x the solid frame: ${x(b.overlay, solid).toFixed(2)}x (three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);

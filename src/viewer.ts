@@ -141,25 +141,27 @@ export class Viewer extends EventTarget {
     const token = ++this.loadToken;
     this.abort?.abort();
     const abort = (this.abort = new AbortController());
-    // the bar appears only for loads that take a while (300 ms), then follows the download
+    // the bar appears only for loads that take a while (progressDelay), then follows the download
     let last: [string, number | null] = [`Loading ${label}…`, null];
     let visible = false;
+    let early: MeshData | null = null;
     const timer = setTimeout(() => {
-      if (token !== this.loadToken) return;
+      // nothing to show once this load's mesh is drawn, though a worker load still finds its edges
+      if (token !== this.loadToken || early) return;
       visible = true;
       this.progress.show(last[0], last[1], () => abort.abort());
-    }, 300);
+    }, this.progressDelay);
     const onProgress = (stage: 'fetch' | 'parse', loaded: number, total: number) => {
       last = stage === 'fetch'
         ? [`Loading ${label}: ${(loaded / 1048576).toFixed(1)} MB`, total > 0 ? loaded / total : null]
         : [`Parsing ${label}…`, null];
-      if (visible && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
+      if (visible && !early && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
     };
-    let early: MeshData | null = null;
     // a worker load hands the mesh over before its edges are found: upload and draw it at once
     const onMesh = (mesh: MeshData) => {
       if (token !== this.loadToken || this.disposed) return;
       early = mesh;
+      clearTimeout(timer);
       this.progress.hide();
       this.renderer?.setMesh(mesh);
       this.bounds = { center: mesh.center, radius: mesh.radius };
@@ -224,6 +226,9 @@ export class Viewer extends EventTarget {
    * GPU (or SwiftShader) draws a large mesh. Lighter frames draw straight to the canvas.
    */
   deferAbove = 150_000;
+
+  /** A load shows its progress box once it has taken this long (ms): quick loads show none. */
+  progressDelay = 300;
 
   /**
    * Feeds a pending mesh upload to the GPU a slice per task (a few megabytes), then draws: a million

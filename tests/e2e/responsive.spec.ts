@@ -86,3 +86,35 @@ test('a large URL is downloaded and parsed by the worker; a large dropped file i
   }, body);
   expect(dropped).toMatchObject({ name: 'dropped.off', faces: 40000, worker: true });
 });
+
+test('the progress box never comes back once the mesh is shown, while a worker load still finds its edges', async ({ page }) => {
+  // the worker's second message (its edges) is held back 2.5 s, and the box is due 1 s into the
+  // load: it falls due while the mesh is already drawn, and must stay hidden
+  await page.addInitScript(() => {
+    const Base = window.Worker;
+    window.Worker = class extends Base {
+      set onmessage(h: ((ev: MessageEvent) => void) | null) {
+        super.onmessage = h && ((ev: MessageEvent) => {
+          if ('mesh' in ev.data) (window as any).meshAt = performance.now();
+          return 'edges' in ev.data ? setTimeout(() => h(ev), 2500) : h(ev);
+        });
+      }
+    } as typeof Worker;
+  });
+  await openApp(page, 'model=cube');
+  const box = page.locator('.sl-progress');
+  const start = await page.evaluate(() => {
+    const v = (window as any).shadingLab.viewer;
+    v.progressDelay = 1000;
+    (window as any).meshAt = undefined;
+    v.set({ model: 'sphere' });
+    return performance.now();
+  });
+  await page.waitForFunction(() => (window as any).meshAt !== undefined);
+  expect(await page.evaluate(() => (window as any).meshAt) - start).toBeLessThan(1000); // the mesh came before the box was due
+  await page.waitForFunction((t) => performance.now() > t + 1300, start); // the box is past due
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube'); // the edges are not in yet
+  await expect(box).toBeHidden();
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'sphere');
+  await expect(box).toBeHidden();
+});
