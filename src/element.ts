@@ -13,8 +13,8 @@ let sheet: CSSStyleSheet | null = null;
  * `<shading-viewer src="models/bunny.off" shading="phong" specular="blinn" toon="3">`: one viewer in
  * a shadow root. The app page uses this same element. Events (from the element): `load`, `error`
  * (detail: the LoadError with file and line, or a ShaderCompileError), `change` (detail: settings).
- * Off-screen, it gives its WebGL context back (browsers keep about 16 alive) and restores it when
- * scrolled back into view.
+ * It takes a WebGL context only once it is on screen; off-screen, it gives it back (browsers keep
+ * about 16 alive) and restores it when scrolled back into view.
  */
 export class ShadingViewerElement extends HTMLElement {
   static observedAttributes = ATTRIBUTES;
@@ -44,6 +44,9 @@ export class ShadingViewerElement extends HTMLElement {
     }
     v.addEventListener('frame', () => (this.dataset.frame = String(v.frame)));
     if (this.hasAttribute('controls')) new Panel(host, v, (f) => void v.load(f)); // it lives as long as the viewer
+    // no WebGL context before the element is seen (browsers keep about 16): the first observation
+    // resumes it at once if it is on screen; the model loads meanwhile either way
+    v.suspend();
     this.visibility = new IntersectionObserver((entries) => {
       const on = entries[entries.length - 1].isIntersecting;
       clearTimeout(this.hideTimer);

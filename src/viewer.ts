@@ -41,7 +41,7 @@ export class Viewer extends EventTarget {
   stats: ViewerStats | null = null;
   private state: Settings;
   private renderer: Renderer | null = null;
-  private readonly controls: PointerControls | null = null;
+  private controls: PointerControls | null = null;
   private readonly message: MessageBox;
   private readonly progress: ProgressBox;
   readonly help: HelpOverlay;
@@ -82,12 +82,29 @@ export class Viewer extends EventTarget {
     // keys act only while this viewer has focus: an embedded viewer must not take a course page's keys
     this.canvas.addEventListener('keydown', this.onKey);
     this.canvas.addEventListener('pointerdown', () => this.canvas.focus({ preventScroll: true }));
+    // Not displayed until the GPU has set the context up and the first frame can be shown: a
+    // software compositor reads a displayed canvas back every frame it changes (a hidden one
+    // too), and that read would wait for the set-up and the compiles. The viewer's box, which
+    // the canvas fills, keeps its size meanwhile.
+    this.canvas.style.display = 'none';
+    // The context is made in a task of its own once the page has laid the canvas out (after the
+    // next frame): its size must be known first, and reading it here would force that layout into
+    // this task, which with the context's set-up made one long task (150 ms under SwiftShader).
+    requestAnimationFrame(() => setTimeout(() => this.start(), 0));
+    this.canvas.addEventListener('webglcontextlost', this.onLost);
+    this.canvas.addEventListener('webglcontextrestored', this.onRestored);
+    this.paintBackground();
+    this.resize = new ResizeObserver(() => this.requestRender());
+    this.resize.observe(this.canvas);
+    this.loadModel(this.state.model);
+  }
+
+  /** Creates the renderer (not while suspended: resume does it then), and hands it what has loaded. */
+  private start(): void {
+    if (this.renderer || this.disposed || this.suspended || this.noWebGL) return;
     try {
       // sized before the context exists: a later resize waits for the GPU to reallocate the buffers
       this.sizeCanvas();
-      // hidden (but laid out) until the GPU has set the context up: a shown canvas is read back
-      // by a software compositor every frame it changes, and a new one would wait for that set-up
-      this.canvas.style.visibility = 'hidden';
       this.renderer = new Renderer(this.canvas, SHADER_SOURCES);
       this.controls = new PointerControls(this.canvas, {
         settings: () => this.state,
@@ -100,15 +117,22 @@ export class Viewer extends EventTarget {
       });
     } catch (e) {
       if (!(e instanceof NoWebGL2Error)) throw e;
+      this.noWebGL = true;
       this.message.show(e.message + ' Try a recent Chrome, Firefox or Safari, with hardware acceleration on.', 'fatal');
+      return this.render(); // nothing will be drawn: release whoever waits for a frame
     }
-    this.canvas.addEventListener('webglcontextlost', this.onLost);
-    this.canvas.addEventListener('webglcontextrestored', this.onRestored);
-    this.paintBackground();
-    this.resize = new ResizeObserver(() => this.requestRender());
-    this.resize.observe(this.canvas);
-    this.loadModel(this.state.model);
+    if (this.meshData) {
+      // a model that loaded before there was a context
+      this.renderer.setMesh(this.meshData);
+      this.pumpUpload();
+    }
+    this.requestRender();
   }
+
+  private suspended = false;
+  private noWebGL = false;
+  /** The mesh of the last load that delivered one (kept for a renderer made after it). */
+  private meshData: MeshData | null = null;
 
   /** Whether a model is on the GPU (the first frame that shows one may already be on screen). */
   get showsMesh(): boolean {
@@ -161,6 +185,7 @@ export class Viewer extends EventTarget {
     const onMesh = (mesh: MeshData) => {
       if (token !== this.loadToken || this.disposed) return;
       early = mesh;
+      this.meshData = mesh;
       clearTimeout(timer);
       this.progress.hide();
       this.renderer?.setMesh(mesh);
@@ -262,7 +287,7 @@ export class Viewer extends EventTarget {
     if (!r || this.disposed || r.gl.isContextLost()) return this.render();
     if (!r.started) return this.schedule();
     if (r.uploading) return; // the upload pump asks for the frame when the mesh is on the GPU
-    if (this.canvas.style.visibility) {
+    if (this.canvas.style.display) {
       // Before the canvas is first shown: run once, offscreen, what showing a frame runs (a clear,
       // a copy, a read back: the first use of each costs SwiftShader a compile), and wait until
       // the GPU is done with it. Then show the canvas, alone in its frame, so its first read back
@@ -271,7 +296,7 @@ export class Viewer extends EventTarget {
         this.warmedUp = true;
         r.warmUp(this.canvas.width, this.canvas.height);
       }
-      if (r.warmed) this.canvas.style.visibility = '';
+      if (r.warmed) this.canvas.style.display = '';
       return this.schedule();
     }
     if (r.inFlight) {
@@ -311,8 +336,10 @@ export class Viewer extends EventTarget {
   render(): void {
     if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) {
       // nothing can be drawn (no WebGL2, or an off-screen viewer that gave its context back):
-      // do not keep `ready` waiting for a frame that will not come
-      if (!this.loading) for (const w of this.idleWaiters.splice(0)) w();
+      // do not keep `ready` waiting for a frame that will not come; a context about to be made
+      // (start) draws one
+      const starting = !this.renderer && !this.disposed && !this.noWebGL && !this.suspended;
+      if (!this.loading && !starting) for (const w of this.idleWaiters.splice(0)) w();
       return;
     }
     const r = this.renderer;
@@ -391,8 +418,9 @@ export class Viewer extends EventTarget {
 
   private sizeCanvas(): { width: number; height: number } {
     const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
-    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    // the canvas fills the viewer's box (which has its size even while the canvas is not displayed)
+    const w = Math.max(1, Math.round(this.root.clientWidth * dpr));
+    const h = Math.max(1, Math.round(this.root.clientHeight * dpr));
     if (this.canvas.width !== w || this.canvas.height !== h) {
       this.canvas.width = w;
       this.canvas.height = h;
@@ -454,12 +482,15 @@ export class Viewer extends EventTarget {
 
   /** Gives the WebGL context back (off-screen viewers: browsers keep only about 16 alive). */
   suspend(): void {
+    this.suspended = true;
     this.renderer?.releaseContext();
   }
 
   /** Takes a context again after suspend(); everything is rebuilt from the kept mesh data. */
   resume(): void {
-    this.renderer?.reacquireContext();
+    this.suspended = false;
+    if (this.renderer) this.renderer.reacquireContext();
+    else this.start(); // it was off-screen from the start: its context is made now
   }
 
   private readonly onLost = (e: Event): void => {

@@ -166,18 +166,45 @@ test('context loss and restore give the same pixels; 30 add/remove cycles leave 
 test('an off-screen viewer gives its context back and restores it when scrolled into view', async ({ page }) => {
   await page.setViewportSize({ width: 1100, height: 600 });
   await openEmbed(page);
-  const lostFar = await page.evaluate(async () => {
-    window.scrollTo(0, 0);
-    const el = document.querySelector('#v-controls') as any;
-    // it is below the fold at the top of the page: wait for the release
-    for (let i = 0; i < 40 && !el.viewer.renderer.gl.isContextLost(); i++) await new Promise((r) => setTimeout(r, 50));
-    return el.viewer.renderer.gl.isContextLost();
+  const lost = () => page.evaluate(() => {
+    const r = (document.querySelector('#v-controls') as any).viewer.renderer;
+    return r ? r.gl.isContextLost() : 'no context';
   });
-  expect(lostFar).toBe(true);
+  expect(await lost()).toBe('no context'); // below the fold from the start: none taken yet
   await page.locator('#v-controls').scrollIntoViewIfNeeded();
-  await expect.poll(() => page.evaluate(() => (document.querySelector('#v-controls') as any).viewer.renderer.gl.isContextLost())).toBe(false);
+  await expect.poll(lost).toBe(false);
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await expect.poll(lost).toBe(true); // given back half a second after it left the view
+  await page.locator('#v-controls').scrollIntoViewIfNeeded();
+  await expect.poll(lost).toBe(false);
   const px = await elementPixels(page, '#v-controls');
   expect(px.w).toBeGreaterThan(100);
+});
+
+test('a viewer that starts off-screen makes its WebGL context only when scrolled into view', async ({ page }) => {
+  await page.setViewportSize({ width: 800, height: 600 });
+  await openEmbed(page);
+  const before = await page.evaluate(async () => {
+    const spacer = document.createElement('div');
+    spacer.style.height = '3000px';
+    const el = document.createElement('shading-viewer') as any;
+    el.id = 'v-late';
+    el.setAttribute('src', 'models/sphere.off');
+    el.style.cssText = 'display:block;width:320px;height:240px';
+    document.body.append(spacer, el);
+    window.scrollTo(0, 0);
+    await new Promise((r) => setTimeout(r, 1000));
+    return { renderer: el.viewer.renderer !== null, frames: el.viewer.frame, model: el.viewer.stats?.name };
+  });
+  // it loaded its model, but a context (browsers keep about 16) waits until it is seen
+  expect(before).toMatchObject({ renderer: false, frames: 0 });
+  expect(before.model).toMatch(/sphere/);
+  await page.locator('#v-late').scrollIntoViewIfNeeded();
+  await expect.poll(() => page.evaluate(() => (document.querySelector('#v-late') as any).viewer.frame)).toBeGreaterThan(0);
+  const px = await elementPixels(page, '#v-late');
+  expect(px.w).toBe(320);
+  const centre = Buffer.from(px.b64, 'base64')[((px.h >> 1) * px.w + (px.w >> 1)) * 4];
+  expect(centre).toBeGreaterThan(40); // the sphere is drawn in the middle
 });
 
 test('an embedded viewer does not take the page\'s keys without focus, and takes them with it', async ({ page }) => {
