@@ -82,10 +82,10 @@ export class Viewer extends EventTarget {
     // keys act only while this viewer has focus: an embedded viewer must not take a course page's keys
     this.canvas.addEventListener('keydown', this.onKey);
     this.canvas.addEventListener('pointerdown', () => this.canvas.focus({ preventScroll: true }));
-    // Not displayed until the GPU has set the context up and the first frame can be shown: a
-    // software compositor reads a displayed canvas back every frame it changes (a hidden one
-    // too), and that read would wait for the set-up and the compiles. The viewer's box, which
-    // the canvas fills, keeps its size meanwhile.
+    // Not displayed until its first frame is drawn: a software compositor reads a displayed
+    // canvas back (a hidden one too) every frame it changes, a new context's first frame included,
+    // and that read would wait for the GPU's set-up and compiles. The viewer's box, which the
+    // canvas fills, keeps its size and shows the background colour meanwhile.
     this.canvas.style.display = 'none';
     // The context is made in a task of its own once the page has laid the canvas out (after the
     // next frame): its size must be known first, and reading it here would force that layout into
@@ -287,18 +287,14 @@ export class Viewer extends EventTarget {
     if (!r || this.disposed || r.gl.isContextLost()) return this.render();
     if (!r.started) return this.schedule();
     if (r.uploading) return; // the upload pump asks for the frame when the mesh is on the GPU
-    if (this.canvas.style.display) {
-      // Before the canvas is first shown: run once, offscreen, what showing a frame runs (a clear,
-      // a copy, a read back: the first use of each costs SwiftShader a compile), and wait until
-      // the GPU is done with it. Then show the canvas, alone in its frame, so its first read back
-      // waits for nothing else.
-      if (!this.warmedUp) {
-        this.warmedUp = true;
-        r.warmUp(this.canvas.width, this.canvas.height);
-      }
-      if (r.warmed) this.canvas.style.display = '';
-      return this.schedule();
+    if (!this.warmedUp) {
+      // Before the first frame: run once, offscreen, what showing a frame runs (a clear, a copy, a
+      // read back: the first use of each costs SwiftShader a compile), and wait until the GPU is
+      // done with it, so the first frame's own read back waits for nothing else.
+      this.warmedUp = true;
+      r.warmUp(this.canvas.width, this.canvas.height);
     }
+    if (!r.warmed) return this.schedule();
     if (r.inFlight) {
       if (!r.present()) return this.schedule();
       this.frameShown();
@@ -352,6 +348,8 @@ export class Viewer extends EventTarget {
   }
 
   private frameShown(): void {
+    // displayed with its first frame: until then the compositor has nothing to read back
+    this.canvas.style.display = '';
     this.frame++;
     this.root.dataset.frame = String(this.frame);
     this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
