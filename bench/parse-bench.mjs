@@ -35,6 +35,32 @@ export function time(fn, rounds, warmup = 1) {
   return { median: t[t.length >> 1], min: t[0], max: t[t.length - 1] };
 }
 
+/**
+ * Several functions timed round by round, interleaved (a slow spell of the machine hits them all):
+ * median, min and max of each, and `ratio`, the median of the first one's per-round time over the
+ * second's.
+ */
+export function timeTogether(fns, rounds, warmup = 1) {
+  const names = Object.keys(fns);
+  for (let i = 0; i < warmup; i++) for (const k of names) fns[k]();
+  const t = Object.fromEntries(names.map((k) => [k, []]));
+  for (let i = 0; i < rounds; i++) {
+    for (const k of names) {
+      globalThis.gc?.();
+      const t0 = performance.now();
+      fns[k]();
+      t[k].push(performance.now() - t0);
+    }
+  }
+  const stats = (a) => {
+    const s = [...a].sort((x, y) => x - y);
+    return { median: s[s.length >> 1], min: s[0], max: s[s.length - 1] };
+  };
+  const out = Object.fromEntries(names.map((k) => [k, stats(t[k])]));
+  out.ratio = stats(t[names[0]].map((x, i) => x / t[names[1]][i])).median;
+  return out;
+}
+
 export async function parseFigures(files, parseOff) {
   const o3dv = await o3dvImporter();
   const rows = [];
@@ -46,11 +72,13 @@ export async function parseFigures(files, parseOff) {
   ]) {
     const bytes = new Uint8Array(readFileSync(path));
     const mb = bytes.length / 1e6;
-    const ours = time(() => parseOff(bytes), rounds);
-    const minimal = name.includes('quads') ? null : time(() => minimalScan(bytes), rounds);
+    // ours and the minimal scanner in alternate rounds; their ratio is the median of the rounds'
+    const both = name.includes('quads') ? null : timeTogether({ ours: () => parseOff(bytes), minimal: () => minimalScan(bytes) }, rounds);
+    const ours = both ? both.ours : time(() => parseOff(bytes), rounds);
+    const minimal = both ? both.minimal : null;
     const split = peers ? time(() => splitParse(bytes), Math.min(rounds, 3)) : null;
     const peer = peers ? time(() => o3dv(bytes), Math.min(rounds, 3)) : null;
-    rows.push({ name, mb, ours, minimal, split, peer });
+    rows.push({ name, mb, ours, minimal, ratio: both?.ratio, split, peer });
     console.log(`  parsed ${name} (${mb.toFixed(1)} MB)`);
   }
   return rows;

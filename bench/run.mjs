@@ -212,10 +212,10 @@ const lines = [];
 const out = (s = '') => lines.push(s);
 out(`Shading Lab benchmark, ${new Date().toISOString()}, node ${process.version}, ${quick ? 'quick' : 'full'} run`);
 out('');
-out('| parse | size | parseOff | minimal scanner | ratio | split+parseFloat | Online3DViewer | O3DV / ours |');
+out('| parse | size | parseOff | minimal scanner | ratio (median of interleaved rounds) | split+parseFloat | Online3DViewer | O3DV / ours |');
 out('|---|---|---|---|---|---|---|---|');
 for (const r of parse) {
-  out(`| ${r.name} | ${r.mb.toFixed(1)} MB | ${f(r.ours)} (${(r.mb / (r.ours.median / 1000)).toFixed(0)} MB/s) | ${f(r.minimal)} | ${r.minimal ? x(r.ours, r.minimal).toFixed(2) + 'x' : '–'} | ${f(r.split)} | ${f(r.peer)} | ${r.peer ? (r.peer.median / r.ours.median).toFixed(1) + 'x' : '–'} |`);
+  out(`| ${r.name} | ${r.mb.toFixed(1)} MB | ${f(r.ours)} (${(r.mb / (r.ours.median / 1000)).toFixed(0)} MB/s) | ${f(r.minimal)} | ${r.minimal ? r.ratio.toFixed(2) + 'x' : '–'} | ${f(r.split)} | ${f(r.peer)} | ${r.peer ? (r.peer.median / r.ours.median).toFixed(1) + 'x' : '–'} |`);
 }
 const b = browserRows;
 const solid = { median: Math.min(b.phong.median, b.phong2.median), min: Math.min(b.phong.min, b.phong2.min), max: Math.max(b.phong.max, b.phong2.max) };
@@ -248,7 +248,7 @@ out('');
 const r1m = parse.find((r) => r.name === '1M');
 const r4m = parse.find((r) => r.name === '4M');
 const target = (ok, text) => out(`${ok ? 'PASS' : 'FAIL'}  ${text}`);
-target(x(r1m.ours, r1m.minimal) <= 1.3 && x(r4m.ours, r4m.minimal) <= 1.3, `parser ≤ 1.3x minimal scanner: 1M ${x(r1m.ours, r1m.minimal).toFixed(2)}x, 4M ${x(r4m.ours, r4m.minimal).toFixed(2)}x`);
+target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (rounds interleaved): 1M ${r1m.ratio.toFixed(2)}x, 4M ${r4m.ratio.toFixed(2)}x`);
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(x(b.firstOurs, b.firstRaw) <= 1.1, `first frame ≤ 1.1x the minimal page: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x`);
