@@ -21,6 +21,12 @@ export async function o3dvImporter() {
   };
 }
 
+/** Median, min and max of some times. */
+function summary(times) {
+  const t = [...times].sort((a, b) => a - b);
+  return { median: t[t.length >> 1], min: t[0], max: t[t.length - 1] };
+}
+
 /** Median, min and max of `rounds` timed runs after `warmup` untimed ones (ms). */
 export function time(fn, rounds, warmup = 1) {
   for (let i = 0; i < warmup; i++) fn();
@@ -31,8 +37,7 @@ export function time(fn, rounds, warmup = 1) {
     fn();
     t.push(performance.now() - t0);
   }
-  t.sort((a, b) => a - b);
-  return { median: t[t.length >> 1], min: t[0], max: t[t.length - 1] };
+  return summary(t);
 }
 
 /**
@@ -52,12 +57,8 @@ export function timeTogether(fns, rounds, warmup = 1) {
       t[k].push(performance.now() - t0);
     }
   }
-  const stats = (a) => {
-    const s = [...a].sort((x, y) => x - y);
-    return { median: s[s.length >> 1], min: s[0], max: s[s.length - 1] };
-  };
-  const out = Object.fromEntries(names.map((k) => [k, stats(t[k])]));
-  out.ratio = stats(t[names[0]].map((x, i) => x / t[names[1]][i])).median;
+  const out = Object.fromEntries(names.map((k) => [k, summary(t[k])]));
+  out.ratio = summary(t[names[0]].map((x, i) => x / t[names[1]][i])).median;
   return out;
 }
 
