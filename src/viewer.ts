@@ -305,13 +305,10 @@ export class Viewer extends EventTarget {
     if (!this.dirty) return;
     const { width, height } = this.sizeCanvas();
     const views = this.paneViews(width, height);
-    if (!r.hasMesh && this.loading) {
-      // the first model is loading (the canvas shows its CSS background, the same colour):
-      // compile meanwhile; the load draws when it lands
-      if (!r.prepare(views)) return this.schedule();
-      return;
-    }
     if (!r.prepare(views)) return this.schedule();
+    // the first model is still loading (the viewer's box shows the background colour): the
+    // programs are compiled meanwhile, and the load draws when it lands
+    if (!r.hasMesh && this.loading) return;
     if (r.frameCost(views) < this.deferAbove) return this.render();
     this.dirty = false;
     this.drawing(() => r.drawDeferred(views, width, height, this.animationTime(), window.devicePixelRatio || 1));
