@@ -7,8 +7,9 @@ import { defineShadingViewer, type ShadingViewerElement } from './element';
  * `?embed`, the URL hash kept in step with its settings, and drag-and-drop of .off files.
  */
 defineShadingViewer();
-// The viewer is made in a task of its own, after this module's: the page's first long task is
-// the sum of the two otherwise (script evaluation, then the context and the first layout).
+// The viewer (its element, panel and first load) is made in a task of its own, after this
+// module's, so the page's first task is the script's evaluation alone. The viewer makes its WebGL
+// context later still, in a task of its own (Viewer.start).
 setTimeout(start, 0);
 
 function start(): void {
