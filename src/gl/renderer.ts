@@ -447,7 +447,7 @@ export class Renderer {
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
     this.back = null; // its objects and the fences went with the old context
-    this.drawn = this.startup = this.compiled = this.warm = null;
+    for (const f of FENCES) this[f] = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
     this.edges = this.boundary = this.pull = null; // their GL objects went with the old context
@@ -470,14 +470,15 @@ export class Renderer {
     this.buffers = this.pending = null;
     this.disposeWire();
     this.disposeBack();
-    for (const f of ['startup', 'compiled', 'warm'] as const) this.cancelSync(f);
+    for (const f of FENCES) this.cancelSync(f);
     this.cache.dispose();
     this.mesh = null;
   }
 }
 
 /** The fences a renderer waits on without blocking (see passed()). */
-type Fence = 'startup' | 'compiled' | 'warm' | 'drawn';
+const FENCES = ['startup', 'compiled', 'warm', 'drawn'] as const;
+type Fence = (typeof FENCES)[number];
 
 /** A framebuffer with RGBA8 colour and 24-bit depth renderbuffers, left bound. */
 function colorDepthTarget(gl: WebGL2RenderingContext, width: number, height: number) {
