@@ -288,11 +288,12 @@ export class Viewer extends EventTarget {
     if (!r.started) return this.schedule();
     if (r.uploading) return; // the upload pump asks for the frame when the mesh is on the GPU
     if (!this.warmedUp) {
-      // Before the first frame: run once, offscreen, what showing a frame runs (a clear, a copy, a
-      // read back: the first use of each costs SwiftShader a compile), and wait until the GPU is
-      // done with it, so the first frame's own read back waits for nothing else.
+      // Before the first frame: run once what showing a frame runs (a clear, a full-size copy to
+      // the canvas, a read back: the first use of each costs SwiftShader a compile), and wait until
+      // the GPU is done with it, so the first frame's own read back waits for nothing else. Only
+      // while the canvas is not displayed: the copy lands in its buffer.
       this.warmedUp = true;
-      r.warmUp(this.canvas.width, this.canvas.height);
+      if (this.frame === 0) r.warmUp(this.canvas.width, this.canvas.height);
     }
     if (!r.warmed) return this.schedule();
     if (r.inFlight) {

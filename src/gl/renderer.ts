@@ -231,38 +231,32 @@ export class Renderer {
   }
 
   /**
-   * Runs, offscreen, what showing a deferred frame runs (a clear, a copy, a read back), so that
-   * their first-use cost (SwiftShader compiles each routine on first use) is not paid while the
-   * page waits for a frame. Touches no canvas pixel; reads into a buffer nobody waits for.
+   * Runs what showing a deferred frame runs (a clear, a copy, a read back), so that their first-use
+   * cost (SwiftShader compiles each routine on first use) is not paid while the page waits for a
+   * frame. For a canvas not displayed yet: it copies a cleared image into the canvas's buffer. Reads
+   * into a buffer nobody waits for.
    */
   warmUp(width: number, height: number): void {
     const gl = this.gl;
     const back = this.backBuffer(width, height);
-    const fb = gl.createFramebuffer()!;
-    const rb = gl.createRenderbuffer()!;
-    gl.bindRenderbuffer(gl.RENDERBUFFER, rb);
-    // RGB8, as the drawing buffer of a context without alpha may be, so that copy is warmed too
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGB8, 4, 4);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb);
     gl.bindFramebuffer(gl.FRAMEBUFFER, back.fb);
     gl.disable(gl.SCISSOR_TEST);
     gl.clearColor(0, 0, 0, 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, back.fb);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, fb);
-    gl.blitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    // the very copy present() makes, at its full size: SwiftShader compiles a blit routine the
+    // first time it copies between two formats (60–100 ms here); the canvas is not displayed yet,
+    // so nothing reads this image back
+    this.blitBack();
     const pbo = gl.createBuffer()!;
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, pbo);
     gl.bufferData(gl.PIXEL_PACK_BUFFER, 128, gl.STREAM_READ);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, back.fb);
     gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, 0);
     // and from the drawing buffer, as the compositor will when the canvas is first shown
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, 64);
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
     gl.deleteBuffer(pbo);
-    gl.deleteFramebuffer(fb);
-    gl.deleteRenderbuffer(rb);
     this.fenceNow('warm');
   }
 
