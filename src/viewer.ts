@@ -17,7 +17,7 @@ import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
 
 /** Bytes of a mesh upload sent per task. */
-const UPLOAD_SLICE = 4 << 20;
+const UPLOAD_SLICE = 2 << 20;
 
 /** What the panel shows about the current model. */
 export interface ViewerStats extends MeshStats {
