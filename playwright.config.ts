@@ -22,6 +22,9 @@ export default defineConfig({
       args: [
         '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu', '--no-first-run',
         '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
+        // new headless builds the address bar's popup (a WebUI page) for every window: a second of
+        // CPU per test page, for nothing a test looks at
+        '--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup',
       ],
     },
   },

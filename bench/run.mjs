@@ -9,6 +9,7 @@ import { generateAll, GENERATED } from './generate.mjs';
 import { parseFigures } from './parse-bench.mjs';
 
 const root = new URL('..', import.meta.url).pathname;
+const NO_OMNIBOX_WEBUI = '--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup';
 const quick = process.argv.includes('--quick'); // fewer rounds, no 4M browser run
 
 console.log('Generating meshes (once, cached in bench/generated/)…');
@@ -33,7 +34,11 @@ const base = `http://127.0.0.1:${port}/`;
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined),
   args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--disable-quic', '--no-sandbox', '--enable-precise-memory-info'],
+    '--disable-component-update', '--disable-sync', '--disable-quic', '--no-sandbox', '--enable-precise-memory-info',
+    // Chromium's new headless mode builds the address bar's popup (a WebUI page, chrome://omnibox-popup)
+    // for every new window: about a second of one core's time in each page's first seconds, while
+    // that page loads, on a 2-core machine. Not the page's work: left out, for every page alike.
+    NO_OMNIBOX_WEBUI],
 });
 const ROUNDS = quick ? 3 : 5;
 
