@@ -3,7 +3,7 @@ import { triangulate } from './triangulate';
 import { normalizeAll, vertexNormals } from './normals';
 import { edgeSets, triangleSideFlags } from './edges';
 import { fractalNoise } from './noise';
-import { packNormals, quantizeNormals } from './pack-normals';
+import { packAndQuantizeNormals } from './pack-normals';
 
 /** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
 export interface MeshData {
@@ -124,11 +124,12 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     fileColors = c;
     colors = 'face';
   }
-  quantizeNormals(normals); // what the GPU's packed 10:10:10 normals decode to
+  // packed for the GPU, and the floats snapped to what those 10:10:10 words decode to
+  const packedNormals = packAndQuantizeNormals(normals);
   const { center, radius } = bounds(positions);
   const none = new Uint32Array(0);
   const mesh: MeshData = {
-    positions, normals, packedNormals: packNormals(normals), fileColors, indices,
+    positions, normals, packedNormals, fileColors, indices,
     edges: none, boundaryEdges: none, sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,

@@ -35,7 +35,9 @@ export function vertexNormals(positions: Float32Array, faceStarts: Uint32Array, 
 /** Normalises 3-vectors in place; zero (or non-finite) ones become +Z. */
 export function normalizeAll(n: Float32Array): void {
   for (let i = 0; i < n.length; i += 3) {
-    const l = Math.hypot(n[i], n[i + 1], n[i + 2]);
+    // float32 components: their squares neither overflow nor vanish in float64 (no need for the
+    // much slower Math.hypot)
+    const l = Math.sqrt(n[i] * n[i] + n[i + 1] * n[i + 1] + n[i + 2] * n[i + 2]);
     if (l > 0 && Number.isFinite(l)) {
       n[i] /= l; n[i + 1] /= l; n[i + 2] /= l;
     } else {

@@ -24,9 +24,19 @@ export function newellNormal(positions: Float32Array, idx: ArrayLike<number>, st
 export function triangulate(positions: Float32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): Triangulation {
   const faces = faceStarts.length - 1;
   let total = 0;
-  for (let f = 0; f < faces; f++) total += faceStarts[f + 1] - faceStarts[f] - 2;
-  const out = new Uint32Array(total * 3);
+  let allTriangles = true;
+  for (let f = 0; f < faces; f++) {
+    const n = faceStarts[f + 1] - faceStarts[f];
+    total += n - 2;
+    if (n !== 3) allTriangles = false;
+  }
   const triFace = new Uint32Array(total);
+  if (allTriangles) {
+    // a triangle mesh (most large files): its index list is the file's, copied in one go
+    for (let f = 0; f < faces; f++) triFace[f] = f;
+    return { indices: faceIndices.slice(faceStarts[0], faceStarts[0] + total * 3), triangleFace: triFace };
+  }
+  const out = new Uint32Array(total * 3);
   let t = 0;
   for (let f = 0; f < faces; f++) {
     const s = faceStarts[f];

@@ -147,11 +147,15 @@ describe('edges and mesh data', () => {
 
 describe('packed normals', () => {
   it('10:10:10 snorm: the quantised floats pack back to the same bits and stay unit length within 0.3%', async () => {
-    const { packNormals, quantizeNormals } = await import('../../src/mesh/pack-normals');
+    const { packNormals, quantizeNormals, packAndQuantizeNormals } = await import('../../src/mesh/pack-normals');
     const n = new Float32Array([0, 0, 1, 0.6, -0.8, 0, -1, 0, 0, 0.577, 0.577, -0.577]);
     const bits = packNormals(n);
-    quantizeNormals(n);
-    expect(Array.from(packNormals(n))).toEqual(Array.from(bits));
+    const snapped = n.slice();
+    quantizeNormals(snapped);
+    expect(Array.from(packNormals(snapped))).toEqual(Array.from(bits));
+    // the one-pass version the mesh preparation uses gives the same words and the same floats
+    expect(Array.from(packAndQuantizeNormals(n))).toEqual(Array.from(bits));
+    expect(Array.from(n)).toEqual(Array.from(snapped));
     expect(bits[0]).toBe(511 << 20);
     expect(bits[2]).toBe((-511 & 1023) | 0);
     for (let i = 0; i < n.length; i += 3) expect(Math.abs(Math.hypot(n[i], n[i + 1], n[i + 2]) - 1)).toBeLessThan(0.003);
