@@ -117,11 +117,15 @@ export class Scanner {
    * Call skip() first; the token is consumed either way.
    */
   readNumber(): number {
-    this.mark();
-    this.tokIsFloat = false;
+    // One pass: the digits are read as the token is found; only a token that does not end where
+    // its number does (garbage, nan/inf) is scanned again, by mark(), for the slow path.
     const b = this.bytes;
-    let p = this.tokStart;
-    const end = this.tokEnd;
+    const end = b.length;
+    let p = this.pos;
+    this.tokStart = p;
+    this.tokLine = this.line;
+    this.tokColumn = p - this.lineStart + 1;
+    this.tokIsFloat = false;
     let neg = false;
     if (b[p] === 45 /* - */) {
       neg = true;
@@ -157,7 +161,7 @@ export class Scanner {
         p++;
       }
     }
-    if (!any) return this.special(neg);
+    if (!any) return this.slow(true, neg);
     if (p < end && (b[p] === 101 || b[p] === 69) /* e E */) {
       isFloat = true;
       p++;
@@ -175,10 +179,15 @@ export class Scanner {
         edigits++;
         p++;
       }
-      if (edigits === 0) return NaN;
+      if (edigits === 0) return this.slow(false, neg);
       scale += eneg ? -e : e;
     }
-    if (p !== end) return NaN;
+    if (p < end) {
+      const c = b[p];
+      if (c > 32 && c !== HASH) return this.slow(false, neg); // the token goes on: not a number
+    }
+    this.tokEnd = p;
+    this.pos = p;
     this.tokIsFloat = isFloat;
     let v: number;
     if (digits <= 15 && scale >= -22 && scale <= 22) {
@@ -189,6 +198,14 @@ export class Scanner {
       return v; // parseFloat keeps the sign
     }
     return neg ? -v : v;
+  }
+
+  /** The token is not a plain number: consumed whole, and NaN unless it is a nan/inf word. */
+  private slow(noDigits: boolean, neg: boolean): number {
+    this.pos = this.tokStart;
+    this.mark();
+    this.tokIsFloat = false;
+    return noDigits ? this.special(neg) : NaN;
   }
 
   /** `nan`, `inf`, `infinity` in any case, optionally signed. */
