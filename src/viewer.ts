@@ -401,9 +401,9 @@ export class Viewer extends EventTarget {
   }
 
   /** Testing and teaching aids: compile every variant; count compiles; compile with patched files. */
-  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number } {
+  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number; autoCulled: number } {
     const r = this.renderer;
-    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0 };
+    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0, autoCulled: r?.autoCulled ?? 0 };
   }
   compileAllVariants(): number {
     return this.renderer?.compileAll() ?? 0;

@@ -18,6 +18,16 @@ export interface FrameMatrices {
 export const FOVY_DEGREES = 45;
 
 /**
+ * Whether the whole model lies beyond the near plane (see frameMatrices): the eye is then outside
+ * its bounding sphere, and the near plane cuts nothing of it open.
+ */
+export function modelBeyondNearPlane(s: Pick<Settings, 'cam' | 'scale'>): boolean {
+  const distance = s.cam[2];
+  const reach = Math.max(s.scale[0], s.scale[1], s.scale[2]);
+  return distance - reach * 1.01 > distance * 0.01;
+}
+
+/**
  * Model: centre the mesh and divide by its radius (as the base code does), then the model scale.
  * View: an orbit camera at `distance` radii, on +Z at yaw = pitch = 0, looking at the origin.
  */

@@ -1,4 +1,4 @@
-import type { FrameMatrices } from '../camera/orbit';
+import { modelBeyondNearPlane, type FrameMatrices } from '../camera/orbit';
 import type { MeshData } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants } from '../shading/variants';
@@ -317,6 +317,7 @@ export class Renderer {
     gl.viewport(0, 0, width, height);
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    this.autoCulled = 0;
     if (!this.buffers) return;
     const many = panes.length > 1;
     if (many) gl.enable(gl.SCISSOR_TEST);
@@ -329,14 +330,35 @@ export class Renderer {
     gl.bindVertexArray(null);
   }
 
+  /** Panes of the last frame drawn with the faces turned away culled for speed (see autoCull). */
+  autoCulled = 0;
+  /** Off: never cull automatically (so a test or the benchmark can compare the two). */
+  autoCulling = true;
+
+  /**
+   * Culling that changes no pixel, for speed: the mesh is one closed, consistently wound surface,
+   * wholly beyond the near plane (so seen from outside) and not deformed by the animation. Each face
+   * turned away from the eye then lies behind one turned towards it. Its winding seen from outside
+   * (the sign of its volume) says which side is which. Null where it does not apply.
+   */
+  private autoCull(s: Settings, mesh: MeshData): number | null {
+    const gl = this.gl;
+    if (!this.autoCulling || s.cull || !mesh.sealed || mesh.volumeSign === 0 || s.anim || !modelBeyondNearPlane(s)) return null;
+    return mesh.volumeSign > 0 ? gl.BACK : gl.FRONT;
+  }
+
   private drawView(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): void {
     const gl = this.gl;
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LEQUAL);
-    if (s.cull) gl.enable(gl.CULL_FACE);
-    else gl.disable(gl.CULL_FACE);
-    gl.cullFace(gl.BACK);
     const mesh = this.mesh!;
+    // the lab's back-face culling (a teaching switch: it shows a mesh's wrongly wound faces), or
+    // the automatic kind, which shows nothing
+    const auto = this.autoCull(s, mesh);
+    if (s.cull || auto !== null) gl.enable(gl.CULL_FACE);
+    else gl.disable(gl.CULL_FACE);
+    gl.cullFace(auto ?? gl.BACK);
+    if (auto !== null) this.autoCulled++;
     const wire = this.buffers!.edgeCount > 0 ? s.wire : 'off';
     // The overlay draws interior edges inside the surface pass (WIRE variant); only the border of an
     // open mesh, which has a face on one side alone, is drawn as quads on top, over faces pushed

@@ -10,8 +10,13 @@ export function polygonEdges(faceStarts: Uint32Array, faceIndices: Uint32Array):
  * The unique polygon edges, and among them the boundary edges (used by exactly one polygon).
  * A counting sort by the smaller vertex: each vertex's bucket holds the few larger vertices it
  * shares an edge with, deduplicated in place. Linear time, no hash table, cache-friendly.
+ *
+ * `sealed`: the polygons form one closed, consistently wound surface: one connected piece in which
+ * every edge is used by exactly two polygons, running along it in opposite directions. Seen from
+ * outside such a surface (and not cut by the near plane), every polygon turned away from the eye is
+ * hidden behind one turned towards it, so it can be culled without changing a pixel.
  */
-export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { edges: Uint32Array; boundary: Uint32Array } {
+export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean } {
   let nv = 0;
   for (let i = 0; i < faceIndices.length; i++) if (faceIndices[i] >= nv) nv = faceIndices[i] + 1;
   const start = new Uint32Array(nv + 1);
@@ -27,30 +32,38 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { e
   for (let v = 0; v < nv; v++) start[v + 1] += start[v];
   // pass 2: each bucket gets the larger vertices
   const fill = start.slice(0, nv);
+  // the larger vertex, shifted left once; bit 0 set where the polygon runs from larger to smaller
   const other = new Uint32Array(start[nv]);
   for (let f = 0; f < faces; f++) {
     const s = faceStarts[f], e = faceStarts[f + 1];
     for (let i = s; i < e; i++) {
       const a = faceIndices[i], b = faceIndices[i + 1 < e ? i + 1 : s];
       if (a === b) continue;
-      if (a < b) other[fill[a]++] = b;
-      else other[fill[b]++] = a;
+      if (a < b) other[fill[a]++] = b * 2;
+      else other[fill[b]++] = a * 2 + 1;
     }
   }
-  // pass 3: deduplicate inside each bucket, counting uses (1: boundary)
+  // pass 3: deduplicate inside each bucket, counting uses (1: boundary) and directions
   const uses = new Uint8Array(other.length);
+  const firstBack = new Uint8Array(other.length); // the direction of an edge's first use
+  let sealed = faces > 0;
   let count = 0;
   for (let v = 0; v < nv; v++) {
     const s = start[v], e = start[v + 1];
-    let w = s; // unique entries are compacted to s..w
+    let w = s; // unique entries are compacted to s..w (as plain vertex numbers)
     for (let i = s; i < e; i++) {
-      const b = other[i];
+      const b = other[i] >>> 1;
+      const back = other[i] & 1;
       let j = s;
       while (j < w && other[j] !== b) j++;
-      if (j < w) uses[j] = 2;
-      else {
+      if (j < w) {
+        // sealed: exactly two uses, running opposite ways
+        if (uses[j] !== 1 || firstBack[j] === back) sealed = false;
+        uses[j] = 2;
+      } else {
         other[w] = b;
         uses[w] = 1;
+        firstBack[w] = back;
         w++;
       }
     }
@@ -72,7 +85,26 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { e
       }
     }
   }
-  return { edges, boundary };
+  return { edges, boundary, sealed: sealed && nb === 0 && connected(nv, edges) };
+}
+
+/** Whether the edges join every vertex they touch into one piece (union-find, path halving). */
+function connected(nv: number, edges: Uint32Array): boolean {
+  const parent = new Int32Array(nv).fill(-1); // -1: touched by no edge
+  const root = (v: number): number => {
+    while (parent[v] !== v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (let i = 0; i < edges.length; i += 2) {
+    const a = edges[i], b = edges[i + 1];
+    if (parent[a] < 0) parent[a] = a;
+    if (parent[b] < 0) parent[b] = b;
+    const ra = root(a), rb = root(b);
+    if (ra !== rb) parent[ra < rb ? rb : ra] = ra < rb ? ra : rb;
+  }
+  let pieces = 0;
+  for (let v = 0; v < nv; v++) if (parent[v] === v) pieces++;
+  return pieces === 1;
 }
 
 /**

@@ -25,6 +25,13 @@ export interface MeshData {
   edges: Uint32Array;
   /** The edges used by only one polygon (the border of an open mesh). */
   boundaryEdges: Uint32Array;
+  /**
+   * One closed, consistently wound surface (see edgeSets): false until the edges are found.
+   * With `volumeSign`, what lets the renderer cull the faces turned away from an eye outside it.
+   */
+  sealed: boolean;
+  /** The sign of the volume the triangles enclose: +1 wound counter-clockwise seen from outside, −1 clockwise, 0 none. */
+  volumeSign: number;
   /** Per triangle, which of its sides are polygon sides (bits 0..2, see triangleSideFlags). */
   sideFlags: Uint8Array;
   /** Bounding-box centre (in `positions` space) and the radius around it that holds every vertex. */
@@ -54,7 +61,7 @@ export function prepareMesh(off: OffMesh): MeshData {
 }
 
 /** The polygon edges of a MeshData: not needed to draw the first frame. */
-export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges'>;
+export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges' | 'sealed'>;
 
 /** Puts the edges found by prepareMeshInStages into its mesh (and their count into its stats). */
 export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
@@ -86,8 +93,8 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   let colors: MeshStats['colors'] = 'none';
   let sideFlags = triangleSideFlags(tri.indices, tri.triangleFace, off.faceStarts, off.faceIndices);
   let edges = (): EdgeData => {
-    const { edges, boundary } = edgeSets(off.faceStarts, off.faceIndices);
-    return { edges, boundaryEdges: boundary };
+    const { edges, boundary, sealed } = edgeSets(off.faceStarts, off.faceIndices);
+    return { edges, boundaryEdges: boundary, sealed };
   };
   if (off.vertexColors) {
     fileColors = toBytes(off.vertexColors);
@@ -116,8 +123,8 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     indices = split.indices;
     sideFlags = triangleSideFlags(split.indices, split.triangleFace, cornerStarts, identity);
     edges = () => {
-      const { edges, boundary } = edgeSets(off.faceStarts, off.faceIndices);
-      return { edges: remapEdges(edges, corners, off.vertexCount), boundaryEdges: remapEdges(boundary, corners, off.vertexCount) };
+      const { edges, boundary, sealed } = edgeSets(off.faceStarts, off.faceIndices);
+      return { edges: remapEdges(edges, corners, off.vertexCount), boundaryEdges: remapEdges(boundary, corners, off.vertexCount), sealed };
     };
     positions = p;
     normals = n;
@@ -130,7 +137,7 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   const none = new Uint32Array(0);
   const mesh: MeshData = {
     positions, normals, packedNormals, fileColors, indices,
-    edges: none, boundaryEdges: none, sideFlags, center, radius,
+    edges: none, boundaryEdges: none, sealed: false, volumeSign: volumeSign(positions, indices), sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
       degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
@@ -180,6 +187,19 @@ function toBytes(c: Float32Array): Uint8Array {
   const out = new Uint8Array(c.length);
   for (let i = 0; i < c.length; i++) out[i] = Math.round(c[i] * 255);
   return out;
+}
+
+/** The sign of the signed volume of the triangles (the sum of det[p0, p1, p2]); 0 when it is 0. */
+export function volumeSign(p: Float32Array, indices: Uint32Array): number {
+  let v = 0;
+  for (let t = 0; t < indices.length; t += 3) {
+    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
+    const ax = p[a], ay = p[a + 1], az = p[a + 2];
+    const bx = p[b], by = p[b + 1], bz = p[b + 2];
+    const cx = p[c], cy = p[c + 1], cz = p[c + 2];
+    v += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+  }
+  return v > 0 ? 1 : v < 0 ? -1 : 0;
 }
 
 /** Bounding-box centre and the largest distance from it (the base code's centre + radius normalisation). */

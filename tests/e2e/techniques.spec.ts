@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
 import { meshNoise } from '../../src/mesh/mesh-data';
 import {
@@ -306,4 +307,49 @@ test('switching between already-used variants compiles nothing', async ({ page }
   });
   expect(compiles[0]).toBe(4); // gouraud, flat, flat+blinn, flat+blinn+toon (phong was built at load)
   expect(compiles[1]).toBe(compiles[0]);
+});
+
+test('automatic culling: a sealed mesh seen from outside draws only the faces turned towards the eye, and the same pixels', async ({ page }) => {
+  // the sphere is one closed surface wound counter-clockwise from outside; the second copy is wound
+  // the other way round (every face reversed), so the faces to cull are the front-facing ones
+  await openApp(page, `model=sphere&shading=phong&${BASE}`);
+  const text = readFileSync(new URL('../../public/models/sphere.off', import.meta.url), 'utf8');
+  const reversed = text.split('\n').map((l) => (/^3 \d+ \d+ \d+\s*$/.test(l) ? `3 ${l.split(/\s+/).slice(1, 4).reverse().join(' ')}` : l)).join('\n');
+  expect(reversed).not.toBe(text);
+  for (const [name, source] of [['sphere.off', null], ['sphere-reversed.off', reversed]] as const) {
+    const out = await page.evaluate(async ([name, source]) => {
+      const v = (window as any).shadingLab.viewer;
+      if (source) await v.load(new TextEncoder().encode(source).buffer, name);
+      await v.ready();
+      const r = v.renderer;
+      const sum = (d: Uint8Array) => { let s = 0; for (let i = 0; i < d.length; i += 4) s += d[i] + d[i + 1] + d[i + 2]; return s; };
+      r.autoCulling = true;
+      const culled = v.readPixels().data.slice();
+      const stats = v.renderStats.autoCulled;
+      r.autoCulling = false;
+      const plain = v.readPixels().data;
+      const statsOff = v.renderStats.autoCulled;
+      r.autoCulling = true;
+      let differ = 0;
+      for (let i = 0; i < plain.length; i += 4) if (Math.max(Math.abs(plain[i] - culled[i]), Math.abs(plain[i + 1] - culled[i + 1]), Math.abs(plain[i + 2] - culled[i + 2])) > 2) differ++;
+      // the lab's own switch culls the back faces: right for the sphere, holes in the reversed one
+      v.set({ cull: true });
+      const lab = sum(v.readPixels().data);
+      v.set({ cull: false });
+      // inside the model's bounding sphere (near plane cutting it) nothing is culled automatically
+      v.set({ scale: [1.5, 1.5, 1.5], cam: [0, 0, 1.05] });
+      v.render();
+      const inside = v.renderStats.autoCulled;
+      v.set({ scale: [1, 1, 1], cam: [0, 0, 3] });
+      return { stats, statsOff, differ, pixels: plain.length / 4, lit: sum(plain), lab, inside };
+    }, [name, source] as const);
+    expect(out.stats, name).toBe(1);
+    expect(out.statsOff, name).toBe(0);
+    expect(out.inside, name).toBe(0);
+    expect(out.lit, name).toBeGreaterThan(0);
+    // an edge pixel whose centre falls on a silhouette edge may go either way: at most a few
+    expect(out.differ, name).toBeLessThanOrEqual(out.pixels * 0.0005);
+    if (name === 'sphere.off') expect(Math.abs(out.lab - out.lit) / out.lit).toBeLessThan(0.001);
+    else expect(Math.abs(out.lab - out.lit) / out.lit).toBeGreaterThan(0.05); // the wrong side culled: visibly different
+  }
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { earClip, triangulate } from '../../src/mesh/triangulate';
 import { vertexNormals } from '../../src/mesh/normals';
@@ -205,5 +205,89 @@ describe('edge sets against a naive count', () => {
       expect(pairs(got.edges), name).toEqual([...count.keys()].sort());
       expect(pairs(got.boundary), name).toEqual([...count].filter(([, n]) => n === 1).map(([k]) => k).sort());
     }
+  });
+});
+
+describe('sealed surfaces (what lets the renderer cull the faces turned away)', () => {
+  /** The naive rule: every directed edge once, its reverse once, and one piece (a breadth-first walk). */
+  function naiveSealed(starts: Uint32Array, idx: Uint32Array): boolean {
+    const directed = new Map<string, number>();
+    const next = new Map<number, number[]>();
+    for (let f = 0; f + 1 < starts.length; f++) {
+      for (let i = starts[f]; i < starts[f + 1]; i++) {
+        const a = idx[i], b = idx[i + 1 < starts[f + 1] ? i + 1 : starts[f]];
+        if (a === b) continue;
+        directed.set(`${a},${b}`, (directed.get(`${a},${b}`) ?? 0) + 1);
+        (next.get(a) ?? next.set(a, []).get(a)!).push(b);
+        (next.get(b) ?? next.set(b, []).get(b)!).push(a);
+      }
+    }
+    for (const [k, n] of directed) {
+      const [a, b] = k.split(',');
+      if (n !== 1 || directed.get(`${b},${a}`) !== 1) return false;
+    }
+    const seen = new Set<number>();
+    const todo = [next.keys().next().value!];
+    while (todo.length) for (const w of next.get(todo.pop()!)!) if (!seen.has(w)) { seen.add(w); todo.push(w); }
+    return directed.size > 0 && seen.size === next.size;
+  }
+  const cube = () => parseOff(readFileSync(join(__dirname, '../../public/models/cube.off')));
+  const faces = (lists: number[][]) => {
+    const starts = [0];
+    for (const l of lists) starts.push(starts[starts.length - 1] + l.length);
+    return { starts: Uint32Array.from(starts), idx: Uint32Array.from(lists.flat()) };
+  };
+  const cubeFaces = () => {
+    const c = cube();
+    return Array.from({ length: c.faceCount }, (_, f) => Array.from(c.faceIndices.subarray(c.faceStarts[f], c.faceStarts[f + 1])));
+  };
+
+  it('the cube: sealed and wound counter-clockwise from outside; reversed, sealed and clockwise', async () => {
+    const { edgeSets } = await import('../../src/mesh/edges');
+    const { volumeSign } = await import('../../src/mesh/mesh-data');
+    const m = prepareMesh(cube());
+    expect(m.sealed).toBe(true);
+    expect(m.volumeSign).toBe(1);
+    const reversed = faces(cubeFaces().map((f) => f.reverse()));
+    expect(edgeSets(reversed.starts, reversed.idx).sealed).toBe(true);
+    const tri = triangulate(m.positions, reversed.starts, reversed.idx);
+    expect(volumeSign(m.positions, tri.indices)).toBe(-1);
+  });
+
+  it('not sealed: one face flipped, one face missing, two separate cubes, a lone triangle', async () => {
+    const { edgeSets } = await import('../../src/mesh/edges');
+    const flipped = cubeFaces();
+    flipped[2].reverse();
+    const open = cubeFaces().slice(1);
+    const two = [...cubeFaces(), ...cubeFaces().map((f) => f.map((v) => v + 8))];
+    for (const [name, lists] of [['flipped', flipped], ['open', open], ['two pieces', two], ['triangle', [[0, 1, 2]]]] as const) {
+      const { starts, idx } = faces(lists as number[][]);
+      expect(edgeSets(starts, idx).sealed, name).toBe(false);
+      expect(naiveSealed(starts, idx), name).toBe(false);
+    }
+  });
+
+  it('every corpus mesh and sample model: the same verdict as the naive rule', async () => {
+    const { edgeSets } = await import('../../src/mesh/edges');
+    const dirs = [join(__dirname, '../../../shared/off/corpus'), join(__dirname, '../../public/models')];
+    let sealed = 0, checked = 0;
+    for (const dir of dirs) {
+      for (const name of readdirSync(dir).filter((n) => n.endsWith('.off'))) {
+        let off;
+        try {
+          off = parseOff(readFileSync(join(dir, name)));
+        } catch {
+          continue; // the corpus keeps broken files too
+        }
+        if (off.faceCount === 0) continue;
+        const got = edgeSets(off.faceStarts, off.faceIndices).sealed;
+        expect(got, name).toBe(naiveSealed(off.faceStarts, off.faceIndices));
+        checked++;
+        if (got) sealed++;
+      }
+    }
+    expect(checked).toBeGreaterThan(10);
+    expect(sealed).toBeGreaterThan(2); // both verdicts occur
+    expect(sealed).toBeLessThan(checked);
   });
 });
