@@ -34,7 +34,7 @@ const base = `http://127.0.0.1:${port}/`;
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined),
   args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--disable-quic', '--no-sandbox', '--enable-precise-memory-info',
+    '--disable-component-update', '--disable-sync', '--disable-quic', '--no-sandbox', '--enable-precise-memory-info', '--js-flags=--expose-gc',
     // Chromium's new headless mode builds the address bar's popup (a WebUI page, chrome://omnibox-popup)
     // for every new window: about a second of one core's time in each page's first seconds, while
     // that page loads, on a 2-core machine. Not the page's work: left out, for every page alike.
@@ -73,10 +73,11 @@ async function frames(p, expr) {
  * Times several settings of our viewer in one page, interleaved round by round (so a slow spell
  * of the machine hits them all), and the median of each one's ratio to the last, round by round.
  */
-async function pairedFrames(p, modes, rounds) {
-  return p.evaluate(async ([modes, rounds]) => {
+async function pairedFrames(p, modes, rounds, autoCulling = true) {
+  return p.evaluate(async ([modes, rounds, autoCulling]) => {
     const v = window.shadingLab.viewer;
     const gl = v.renderer.gl;
+    v.renderer.autoCulling = autoCulling;
     const frame = () => { v.render(); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4)); };
     const names = Object.keys(modes);
     const t = Object.fromEntries(names.map((k) => [k, []]));
@@ -90,13 +91,15 @@ async function pairedFrames(p, modes, rounds) {
         t[k].push(performance.now() - t0);
       }
     }
+    const culled = v.renderStats.autoCulled;
+    v.renderer.autoCulling = true;
     const med = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
     const base = t[names[names.length - 1]];
     return Object.fromEntries(names.map((k) => {
       const s = [...t[k]].sort((x, y) => x - y);
-      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(t[k].map((x, i) => x / base[i])) }];
+      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(t[k].map((x, i) => x / base[i])), culled }];
     }));
-  }, [modes, rounds]);
+  }, [modes, rounds, autoCulling]);
 }
 
 const model = (f) => `../bench/generated/${f.pathname.split('/').pop()}`;
@@ -162,7 +165,10 @@ console.log('  first frames done');
   // Phong against a constant colour in the same page, same buffers: shading=unlit without colours
   // draws the albedo (white) and reads nothing but the positions. Gouraud beside them: one vec3
   // varying and no per-pixel work, the least any interpolated shading can pass between the stages
-  browserRows.same = await pairedFrames(ours, { phong: { shading: 'phong' }, gouraud: { shading: 'gouraud' }, unlit: { shading: 'unlit' } }, quick ? 6 : 10);
+  const sameModes = { phong: { shading: 'phong' }, gouraud: { shading: 'gouraud' }, unlit: { shading: 'unlit' } };
+  browserRows.same = await pairedFrames(ours, sameModes, quick ? 6 : 10);
+  // the same with the automatic culling of a sealed mesh off (the icosphere is one): every face drawn
+  browserRows.sameAll = await pairedFrames(ours, sameModes, quick ? 6 : 10, false);
   await ours.evaluate(() => window.shadingLab.viewer.set({ shading: 'phong' }));
   browserRows.phong = await frames(ours, frameExpr);
   const before = await ours.evaluate(() => window.shadingLab.viewer.renderStats);
@@ -189,7 +195,13 @@ console.log('  first frames done');
     await new Promise((r) => setTimeout(r, 1000));
     return v.frame - f0;
   });
-  browserRows.heap = await ours.evaluate(() => performance.memory?.usedJSHeapSize ?? 0);
+  // after collections: what the page keeps, not the garbage of the frames above (the overlay's
+  // temporary arrays, 24 MB, are freed a while after the collection that finds them dead)
+  browserRows.heap = await ours.evaluate(async () => {
+    const pause = (ms) => new Promise((r) => setTimeout(r, ms));
+    for (let i = 0; i < 3; i++) { globalThis.gc?.(); await pause(700); }
+    return performance.memory?.usedJSHeapSize ?? 0;
+  });
   await ours.close();
 
   // the compare layout: 4 panes of the 100k mesh, one frame per light drag event
@@ -231,6 +243,9 @@ out(`| raw WebGL2, constant colour | ${f(b.raw)} | 1.00x |`);
 out(`| ours, unlit (constant colour), same page as Phong, rounds interleaved | ${f(b.same.unlit)} | ${x(b.same.unlit, b.raw).toFixed(2)}x |`);
 out(`| ours, Phong, interleaved with unlit | ${f(b.same.phong)} | ${x(b.same.phong, b.raw).toFixed(2)}x (${b.same.phong.ratio.toFixed(2)}x unlit, median of per-round ratios) |`);
 out(`| ours, Gouraud (one vec3 varying), interleaved with unlit | ${f(b.same.gouraud)} | ${x(b.same.gouraud, b.raw).toFixed(2)}x (${b.same.gouraud.ratio.toFixed(2)}x unlit) |`);
+out(`| the same three, automatic culling off (every face drawn, as the raw page does): unlit | ${f(b.sameAll.unlit)} | ${x(b.sameAll.unlit, b.raw).toFixed(2)}x |`);
+out(`| … Phong | ${f(b.sameAll.phong)} | ${x(b.sameAll.phong, b.raw).toFixed(2)}x (${b.sameAll.phong.ratio.toFixed(2)}x unlit) |`);
+out(`| … Gouraud | ${f(b.sameAll.gouraud)} | ${x(b.sameAll.gouraud, b.raw).toFixed(2)}x (${b.sameAll.gouraud.ratio.toFixed(2)}x unlit) |`);
 out(`| ours, Phong shading | ${f(solid)} | ${x(solid, b.raw).toFixed(2)}x |`);
 out(`| ours, Gouraud shading | ${f(b.gouraud)} | ${x(b.gouraud, b.raw).toFixed(2)}x |`);
 out(`| ours, wireframe overlay | ${f(b.overlay)} | ${x(b.overlay, b.raw).toFixed(2)}x (${x(b.overlay, solid).toFixed(2)}x our solid frame) |`);
@@ -257,7 +272,7 @@ target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (r
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(x(b.firstOurs, b.firstRaw) <= 1.1, `first frame ≤ 1.1x the minimal page: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x`);
-target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x); vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(x(b.overlay, solid) <= 1.5, `wireframe overlay ≤ 1.5x the solid frame: ${x(b.overlay, solid).toFixed(2)}x (three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);
