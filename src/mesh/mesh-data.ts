@@ -49,6 +49,8 @@ export interface MeshStats {
   degenerateFaces: number;
   colors: 'vertex' | 'face' | 'none';
   normalsFromFile: boolean;
+  /** One closed, consistently wound surface (known with the edges): see MeshData.sealed. */
+  sealed: boolean;
 }
 
 /**
@@ -67,6 +69,7 @@ export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges' | 'sealed'>;
 export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
   Object.assign(mesh, e);
   mesh.stats.edges = e.edges.length / 2;
+  mesh.stats.sealed = e.sealed;
   return mesh;
 }
 
@@ -140,7 +143,7 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     edges: none, boundaryEdges: none, sealed: false, volumeSign: volumeSign(positions, indices), sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
-      degenerateFaces: degenerate, colors, normalsFromFile: fromFile,
+      degenerateFaces: degenerate, colors, normalsFromFile: fromFile, sealed: false,
     },
   };
   return { mesh, edges };

@@ -271,7 +271,8 @@ export class Panel {
     if (!s) return;
     const lines = [
       `${s.name}: ${s.vertices.toLocaleString('en')} vertices, ${s.faces.toLocaleString('en')} faces,`,
-      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges`,
+      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` +
+        (s.sealed ? '; closed surface: hidden faces culled' : ''),
       `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}`,
     ];
     this.statsEl.textContent = lines.join('\n');

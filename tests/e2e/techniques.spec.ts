@@ -341,8 +341,9 @@ test('automatic culling: a sealed mesh seen from outside draws only the faces tu
       v.render();
       const inside = v.renderStats.autoCulled;
       v.set({ scale: [1, 1, 1], cam: [0, 0, 3] });
-      return { stats, statsOff, differ, pixels: plain.length / 4, lit: sum(plain), lab, inside };
+      return { stats, statsOff, differ, pixels: plain.length / 4, lit: sum(plain), lab, inside, sealed: v.stats.sealed };
     }, [name, source] as const);
+    expect(out.sealed, name).toBe(true);
     expect(out.stats, name).toBe(1);
     expect(out.statsOff, name).toBe(0);
     expect(out.inside, name).toBe(0);
@@ -352,4 +353,13 @@ test('automatic culling: a sealed mesh seen from outside draws only the faces tu
     if (name === 'sphere.off') expect(Math.abs(out.lab - out.lit) / out.lit).toBeLessThan(0.001);
     else expect(Math.abs(out.lab - out.lit) / out.lit).toBeGreaterThan(0.05); // the wrong side culled: visibly different
   }
+  // an open mesh (a square) is never culled automatically
+  const open = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new TextEncoder().encode('OFF\n4 1 0\n-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n4 0 1 2 3\n').buffer, 'square.off');
+    await v.ready();
+    v.render();
+    return { sealed: v.stats.sealed, culled: v.renderStats.autoCulled };
+  });
+  expect(open).toEqual({ sealed: false, culled: 0 });
 });
