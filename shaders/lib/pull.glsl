@@ -6,7 +6,7 @@
 
 #include "lib/data-texel.glsl"
 
-layout(location = 3) in uint aCorner;   // vertex index | side flags << 29 (src/gl/pull-buffers.ts)
+layout(location = 3) in uint aCorner;   // vertex index | k << 27 | side flags << 29 (src/gl/pull-buffers.ts)
 uniform highp sampler2D uPullPositions; // RGB32F
 uniform highp sampler2D uPullNormals;   // RGB32F
 uniform lowp sampler2D uPullColors;     // RGBA8 (1 white texel when there is no colour source)
@@ -17,7 +17,7 @@ vec4 aColor;
 
 // Fills aPosition, aNormal, aColor for this corner; returns the triangle's side flags.
 uint pullVertex(out vec3 bary) {
-  ivec2 at = dataTexel(int(aCorner & 0x1fffffffu));
+  ivec2 at = dataTexel(int(aCorner & 0x7ffffffu));
   aPosition = texelFetch(uPullPositions, at, 0).xyz;
   aNormal = texelFetch(uPullNormals, at, 0).xyz;
 #if VERTEX_COLOR
@@ -26,7 +26,7 @@ uint pullVertex(out vec3 bary) {
 #else
   aColor = vec4(1.0); // no colours: none fetched
 #endif
-  int k = gl_VertexID % 3;
-  bary = vec3(k == 0, k == 1, k == 2);
+  uint k = (aCorner >> 27) & 3u; // the corner's place in its triangle (not the vertex id modulo 3: see cornerWords)
+  bary = vec3(k == 0u, k == 1u, k == 2u);
   return aCorner >> 29;
 }

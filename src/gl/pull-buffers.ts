@@ -5,16 +5,21 @@ import { CORNER_LOCATION } from './locations';
 /** Texture units of the wireframe-in-the-surface pass (shaders/lib/pull.glsl). */
 export const PULL_UNITS = { positions: 3, normals: 4, colors: 5 } as const;
 
-/** Vertex indices below this fit the corner word beside the 3 side bits (2^29: half a billion). */
-export const MAX_PULL_VERTICES = 1 << 29;
+/** Vertex indices below this fit the corner word beside the other 5 bits (2^27: 134 million). */
+export const MAX_PULL_VERTICES = 1 << 27;
 
 /**
- * The corner words of the overlay pass: corner t·3+k's vertex index, with triangle t's polygon
- * sides (sideFlags, 3 bits) in bits 29..31. One attribute a corner instead of two texture reads.
+ * The corner words of the overlay pass: corner t·3+k's vertex index (bits 0..26), k (27..28) and
+ * triangle t's polygon sides (sideFlags, 3 bits: 29..31). One attribute a corner instead of two
+ * texture reads, and k without `gl_VertexID % 3` (SwiftShader has no vector integer division: it
+ * would divide once per lane, for every corner).
  */
 export function cornerWords(indices: Uint32Array, sideFlags: Uint8Array): Uint32Array {
   const out = new Uint32Array(indices.length);
-  for (let c = 0; c < indices.length; c++) out[c] = (indices[c] | (sideFlags[(c / 3) | 0] << 29)) >>> 0;
+  for (let t = 0, c = 0; c < indices.length; t++) {
+    const sides = sideFlags[t] << 29;
+    for (let k = 0; k < 3; k++, c++) out[c] = (indices[c] | (k << 27) | sides) >>> 0;
+  }
   return out;
 }
 

@@ -78,14 +78,19 @@ describe('data textures and the overlay corner words', () => {
       expect(SHADER_SOURCES[file]).not.toMatch(/size\.x|textureSize\([^)]*\)\.x/);
     }
   });
-  it('a corner word holds its vertex index and its triangle side flags, up to the largest index', async () => {
+  it('a corner word holds its vertex index, its place in the triangle and the side flags, up to the largest index', async () => {
     const { cornerWords, MAX_PULL_VERTICES } = await import('../../src/gl/pull-buffers');
     const indices = new Uint32Array([0, 1, 2, MAX_PULL_VERTICES - 1, 5, 7, 3, 4, MAX_PULL_VERTICES - 2]);
     const sides = new Uint8Array([7, 0, 5]);
     const w = cornerWords(indices, sides);
     for (let c = 0; c < indices.length; c++) {
       expect(w[c] & (MAX_PULL_VERTICES - 1)).toBe(indices[c]); // what the shader's mask reads
+      expect((w[c] >>> 27) & 3).toBe(c % 3); // its corner k
       expect(w[c] >>> 29).toBe(sides[Math.floor(c / 3)]); // and its shift
     }
+    // the shader's mask and shifts are these
+    expect(SHADER_SOURCES['lib/pull.glsl']).toContain(`aCorner & 0x${(MAX_PULL_VERTICES - 1).toString(16)}u`);
+    expect(SHADER_SOURCES['lib/pull.glsl']).toContain('(aCorner >> 27) & 3u');
+    expect(SHADER_SOURCES['lib/pull.glsl']).not.toMatch(/gl_VertexID\s*%/);
   });
 });
