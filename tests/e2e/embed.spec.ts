@@ -215,6 +215,8 @@ test('an embedded viewer does not take the page\'s keys without focus, and takes
     document.addEventListener('keydown', (e) => (window as any).pageKeys.push(e.key));
   });
   const shading = () => page.evaluate(() => (document.querySelector('#v-phong') as any).settings.shading);
+  // its canvas is displayed (and so focusable) once it shows its first frame
+  await page.evaluate(() => (document.querySelector('#v-phong') as any).ready);
   await page.locator('body').focus();
   await page.keyboard.press('s');
   expect(await shading()).toBe('phong');
