@@ -46,12 +46,15 @@ export class ShadingViewerElement extends HTMLElement {
     if (this.hasAttribute('controls')) new Panel(host, v, (f) => void v.load(f)); // it lives as long as the viewer
     // no WebGL context before the element is seen (browsers keep about 16): the first observation
     // resumes it at once if it is on screen; the model loads meanwhile either way
-    v.suspend();
+    v.suspendUntilSeen();
     this.visibility = new IntersectionObserver((entries) => {
       const on = entries[entries.length - 1].isIntersecting;
       clearTimeout(this.hideTimer);
       if (on) v.resume();
-      else this.hideTimer = window.setTimeout(() => v.suspend(), 500);
+      else {
+        v.visibilityKnown();
+        this.hideTimer = window.setTimeout(() => v.suspend(), 500);
+      }
     });
     this.visibility.observe(this);
   }

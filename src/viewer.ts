@@ -332,7 +332,7 @@ export class Viewer extends EventTarget {
       // nothing can be drawn (no WebGL2, or an off-screen viewer that gave its context back):
       // do not keep `ready` waiting for a frame that will not come; a context about to be made
       // (start) draws one
-      const starting = !this.renderer && !this.disposed && !this.noWebGL && !this.suspended;
+      const starting = !this.renderer && !this.disposed && !this.noWebGL && (!this.suspended || this.visibilityPending);
       if (!this.loading && !starting) for (const w of this.idleWaiters.splice(0)) w();
       return;
     }
@@ -482,8 +482,28 @@ export class Viewer extends EventTarget {
     this.renderer?.releaseContext();
   }
 
+  /**
+   * Suspended until the page says whether the viewer is on screen (an element's first visibility
+   * report, a frame later): `ready` waits for that report, where a viewer known to be off-screen
+   * resolves it at once. Then resume() or visibilityKnown().
+   */
+  suspendUntilSeen(): void {
+    this.suspend();
+    this.visibilityPending = true;
+  }
+
+  /** The first visibility report said off-screen: whoever waits for a frame is released. */
+  visibilityKnown(): void {
+    if (!this.visibilityPending) return;
+    this.visibilityPending = false;
+    if (this.suspended) this.render();
+  }
+
+  private visibilityPending = false;
+
   /** Takes a context again after suspend(); everything is rebuilt from the kept mesh data. */
   resume(): void {
+    this.visibilityPending = false;
     this.suspended = false;
     if (this.renderer) this.renderer.reacquireContext();
     else this.start(); // it was off-screen from the start: its context is made now

@@ -23,8 +23,18 @@ export const FOVY_DEGREES = 45;
  */
 export function modelBeyondNearPlane(s: Pick<Settings, 'cam' | 'scale'>): boolean {
   const distance = s.cam[2];
-  const reach = Math.max(s.scale[0], s.scale[1], s.scale[2]);
-  return distance - reach * 1.01 > distance * 0.01;
+  const reach = modelReach(s.scale);
+  return clipPlanes(distance, reach).near < distance - reach;
+}
+
+/** The farthest a point of the scaled model (in its unit sphere) is from the origin. */
+function modelReach(scale: readonly number[]): number {
+  return Math.max(scale[0], scale[1], scale[2]);
+}
+
+/** Near and far planes that keep the whole scaled model between them. */
+function clipPlanes(distance: number, reach: number): { near: number; far: number } {
+  return { near: Math.max(distance - reach * 1.01, distance * 0.01), far: distance + reach * 1.01 };
 }
 
 /**
@@ -47,9 +57,7 @@ export function frameMatrices(
   const eye = vec3.fromValues(distance * Math.cos(p) * Math.sin(y), distance * Math.sin(p), distance * Math.cos(p) * Math.cos(y));
   const view = mat4.lookAt(mat4.create(), eye, [0, 0, 0], [0, 1, 0]);
   // the scaled model may reach max(scale) from the origin: keep it between the clip planes
-  const reach = Math.max(s.scale[0], s.scale[1], s.scale[2]);
-  const near = Math.max(distance - reach * 1.01, distance * 0.01);
-  const far = distance + reach * 1.01;
+  const { near, far } = clipPlanes(distance, modelReach(s.scale));
   // 45° across the shorter side, so a portrait phone sees the whole model too
   const half = (FOVY_DEGREES * Math.PI) / 360;
   const fovy = aspect >= 1 ? 2 * half : 2 * Math.atan(Math.tan(half) / aspect);

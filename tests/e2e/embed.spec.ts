@@ -107,14 +107,18 @@ test('settings, stats, load() and toBlob() on the element; events load and chang
     el.addEventListener('load', () => events.push('load'));
     el.addEventListener('change', () => events.push('change'));
     await el.ready;
+    // on screen: ready waits for its first frame (not only for the load: the element learns it is
+    // on screen a frame after it is added, and had made no context before)
+    const frameAtReady = Number(el.dataset.frame ?? 0);
     el.settings = { toon: 4 };
     await el.load(new TextEncoder().encode('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n').buffer, 'tri.off');
     const blob: Blob = await el.toBlob(2);
     const head = new Uint8Array(await blob.slice(0, 24).arrayBuffer());
     const s = { shading: el.settings.shading, toon: el.settings.toon, stats: el.stats.name, frame: el.dataset.frame };
     el.dispose();
-    return { s, events, type: blob.type, w: new DataView(head.buffer).getUint32(16), canvasW: 300 };
+    return { s, events, type: blob.type, w: new DataView(head.buffer).getUint32(16), canvasW: 300, frameAtReady };
   });
+  expect(r.frameAtReady).toBeGreaterThan(0);
   expect(r.s).toMatchObject({ shading: 'gouraud', toon: 4, stats: 'tri.off' });
   expect(Number(r.s.frame)).toBeGreaterThan(0);
   expect(r.events).toContain('change');
