@@ -196,12 +196,15 @@ export class Viewer extends EventTarget {
       (r) => {
         if (token !== this.loadToken || this.disposed) return;
         // a worker load's mesh is up already and its edges just came; any other load uploads now
-        if (early === r.mesh) this.renderer?.edgesChanged();
+        const edgesCame = early === r.mesh;
+        if (edgesCame) this.renderer?.edgesChanged();
         else onMesh(r.mesh);
         this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
         if (model !== undefined) this.loadedModel = model;
         this.message.hide();
-        this.requestRender();
+        // the edges change the image only where edges are drawn (the culling they may allow changes
+        // no pixel): no second draw of a large mesh just after its first
+        if (!edgesCame || this.panes().some((p) => p.settings.wire !== 'off')) this.requestRender();
         this.dispatchEvent(new CustomEvent('load', { detail: this.stats }));
       },
       (e: unknown) => {

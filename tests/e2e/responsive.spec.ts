@@ -115,6 +115,26 @@ test('the progress box never comes back once the mesh is shown, while a worker l
   await page.waitForFunction((t) => performance.now() > t + 1300, start); // the box is past due
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube'); // the edges are not in yet
   await expect(box).toBeHidden();
+  const framesBefore = await page.evaluate(() => (window as any).shadingLab.viewer.frame);
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'sphere');
   await expect(box).toBeHidden();
+  // the mesh was drawn already and no edges are shown: their arrival draws nothing again
+  await page.waitForTimeout(300);
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.frame)).toBe(framesBefore);
+  // with the overlay on, edges that arrive are drawn
+  const v = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const w = window as any;
+    w.meshAt = undefined;
+    v.set({ wire: 'overlay', model: 'sphere-low' });
+    const until = (f: () => boolean) => new Promise<void>((r) => { const t = setInterval(() => { if (f()) { clearInterval(t); r(); } }, 20); });
+    await until(() => w.meshAt !== undefined);
+    await until(() => performance.now() > w.meshAt + 2000); // its mesh is drawn, its edges 0.5 s away
+    const f1 = v.frame;
+    await until(() => v.stats.name === 'sphere-low');
+    await new Promise((r) => setTimeout(r, 300));
+    return { framesAfterEdges: v.frame - f1, edges: v.stats.edges };
+  });
+  expect(v.edges).toBeGreaterThan(0);
+  expect(v.framesAfterEdges).toBeGreaterThan(0);
 });
