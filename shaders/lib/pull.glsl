@@ -1,7 +1,7 @@
 // Vertex pulling, for the overlay wireframe drawn inside the surface pass (WIRE = 1): a plain
 // drawArrays of 3 corners per triangle. Each corner's one attribute is its vertex index, with its
-// triangle's polygon sides in the top 3 bits; the vertex's position, normal and colour come from
-// textures. Each triangle thus has corners of its own, which carry the barycentric coordinates
+// place in its triangle and the triangle's polygon sides in the top 5 bits; the vertex's position,
+// normal and colour come from textures. Each triangle thus has corners of its own, which carry the barycentric coordinates
 // the fragment shader measures edges with.
 
 #include "lib/data-texel.glsl"

@@ -4,7 +4,8 @@ export const DATA_TEX_WIDTH = 2048;
 export type TexData = Float32Array | Uint32Array | Uint8Array;
 
 /**
- * An array as a texture that shaders read with texelFetch(index % width, index / width): no
+ * An array as a texture that shaders read at texel (index mod width, index div width), through
+ * dataTexel (shaders/lib/data-texel.glsl: a mask and a shift, width being a power of two): no
  * filtering, rows of DATA_TEX_WIDTH texels, padded to a full last row.
  */
 export function dataTexture(gl: WebGL2RenderingContext, data: TexData, comps: number, internal: number, format: number, type: number): WebGLTexture {

@@ -25,7 +25,7 @@ export function cornerWords(indices: Uint32Array, sideFlags: Uint8Array): Uint32
 
 /**
  * The surface for the overlay wireframe drawn inside the surface pass: a buffer of corner words
- * (vertex index and side flags, see cornerWords) and the vertices as textures, which the shader
+ * (vertex index, place in the triangle and side flags, see cornerWords) and the vertices as textures, which the shader
  * pulls by index, so every triangle has its own three corners (and barycentric coordinates)
  * without a de-indexed copy of the vertices. Built the first time the overlay is shown; about
  * 12 bytes a triangle and 24 a vertex.
