@@ -94,8 +94,10 @@ export class Viewer extends EventTarget {
     this.canvas.addEventListener('webglcontextlost', this.onLost);
     this.canvas.addEventListener('webglcontextrestored', this.onRestored);
     this.paintBackground();
+    // The box, not the canvas: showing the canvas with its first frame resizes it from nothing to
+    // the box's size, and a large mesh would be drawn a second time for the same pixels.
     this.resize = new ResizeObserver(() => this.requestRender());
-    this.resize.observe(this.canvas);
+    this.resize.observe(this.root);
     this.loadModel(this.state.model);
   }
 
@@ -239,6 +241,8 @@ export class Viewer extends EventTarget {
    */
   async ready(): Promise<void> {
     while (this.loading) await this.loading;
+    // the current state is on screen already: drawing it again would only cost time
+    if (this.frame > 0 && !this.dirty && !this.renderer?.inFlight) return;
     await new Promise<void>((resolve) => {
       this.idleWaiters.push(resolve);
       // a frame already on its way will do; otherwise draw one (a still viewer has none scheduled)

@@ -138,3 +138,15 @@ test('the progress box never comes back once the mesh is shown, while a worker l
   expect(v.edges).toBeGreaterThan(0);
   expect(v.framesAfterEdges).toBeGreaterThan(0);
 });
+
+test('a page that opens on a model draws it once: showing the canvas with that frame draws nothing again', async ({ page }) => {
+  // the canvas is not displayed until its first frame; displaying it resizes it from nothing to
+  // its box, which must not count as a resize (for a million triangles, a second 0.5 s draw)
+  await openApp(page, 'model=sphere');
+  await page.waitForTimeout(500);
+  const frames = await page.evaluate(() => (window as any).shadingLab.viewer.frame);
+  expect(frames).toBe(1);
+  // a real resize of the box still draws
+  await page.setViewportSize({ width: 800, height: 600 });
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.frame > 1);
+});
