@@ -1,7 +1,7 @@
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
-import { addEdges, prepareMesh, type MeshData } from '../mesh/mesh-data';
-import type { WorkerReply, WorkerRequest } from './worker-protocol';
+import { addEdges, prepareMesh, type EdgeData, type MeshData } from '../mesh/mesh-data';
+import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 import { fetchBytes } from './fetch-bytes';
 
 /** A loaded model: mesh data plus what the panel shows. */
@@ -37,6 +37,13 @@ const WORKERS = typeof __SL_WORKERS__ === 'undefined' || __SL_WORKERS__;
 
 /** Files and buffers above this size are parsed in a worker (URLs always are, where workers exist). */
 const WORKER_BYTES = 1 << 20;
+
+/**
+ * Files of at least this size most likely have enough polygons for a second worker to find their
+ * edges (see mesh-worker.ts): it is started as soon as the size is known, so that it is ready
+ * when the face lists come. Where none was started, it is started then.
+ */
+const HELPER_BYTES = 4 << 20;
 
 /** Resolves a bundled model name (`bunny`) or a URL relative to the page. */
 export function modelUrl(model: string, base: string): string {
@@ -95,37 +102,64 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
 /**
  * Parses (and for a URL, downloads) in a worker, which sends the typed arrays back (moved): first
  * the mesh, handed to `onMesh` so it can be drawn at once, then its polygon edges; the load ends
- * with the edges in the mesh.
+ * with the edges in the mesh. For a large mesh a second worker finds the edges meanwhile (see
+ * worker-protocol.ts); when they come first, `onMesh` gets the mesh with its edges.
  */
 function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOptions): Promise<LoadedMesh> {
   const { signal, onProgress, onMesh } = opts;
   return new Promise((resolve, reject) => {
+    const workers: Worker[] = [];
+    const spawn = (): Worker => {
+      // written out in full where it is used: that is the form the bundler finds workers by
+      const w = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
+      workers.push(w);
+      w.onmessage = onMessage;
+      w.onerror = (ev) => fail(new LoadError(name, `the loader worker failed (${ev.message})`));
+      return w;
+    };
+    const stop = () => workers.forEach((w) => w.terminate());
+    const fail = (e: LoadError) => {
+      stop();
+      reject(e);
+    };
     let first: LoadedMesh | null = null;
-    const worker = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
-    signal?.addEventListener('abort', () => {
-      worker.terminate();
-      reject(new LoadError(name, 'loading cancelled'));
-    }, { once: true });
-    worker.onmessage = (ev: MessageEvent<WorkerReply>) => {
+    let edges: EdgeData | null = null;
+    signal?.addEventListener('abort', () => fail(new LoadError(name, 'loading cancelled')), { once: true });
+    const finish = (loaded: LoadedMesh, e: EdgeData) => {
+      stop();
+      addEdges(loaded.mesh, e);
+      resolve(loaded);
+    };
+    // the edges' worker, started while the file downloads when it is large enough to need one
+    let helper: Worker | null = null;
+    const expect = (bytes: number) => {
+      if (!helper && bytes >= HELPER_BYTES) helper = spawn();
+    };
+    const onMessage = (ev: MessageEvent<WorkerReply>) => {
       const r = ev.data;
-      if ('progress' in r) return onProgress?.(r.progress, r.loaded, r.total);
+      if ('progress' in r) {
+        expect(r.total);
+        return onProgress?.(r.progress, r.loaded, r.total);
+      }
+      if ('faces' in r) {
+        expect(Infinity);
+        return helper!.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
+      }
       if ('edges' in r) {
-        worker.terminate();
-        if (!first) return reject(new LoadError(name, 'the loader worker sent edges before a mesh'));
-        addEdges(first.mesh, r.edges);
-        return resolve(first);
+        edges = r.edges;
+        return first && finish(first, edges);
       }
-      if (r.ok) {
-        first = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
-        return onMesh?.(r.mesh);
-      }
-      worker.terminate();
-      reject(new LoadError(name, r.message, r.line));
+      if (!r.ok) return fail(new LoadError(name, r.message, r.line));
+      first = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
+      if (!edges) return onMesh?.(r.mesh);
+      // the edges came first: the mesh is drawn with them (and culled at once, where it is closed)
+      addEdges(first.mesh, edges);
+      onMesh?.(first.mesh);
+      stop();
+      resolve(first);
     };
-    worker.onerror = (ev) => {
-      worker.terminate();
-      reject(new LoadError(name, `the loader worker failed (${ev.message})`));
-    };
-    worker.postMessage(req, 'bytes' in req ? [req.bytes] : []);
+    const size = 'bytes' in req ? req.bytes.byteLength : 'file' in req ? req.file.size : 0; // a URL's, once it answers
+    spawn().postMessage(req, 'bytes' in req ? [req.bytes] : []);
+    expect(size);
   });
 }

@@ -3,15 +3,31 @@
 // the typed arrays are transferred back, not copied.
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
-import { prepareMeshInStages } from '../mesh/mesh-data';
+import { facesOf, findEdges, prepareMeshInStages, type FaceLists } from '../mesh/mesh-data';
 import { fetchBytes } from './fetch-bytes';
-import { meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
+import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
+
+/**
+ * Meshes with at least this many polygon corners have their edges found by a second worker, at the
+ * same time as this one prepares the mesh (about 0.25 s each for a million triangles; on two
+ * cores, one of which is otherwise idle meanwhile). Then the edges, and with them whether the
+ * surface is closed, mostly come before the first frame is drawn, so that frame can be culled.
+ * Below it a second worker's start costs more than it saves.
+ */
+const HELPER_CORNERS = 1 << 17;
 
 const post = (reply: WorkerReply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(reply, transfer);
 const fail = (message: string) => post({ ok: false, line: 0, column: 0, detail: message, message });
 
 self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
   const req = ev.data;
+  if ('edgesOf' in req) {
+    try {
+      return edges(req.edgesOf);
+    } catch (e) {
+      return fail(String((e as Error)?.message ?? e));
+    }
+  }
   if ('bytes' in req) return parse(req.bytes);
   if ('file' in req) return parse(await req.file.arrayBuffer());
   let bytes: ArrayBuffer;
@@ -33,14 +49,24 @@ function parse(bytes: ArrayBuffer): void {
     const t0 = performance.now();
     const off = parseOff(new Uint8Array(bytes));
     const t1 = performance.now();
-    const { mesh, edges } = prepareMeshInStages(off);
+    const helped = off.faceIndices.length >= HELPER_CORNERS;
+    if (helped) {
+      const f = facesOf(off);
+      const copy: FaceLists = { ...f, faceStarts: f.faceStarts.slice(), faceIndices: f.faceIndices.slice() };
+      post({ faces: copy }, faceTransferables(copy));
+    }
+    const { mesh } = prepareMeshInStages(off);
     post({ ok: true, mesh, warnings: off.warnings, bytes: bytes.byteLength, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
     // the page draws the mesh meanwhile; the wireframe's edges follow
-    const t2 = performance.now();
-    const e = edges();
-    post({ edges: e, edgesMs: performance.now() - t2 }, [e.edges.buffer as ArrayBuffer, e.boundaryEdges.buffer as ArrayBuffer]);
+    if (!helped) edges(facesOf(off));
   } catch (e) {
     if (e instanceof OffParseError) post({ ok: false, line: e.line, column: e.column, detail: e.detail, message: e.message });
     else fail(String((e as Error)?.message ?? e));
   }
+}
+
+function edges(f: FaceLists): void {
+  const t0 = performance.now();
+  const e = findEdges(f);
+  post({ edges: e, edgesMs: performance.now() - t0 }, [e.edges.buffer as ArrayBuffer, e.boundaryEdges.buffer as ArrayBuffer]);
 }

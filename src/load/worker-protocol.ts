@@ -1,21 +1,30 @@
-import type { EdgeData, MeshData } from '../mesh/mesh-data';
+import type { EdgeData, FaceLists, MeshData } from '../mesh/mesh-data';
 
 /**
  * What the mesh worker is sent: the bytes (moved, not copied), a dropped File, or the URL of a large
  * download, which the worker fetches itself: a browser copies a response into the page on the
  * thread that reads it, and for tens of megabytes that alone is a long task.
  */
-export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string };
+export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string } | { edgesOf: FaceLists };
 
 /**
  * What the mesh worker sends back: download progress, then the mesh (enough to draw; its edges
- * empty), then its polygon edges, or an error.
+ * empty), then its polygon edges, or an error. A large mesh's edges are found by a second worker
+ * while the first prepares the mesh: the first then sends, before the mesh, a copy of the face
+ * lists (`faces`), which the page hands to a second worker (request `edgesOf`), whose one reply
+ * is the edges. Those can come before the mesh.
  */
 export type WorkerReply =
   | { progress: 'fetch' | 'parse'; loaded: number; total: number }
+  | { faces: FaceLists }
   | { ok: true; mesh: MeshData; warnings: string[]; bytes: number; parseMs: number; prepareMs: number }
   | { edges: EdgeData; edgesMs: number }
   | { ok: false; line: number; column: number; detail: string; message: string };
+
+/** The buffers of face lists, to move them. */
+export function faceTransferables(f: FaceLists): ArrayBuffer[] {
+  return [f.faceStarts.buffer as ArrayBuffer, f.faceIndices.buffer as ArrayBuffer];
+}
 
 /** The buffers of a MeshData, for postMessage's transfer list (moved, not copied). */
 export function meshTransferables(m: MeshData): ArrayBuffer[] {

@@ -95,10 +95,6 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   let fileColors: Uint8Array | undefined;
   let colors: MeshStats['colors'] = 'none';
   let sideFlags = triangleSideFlags(tri.indices, tri.triangleFace, off.faceStarts, off.faceIndices);
-  let edges = (): EdgeData => {
-    const { edges, boundary, sealed } = edgeSets(off.faceStarts, off.faceIndices);
-    return { edges, boundaryEdges: boundary, sealed };
-  };
   if (off.vertexColors) {
     fileColors = toBytes(off.vertexColors);
     colors = 'vertex';
@@ -125,10 +121,6 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     const split = triangulate(p, cornerStarts, identity);
     indices = split.indices;
     sideFlags = triangleSideFlags(split.indices, split.triangleFace, cornerStarts, identity);
-    edges = () => {
-      const { edges, boundary, sealed } = edgeSets(off.faceStarts, off.faceIndices);
-      return { edges: remapEdges(edges, corners, off.vertexCount), boundaryEdges: remapEdges(boundary, corners, off.vertexCount), sealed };
-    };
     positions = p;
     normals = n;
     fileColors = c;
@@ -146,7 +138,30 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
       degenerateFaces: degenerate, colors, normalsFromFile: fromFile, sealed: false,
     },
   };
-  return { mesh, edges };
+  return { mesh, edges: () => findEdges(facesOf(off)) };
+}
+
+/**
+ * What the edges of a mesh are found from: its polygons, and whether the mesh's vertices are its
+ * corners (face colours split every corner into a vertex of its own).
+ */
+export interface FaceLists {
+  faceStarts: Uint32Array;
+  faceIndices: Uint32Array;
+  vertexCount: number;
+  perCorner: boolean;
+}
+
+/** The face lists an OffMesh's edges are found from (its own arrays, not copies). */
+export function facesOf(off: OffMesh): FaceLists {
+  return { faceStarts: off.faceStarts, faceIndices: off.faceIndices, vertexCount: off.vertexCount, perCorner: !off.vertexColors && !!off.faceColors };
+}
+
+/** The polygon edges over the mesh's vertices (prepareMeshInStages's second step). */
+export function findEdges(f: FaceLists): EdgeData {
+  const { edges, boundary, sealed } = edgeSets(f.faceStarts, f.faceIndices);
+  if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed };
+  return { edges: remapEdges(edges, f.faceIndices, f.vertexCount), boundaryEdges: remapEdges(boundary, f.faceIndices, f.vertexCount), sealed };
 }
 
 /**

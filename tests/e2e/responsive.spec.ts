@@ -150,3 +150,64 @@ test('a page that opens on a model draws it once: showing the canvas with that f
   await page.setViewportSize({ width: 800, height: 600 });
   await page.waitForFunction(() => (window as any).shadingLab.viewer.frame > 1);
 });
+
+/** A torus of n x n quads: a closed surface, wound counter-clockwise seen from outside. */
+function torus(n: number): string {
+  const lines = ['OFF', `${n * n} ${n * n} 0`];
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+    const u = (2 * Math.PI * i) / n, v = (2 * Math.PI * j) / n;
+    const r = 1 + 0.4 * Math.cos(v);
+    lines.push(`${(r * Math.cos(u)).toFixed(6)} ${(r * Math.sin(u)).toFixed(6)} ${(0.4 * Math.sin(v)).toFixed(6)}`);
+  }
+  const at = (i: number, j: number) => (j % n) * n + (i % n);
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) lines.push(`4 ${at(i, j)} ${at(i + 1, j)} ${at(i + 1, j + 1)} ${at(i, j + 1)}`);
+  return lines.join('\n') + '\n';
+}
+
+test('a large mesh\'s edges are found by a second worker; when they come before the mesh, its first frame is already culled', async ({ page }) => {
+  // after hold(), every mesh message waits until some worker has sent edges: the order a fast edge
+  // worker gives
+  await page.addInitScript(() => {
+    const Base = window.Worker;
+    const w = window as any;
+    let edgesSeen = () => {};
+    let edges = Promise.resolve();
+    w.hold = () => {
+      w.workersMade = 0;
+      w.order = [];
+      edges = new Promise<void>((r) => (edgesSeen = r));
+    };
+    w.hold();
+    window.Worker = class extends Base {
+      constructor(url: string | URL, opts?: WorkerOptions) {
+        super(url, opts);
+        w.workersMade++;
+      }
+      set onmessage(h: ((ev: MessageEvent) => void) | null) {
+        super.onmessage = h && ((ev: MessageEvent) => {
+          if ('edges' in ev.data) { w.order.push('edges'); edgesSeen(); return h(ev); }
+          if ('mesh' in ev.data) return void edges.then(() => { w.order.push('mesh'); h(ev); });
+          return h(ev);
+        });
+      }
+    } as typeof Worker;
+  });
+  const body = torus(200); // 40,000 quads: 160,000 corners, above the second worker's threshold
+  await page.route('**/torus-200.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await openApp(page, 'model=cube');
+  const r = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const w = window as any;
+    w.hold();
+    const culled: number[] = [];
+    v.addEventListener('frame', () => culled.push(v.renderStats.autoCulled));
+    await v.load('torus-200.off');
+    await v.ready();
+    return { made: w.workersMade, order: w.order, culled, stats: v.stats };
+  });
+  expect(r.made).toBe(2);
+  expect(r.order).toEqual(['edges', 'mesh']);
+  expect(r.stats).toMatchObject({ name: 'torus-200.off', faces: 40000, triangles: 80000, edges: 80000, sealed: true, worker: true });
+  // the first frame of the torus culled its faces turned away, and it is the only frame drawn
+  expect(r.culled).toEqual([1]);
+});
