@@ -123,9 +123,11 @@ async function firstFrame(url) {
   });
   await p.goto(url);
   const ms = await Promise.race([first, new Promise((_, no) => setTimeout(() => no(new Error(`no first frame: ${url}`)), 120_000))]);
-  const tasks = (await p.evaluate(() => window.longTasks)).filter(([start]) => start < ms).map(([, d]) => d);
+  const { longTasks, culled } = await p.evaluate(() => ({ longTasks: window.longTasks, culled: window.shadingLab?.viewer?.renderStats?.autoCulled }));
+  const tasks = longTasks.filter(([start]) => start < ms).map(([, d]) => d);
   await p.close();
-  return { ms, longest: Math.max(0, ...tasks) };
+  // ours: whether the mesh's edges (which tell that it is closed) came before its first draw
+  return { ms, longest: Math.max(0, ...tasks), culled: culled > 0 };
 }
 const firstUrls = {
   firstOurs: `${base}dist/index.html?embed#model=${model(files.ico1m)}`,
@@ -136,7 +138,7 @@ const firstRuns = Object.fromEntries(Object.keys(firstUrls).map((k) => [k, []]))
 for (let i = 0; i < (quick ? 2 : 4); i++) for (const [k, url] of Object.entries(firstUrls)) firstRuns[k].push(await firstFrame(url)); // interleaved
 for (const [k, runs] of Object.entries(firstRuns)) {
   const t = runs.map((r) => r.ms).sort((a, b) => a - b);
-  browserRows[k] = { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], longest: Math.max(...runs.map((r) => r.longest)), each: runs.map((r) => r.longest) };
+  browserRows[k] = { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], longest: Math.max(...runs.map((r) => r.longest)), each: runs.map((r) => r.longest), culled: runs.filter((r) => r.culled).length };
 }
 console.log('  first frames done');
 
@@ -259,7 +261,7 @@ out(`| raw: fetch + minimal scanner + upload + constant-colour draw | ${f(b.firs
 out(`| ours (worker parse, Phong) | ${f(b.firstOurs)} | ${x(b.firstOurs, b.firstRaw).toFixed(2)}x | ${b.firstOurs.longest.toFixed(0)} ms |`);
 out(`| three.js + split-based parse | ${f(b.firstThree)} | ${x(b.firstThree, b.firstRaw).toFixed(2)}x | ${b.firstThree.longest.toFixed(0)} ms |`);
 out('');
-out(`Longest main-thread task per navigation of ours: ${b.firstOurs.each.map((t) => t.toFixed(0)).join(', ')} ms. While the light is dragged on the loaded 1M mesh (5 moves, ${b.dragTasks.frameMs.toFixed(0)} ms a frame): longest task ${b.dragTasks.longest.toFixed(0)} ms.`);
+out(`Longest main-thread task per navigation of ours: ${b.firstOurs.each.map((t) => t.toFixed(0)).join(', ')} ms. Its first frame was culled (the edges, found by a second worker, came before its draw) in ${b.firstOurs.culled} of ${b.firstOurs.each.length} navigations. While the light is dragged on the loaded 1M mesh (5 moves, ${b.dragTasks.frameMs.toFixed(0)} ms a frame): longest task ${b.dragTasks.longest.toFixed(0)} ms.`);
 const bpt = b.switching.surfaceBytes / b.switching.triangles;
 out('');
 out(`GPU memory, surface: ${bpt.toFixed(2)} bytes/triangle (three.js indexed geometry: ${b.threeBytes.toFixed(1)}). JS heap after load: ${(b.heap / 1e6).toFixed(0)} MB.`);
