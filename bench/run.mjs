@@ -180,6 +180,9 @@ console.log('  first frames done');
   browserRows.overlay = await frames(ours, frameExpr);
   await ours.evaluate(() => window.shadingLab.viewer.set({ wire: 'off' }));
   browserRows.phong2 = await frames(ours, frameExpr); // the solid frame again, right beside the overlay
+  // the target's ratio: overlay and solid frames in interleaved rounds, like Phong and unlit (the
+  // blocks above run one after the other, and a slow spell can fall on one of them)
+  browserRows.overlayPair = await pairedFrames(ours, { overlay: { shading: 'phong', wire: 'overlay' }, solid: { shading: 'phong', wire: 'off' } }, quick ? 6 : 10);
   // switching between used modes: nothing compiled, nothing uploaded
   const switching = await ours.evaluate(() => {
     const v = window.shadingLab.viewer;
@@ -251,6 +254,7 @@ out(`| … Gouraud | ${f(b.sameAll.gouraud)} | ${x(b.sameAll.gouraud, b.raw).toF
 out(`| ours, Phong shading | ${f(solid)} | ${x(solid, b.raw).toFixed(2)}x |`);
 out(`| ours, Gouraud shading | ${f(b.gouraud)} | ${x(b.gouraud, b.raw).toFixed(2)}x |`);
 out(`| ours, wireframe overlay | ${f(b.overlay)} | ${x(b.overlay, b.raw).toFixed(2)}x (${x(b.overlay, solid).toFixed(2)}x our solid frame) |`);
+out(`| ours, wireframe overlay, interleaved with the solid frame | ${f(b.overlayPair.overlay)} | ${x(b.overlayPair.overlay, b.raw).toFixed(2)}x (${b.overlayPair.overlay.ratio.toFixed(2)}x the solid frame, median of per-round ratios) |`);
 out(`| three.js MeshPhongMaterial | ${f(b.threePhong)} | ${x(b.threePhong, b.raw).toFixed(2)}x |`);
 out(`| ours, compare layout, 4 panes of the 100k mesh, light moved every frame | ${f(b.grid)} | ${(1000 / b.grid.median).toFixed(1)} frames/s |`);
 out(`| three.js wireframe: true | ${f(b.threeWire)} | ${x(b.threeWire, b.raw).toFixed(2)}x (${x(b.threeWire, b.threePhong).toFixed(2)}x its solid frame) |`);
@@ -275,7 +279,7 @@ target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(x(b.firstOurs, b.firstRaw) <= 1.1, `first frame ≤ 1.1x the minimal page: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x`);
 target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
-target(x(b.overlay, solid) <= 1.5, `wireframe overlay ≤ 1.5x the solid frame: ${x(b.overlay, solid).toFixed(2)}x (three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
+target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(2)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);
 target(b.switching.compiles === 0 && b.switching.uploads === 0, `switching modes: no recompile, no re-upload (${b.switching.compiles} compiles, ${b.switching.uploads} uploads)`);
