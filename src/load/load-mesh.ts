@@ -103,40 +103,52 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
  * Parses (and for a URL, downloads) in a worker, which sends the typed arrays back (moved): first
  * the mesh, handed to `onMesh` so it can be drawn at once, then its polygon edges; the load ends
  * with the edges in the mesh. For a large mesh a second worker finds the edges meanwhile (see
- * worker-protocol.ts); when they come first, `onMesh` gets the mesh with its edges.
+ * worker-protocol.ts); when they come first, `onMesh` gets the mesh with its edges. Edges that
+ * cannot be found fail nothing but the wireframe: the load ends with the mesh and a warning.
  */
 function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOptions): Promise<LoadedMesh> {
   const { signal, onProgress, onMesh } = opts;
   return new Promise((resolve, reject) => {
     const workers: Worker[] = [];
-    const spawn = (): Worker => {
+    const stop = () => workers.forEach((w) => w.terminate());
+    let mesh: LoadedMesh | null = null;
+    // the edges, or why there are none
+    let edges: EdgeData | string | null = null;
+    const spawn = (onReply: (r: WorkerReply) => void, onFailure: (message: string, line?: number) => void): Worker => {
       // written out in full where it is used: that is the form the bundler finds workers by
       const w = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
       workers.push(w);
-      w.onmessage = onMessage;
-      w.onerror = (ev) => fail(new LoadError(name, `the loader worker failed (${ev.message})`));
+      w.onmessage = (ev: MessageEvent<WorkerReply>) => {
+        const r = ev.data;
+        if ('ok' in r && !r.ok) onFailure(r.message, r.line);
+        else onReply(r);
+      };
+      w.onerror = (ev) => onFailure(`the loader worker failed (${ev.message})`);
       return w;
     };
-    const stop = () => workers.forEach((w) => w.terminate());
-    const fail = (e: LoadError) => {
+    /** Resolves once both the mesh and its edges (or their failure) are here. */
+    const settle = () => {
+      if (!mesh || edges === null) return;
       stop();
-      reject(e);
+      if (typeof edges === 'string') mesh.warnings.push(`the polygon edges could not be found (${edges}): no wireframe`);
+      else if (mesh.mesh.edges !== edges.edges) addEdges(mesh.mesh, edges);
+      resolve(mesh);
     };
-    let first: LoadedMesh | null = null;
-    let edges: EdgeData | null = null;
-    signal?.addEventListener('abort', () => fail(new LoadError(name, 'loading cancelled')), { once: true });
-    const finish = (loaded: LoadedMesh, e: EdgeData) => {
-      stop();
-      addEdges(loaded.mesh, e);
-      resolve(loaded);
+    const edgesFailed = (message: string) => {
+      edges ??= message;
+      settle();
+    };
+    const onEdges = (r: WorkerReply) => {
+      if (!('edges' in r)) return;
+      edges = r.edges;
+      settle();
     };
     // the edges' worker, started while the file downloads when it is large enough to need one
     let helper: Worker | null = null;
     const expect = (bytes: number) => {
-      if (!helper && bytes >= HELPER_BYTES) helper = spawn();
+      if (!helper && bytes >= HELPER_BYTES) helper = spawn(onEdges, edgesFailed);
     };
-    const onMessage = (ev: MessageEvent<WorkerReply>) => {
-      const r = ev.data;
+    const onReply = (r: WorkerReply) => {
       if ('progress' in r) {
         expect(r.total);
         return onProgress?.(r.progress, r.loaded, r.total);
@@ -145,21 +157,26 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
         expect(Infinity);
         return helper!.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
       }
-      if ('edges' in r) {
-        edges = r.edges;
-        return first && finish(first, edges);
-      }
-      if (!r.ok) return fail(new LoadError(name, r.message, r.line));
-      first = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
-      if (!edges) return onMesh?.(r.mesh);
-      // the edges came first: the mesh is drawn with them (and culled at once, where it is closed)
-      addEdges(first.mesh, edges);
-      onMesh?.(first.mesh);
-      stop();
-      resolve(first);
+      if ('edges' in r) return onEdges(r);
+      if (!r.ok) return;
+      mesh = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
+      // edges that came first are in the mesh before it is drawn (which is then culled at once, where it is closed)
+      if (edges !== null && typeof edges !== 'string') addEdges(mesh.mesh, edges);
+      onMesh?.(mesh.mesh);
+      settle();
     };
+    const failed = (message: string, line = 0) => {
+      // once the mesh is here, this worker's only work left is the edges (when there is no helper)
+      if (mesh) return edgesFailed(message);
+      stop();
+      reject(new LoadError(name, message, line));
+    };
+    signal?.addEventListener('abort', () => {
+      stop();
+      reject(new LoadError(name, 'loading cancelled'));
+    }, { once: true });
     const size = 'bytes' in req ? req.bytes.byteLength : 'file' in req ? req.file.size : 0; // a URL's, once it answers
-    spawn().postMessage(req, 'bytes' in req ? [req.bytes] : []);
+    spawn(onReply, failed).postMessage(req, 'bytes' in req ? [req.bytes] : []);
     expect(size);
   });
 }

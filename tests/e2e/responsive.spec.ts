@@ -211,3 +211,31 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
   // the first frame of the torus culled its faces turned away, and it is the only frame drawn
   expect(r.culled).toEqual([1]);
 });
+
+test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
+  // the second worker gets face lists it cannot read, so it fails after the mesh has come
+  await page.addInitScript(() => {
+    const post = Worker.prototype.postMessage;
+    Worker.prototype.postMessage = function (this: Worker, msg: any, transfer?: any) {
+      if (msg && typeof msg === 'object' && 'edgesOf' in msg) return post.call(this, { edgesOf: { ...msg.edgesOf, faceIndices: null } });
+      return post.call(this, msg, transfer);
+    } as typeof Worker.prototype.postMessage;
+  });
+  const body = bigGrid();
+  await page.route('**/big-grid.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await openApp(page, 'model=cube');
+  const r = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    let error = '';
+    v.addEventListener('error', (e: CustomEvent) => (error = String(e.detail?.message)));
+    await v.load('big-grid.off');
+    await v.ready();
+    v.set({ wire: 'overlay' });
+    await v.ready();
+    return { stats: v.stats, error, shown: document.querySelector('.sl-message:not([hidden])')?.textContent ?? '' };
+  });
+  expect(r.error).toBe('');
+  expect(r.stats).toMatchObject({ name: 'big-grid.off', faces: 40000, triangles: 80000, edges: 0, worker: true });
+  expect(r.stats.warnings.join('\n')).toContain('the polygon edges could not be found');
+  await expect(page.locator('.sl-stats')).toContainText('polygon edges could not be found');
+});
