@@ -158,7 +158,7 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
         return helper!.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
       }
       if ('edges' in r) return onEdges(r);
-      if (!r.ok) return;
+      if (!r.ok) return; // (failures go to `failed`)
       mesh = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
       // edges that came first are in the mesh before it is drawn (which is then culled at once, where it is closed)
       if (edges !== null && typeof edges !== 'string') addEdges(mesh.mesh, edges);

@@ -213,7 +213,7 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
 });
 
 test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
-  // the second worker gets face lists it cannot read, so it fails after the mesh has come
+  // the second worker gets face lists it cannot read, so it fails (here before the mesh comes)
   await page.addInitScript(() => {
     const post = Worker.prototype.postMessage;
     Worker.prototype.postMessage = function (this: Worker, msg: any, transfer?: any) {
