@@ -213,29 +213,51 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
 });
 
 test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
-  // the second worker gets face lists it cannot read, so it fails (here before the mesh comes)
+  // the second worker gets face lists it cannot read, so it fails: before the mesh comes, or after
+  // it where its failure is held back (delayFailures)
   await page.addInitScript(() => {
     const post = Worker.prototype.postMessage;
     Worker.prototype.postMessage = function (this: Worker, msg: any, transfer?: any) {
       if (msg && typeof msg === 'object' && 'edgesOf' in msg) return post.call(this, { edgesOf: { ...msg.edgesOf, faceIndices: null } });
       return post.call(this, msg, transfer);
     } as typeof Worker.prototype.postMessage;
+    const w = window as any;
+    w.order = [];
+    const Base = window.Worker;
+    window.Worker = class extends Base {
+      set onmessage(h: ((ev: MessageEvent) => void) | null) {
+        super.onmessage = h && ((ev: MessageEvent) => {
+          const what = ev.data.ok === false ? 'failure' : 'mesh' in ev.data ? 'mesh' : null;
+          const deliver = () => {
+            if (what) w.order.push(what);
+            h(ev);
+          };
+          if (what === 'failure' && w.delayFailures) setTimeout(deliver, 1500);
+          else deliver();
+        });
+      }
+    } as typeof Worker;
   });
   const body = bigGrid();
   await page.route('**/big-grid.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
   await openApp(page, 'model=cube');
-  const r = await page.evaluate(async () => {
-    const v = (window as any).shadingLab.viewer;
-    let error = '';
-    v.addEventListener('error', (e: CustomEvent) => (error = String(e.detail?.message)));
-    await v.load('big-grid.off');
-    await v.ready();
-    v.set({ wire: 'overlay' });
-    await v.ready();
-    return { stats: v.stats, error, shown: document.querySelector('.sl-message:not([hidden])')?.textContent ?? '' };
-  });
-  expect(r.error).toBe('');
-  expect(r.stats).toMatchObject({ name: 'big-grid.off', faces: 40000, triangles: 80000, edges: 0, worker: true });
-  expect(r.stats.warnings.join('\n')).toContain('the polygon edges could not be found');
-  await expect(page.locator('.sl-stats')).toContainText('polygon edges could not be found');
+  for (const delayFailures of [false, true]) {
+    const r = await page.evaluate(async (delay) => {
+      const v = (window as any).shadingLab.viewer;
+      const w = window as any;
+      w.delayFailures = delay;
+      w.order = [];
+      let error = '';
+      v.addEventListener('error', (e: CustomEvent) => (error = String(e.detail?.message)));
+      await v.load('big-grid.off', delay ? 'grid-b.off' : 'grid-a.off');
+      v.set({ wire: 'overlay' });
+      await v.ready();
+      return { stats: v.stats, error, order: w.order };
+    }, delayFailures);
+    expect(r.order).toEqual(delayFailures ? ['mesh', 'failure'] : ['failure', 'mesh']);
+    expect(r.error).toBe('');
+    expect(r.stats).toMatchObject({ name: delayFailures ? 'grid-b.off' : 'grid-a.off', faces: 40000, triangles: 80000, edges: 0, worker: true });
+    expect(r.stats.warnings.join('\n')).toContain('the polygon edges could not be found');
+    await expect(page.locator('.sl-stats')).toContainText('polygon edges could not be found');
+  }
 });
