@@ -147,15 +147,17 @@ describe('edges and mesh data', () => {
 
 describe('packed normals', () => {
   it('10:10:10 snorm: the quantised floats pack back to the same bits and stay unit length within 0.3%', async () => {
-    const { packNormals, quantizeNormals, packAndQuantizeNormals } = await import('../../src/mesh/pack-normals');
+    const { packAndQuantizeNormals } = await import('../../src/mesh/pack-normals');
     const n = new Float32Array([0, 0, 1, 0.6, -0.8, 0, -1, 0, 0, 0.577, 0.577, -0.577]);
-    const bits = packNormals(n);
+    const bits = packAndQuantizeNormals(n);
+    // n is snapped now: packed again it gives the same words, and stays as it is
     const snapped = n.slice();
-    quantizeNormals(snapped);
-    expect(Array.from(packNormals(snapped))).toEqual(Array.from(bits));
-    // the one-pass version the mesh preparation uses gives the same words and the same floats
-    expect(Array.from(packAndQuantizeNormals(n))).toEqual(Array.from(bits));
-    expect(Array.from(n)).toEqual(Array.from(snapped));
+    expect(Array.from(packAndQuantizeNormals(snapped))).toEqual(Array.from(bits));
+    expect(Array.from(snapped)).toEqual(Array.from(n));
+    // each component is what its 10-bit field decodes to (signed, over 511)
+    for (let i = 0; i < bits.length; i++) {
+      for (let c = 0; c < 3; c++) expect(n[i * 3 + c]).toBe(Math.fround((((bits[i] >> (10 * c)) << 22) >> 22) / 511));
+    }
     expect(bits[0]).toBe(511 << 20);
     expect(bits[2]).toBe((-511 & 1023) | 0);
     for (let i = 0; i < n.length; i += 3) expect(Math.abs(Math.hypot(n[i], n[i + 1], n[i + 2]) - 1)).toBeLessThan(0.003);
