@@ -3,7 +3,7 @@
 // the typed arrays are transferred back, not copied.
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
-import { facesOf, findEdges, prepareMeshInStages, type FaceLists } from '../mesh/mesh-data';
+import { copyFaces, facesOf, findEdges, prepareMeshInStages, type FaceLists } from '../mesh/mesh-data';
 import { fetchBytes } from './fetch-bytes';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
@@ -47,18 +47,19 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
 function parse(bytes: ArrayBuffer): void {
   try {
     const t0 = performance.now();
+    const size = bytes.byteLength; // (the bytes may go to the second worker below)
     const off = parseOff(new Uint8Array(bytes));
     const t1 = performance.now();
-    const helped = off.faceIndices.length >= HELPER_CORNERS;
-    if (helped) {
-      const f = facesOf(off);
-      const copy: FaceLists = { ...f, faceStarts: f.faceStarts.slice(), faceIndices: f.faceIndices.slice() };
-      post({ faces: copy }, faceTransferables(copy));
-    }
+    // The edges are found from a copy of the faces, for a triangle mesh's index list is its face
+    // list, and goes to the page with the mesh. A large mesh's copy goes to the second worker now.
+    // The copy is written over the file's bytes, which the parse is done with (see copyFaces).
+    const faces = copyFaces(facesOf(off), bytes);
+    const helped = faces.faceIndices.length >= HELPER_CORNERS;
+    if (helped) post({ faces }, faceTransferables(faces));
     const { mesh } = prepareMeshInStages(off);
-    post({ ok: true, mesh, warnings: off.warnings, bytes: bytes.byteLength, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
+    post({ ok: true, mesh, warnings: off.warnings, bytes: size, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
     // the page draws the mesh meanwhile; the wireframe's edges follow
-    if (!helped) edges(facesOf(off));
+    if (!helped) edges(faces);
   } catch (e) {
     if (e instanceof OffParseError) post({ ok: false, line: e.line, column: e.column, detail: e.detail, message: e.message });
     else fail(String((e as Error)?.message ?? e));

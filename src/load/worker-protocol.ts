@@ -23,7 +23,8 @@ export type WorkerReply =
 
 /** The buffers of face lists, to move them. */
 export function faceTransferables(f: FaceLists): ArrayBuffer[] {
-  return [f.faceStarts.buffer as ArrayBuffer, f.faceIndices.buffer as ArrayBuffer];
+  // (both can be views of one buffer: see copyFaces)
+  return [...new Set([f.faceStarts?.buffer, f.faceIndices.buffer])].filter((b): b is ArrayBuffer => b instanceof ArrayBuffer);
 }
 
 /** The buffers of a MeshData, for postMessage's transfer list (moved, not copied). */

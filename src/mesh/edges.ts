@@ -1,3 +1,5 @@
+import { Arena } from './arena';
+
 /**
  * The unique edges of the polygons as in the file (a quad gives its four sides, never the diagonal the
  * triangulation adds), as vertex pairs, smaller vertex first.
@@ -15,11 +17,13 @@ export function polygonEdges(faceStarts: Uint32Array, faceIndices: Uint32Array):
  * every edge is used by exactly two polygons, running along it in opposite directions. Seen from
  * outside such a surface (and not cut by the near plane), every polygon turned away from the eye is
  * hidden behind one turned towards it, so it can be culled without changing a pixel.
+ *
+ * `arena`: where the scratch arrays come from (fresh ones unless given); what it returns is fresh.
  */
-export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean } {
+export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, arena = new Arena()): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean } {
   let nv = 0;
   for (let i = 0; i < faceIndices.length; i++) if (faceIndices[i] >= nv) nv = faceIndices[i] + 1;
-  const start = new Uint32Array(nv + 1);
+  const start = arena.u32(nv + 1, true);
   const faces = faceStarts.length - 1;
   // pass 1: count the edges by their smaller vertex
   for (let f = 0; f < faces; f++) {
@@ -31,9 +35,10 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { e
   }
   for (let v = 0; v < nv; v++) start[v + 1] += start[v];
   // pass 2: each bucket gets the larger vertices
-  const fill = start.slice(0, nv);
+  const fill = arena.u32(nv);
+  fill.set(start.subarray(0, nv));
   // the larger vertex, shifted left once; bit 0 set where the polygon runs from larger to smaller
-  const other = new Uint32Array(start[nv]);
+  const other = arena.u32(start[nv]);
   for (let f = 0; f < faces; f++) {
     const s = faceStarts[f], e = faceStarts[f + 1];
     for (let i = s; i < e; i++) {
@@ -44,8 +49,8 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { e
     }
   }
   // pass 3: deduplicate inside each bucket, counting uses (1: boundary) and directions
-  const uses = new Uint8Array(other.length);
-  const firstBack = new Uint8Array(other.length); // the direction of an edge's first use
+  const uses = arena.u8(other.length); // (written before it is read, like the scratch below)
+  const firstBack = arena.u8(other.length); // the direction of an edge's first use
   let sealed = faces > 0;
   let count = 0;
   for (let v = 0; v < nv; v++) {
@@ -85,12 +90,12 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array): { e
       }
     }
   }
-  return { edges, boundary, sealed: sealed && nb === 0 && connected(nv, edges) };
+  return { edges, boundary, sealed: sealed && nb === 0 && connected(nv, edges, arena) };
 }
 
 /** Whether the edges join every vertex they touch into one piece (union-find, path halving). */
-function connected(nv: number, edges: Uint32Array): boolean {
-  const parent = new Int32Array(nv).fill(-1); // -1: touched by no edge
+function connected(nv: number, edges: Uint32Array, arena: Arena): boolean {
+  const parent = arena.i32(nv).fill(-1); // -1: touched by no edge
   const root = (v: number): number => {
     while (parent[v] !== v) v = parent[v] = parent[parent[v]];
     return v;
@@ -111,9 +116,11 @@ function connected(nv: number, edges: Uint32Array): boolean {
  * For the wireframe drawn inside the surface pass: per triangle, which of its sides are sides of
  * its polygon (bit 0: corner 0→1, bit 1: 1→2, bit 2: 2→0), so a quad's diagonal is never drawn.
  */
-export function triangleSideFlags(indices: Uint32Array, triangleFace: Uint32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): Uint8Array {
+export function triangleSideFlags(indices: Uint32Array, triangleFace: Uint32Array | undefined, faceStarts: Uint32Array, faceIndices: Uint32Array): Uint8Array {
   const n = indices.length / 3;
   const flags = new Uint8Array(n);
+  // no triangle map: every polygon is a triangle, and all three of its sides are polygon sides
+  if (!triangleFace) return flags.fill(7);
   for (let t = 0; t < n; t++) {
     const f = triangleFace[t];
     const s = faceStarts[f], e = faceStarts[f + 1];

@@ -4,6 +4,7 @@ import { normalizeAll, vertexNormals } from './normals';
 import { edgeSets, triangleSideFlags } from './edges';
 import { fractalNoise } from './noise';
 import { packAndQuantizeNormals } from './pack-normals';
+import { Arena } from './arena';
 
 /** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
 export interface MeshData {
@@ -138,6 +139,8 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
       degenerateFaces: degenerate, colors, normalsFromFile: fromFile, sealed: false,
     },
   };
+  // (a triangle mesh's `indices` are its `off.faceIndices`, which the edges read: that is safe
+  // while both stay on this thread; the worker copies the faces first, see copyFaces)
   return { mesh, edges: () => findEdges(facesOf(off)) };
 }
 
@@ -146,10 +149,16 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
  * corners (face colours split every corner into a vertex of its own).
  */
 export interface FaceLists {
-  faceStarts: Uint32Array;
+  /** Where each polygon's corners start in faceIndices; absent when every polygon is a triangle. */
+  faceStarts?: Uint32Array;
   faceIndices: Uint32Array;
   vertexCount: number;
   perCorner: boolean;
+  /**
+   * Set by copyFaces on a copy written over a spent buffer: from this byte on, that buffer (the
+   * face lists' own) is free for the edge sort's scratch arrays (see Arena).
+   */
+  scratchFrom?: number;
 }
 
 /** The face lists an OffMesh's edges are found from (its own arrays, not copies). */
@@ -157,11 +166,47 @@ export function facesOf(off: OffMesh): FaceLists {
   return { faceStarts: off.faceStarts, faceIndices: off.faceIndices, vertexCount: off.vertexCount, perCorner: !off.vertexColors && !!off.faceColors };
 }
 
+/**
+ * A copy of face lists, for another thread to find the edges from while this one goes on with the
+ * originals (a triangle mesh's index list is its face list). A triangle mesh's copy leaves out its
+ * polygon starts (0, 3, 6, …), which the receiver rebuilds: 4 MB less to copy at a million.
+ *
+ * `into`: a buffer this thread is done with (the file's bytes, once parsed), written over when the
+ * copy fits in it. Memory already in use is several times faster to write here than fresh memory,
+ * whose every page the system must first map and clear (12 MB: about 40 ms fresh, 5 reused). The
+ * copy's arrays are then views of that buffer, which goes with them.
+ */
+export function copyFaces(f: FaceLists, into?: ArrayBuffer): FaceLists {
+  const { faceStarts: s, faceIndices } = f;
+  let triangles = !s || (s[0] === 0 && s[s.length - 1] === faceIndices.length);
+  if (s) for (let i = 1; i < s.length && triangles; i++) triangles = s[i] - s[i - 1] === 3;
+  const n = faceIndices.length, ns = triangles ? 0 : s!.length;
+  const reuse = into && (n + ns) * 4 <= into.byteLength;
+  const indices = reuse ? new Uint32Array(into, 0, n) : new Uint32Array(n);
+  indices.set(faceIndices);
+  let starts: Uint32Array | undefined;
+  if (!triangles) {
+    starts = reuse ? new Uint32Array(into, n * 4, ns) : new Uint32Array(ns);
+    starts.set(s!);
+  }
+  return { ...f, faceStarts: starts, faceIndices: indices, scratchFrom: reuse ? (n + ns) * 4 : undefined };
+}
+
+/** The polygon starts of a list of triangles. */
+function triangleStarts(corners: number, arena: Arena): Uint32Array {
+  const s = arena.u32(corners / 3 + 1);
+  s[0] = 0;
+  for (let i = 1; i < s.length; i++) s[i] = i * 3;
+  return s;
+}
+
 /** The polygon edges over the mesh's vertices (prepareMeshInStages's second step). */
 export function findEdges(f: FaceLists): EdgeData {
-  const { edges, boundary, sealed } = edgeSets(f.faceStarts, f.faceIndices);
+  const arena = new Arena(f.scratchFrom === undefined ? undefined : (f.faceIndices.buffer as ArrayBuffer), f.scratchFrom);
+  const { edges, boundary, sealed } = edgeSets(f.faceStarts ?? triangleStarts(f.faceIndices.length, arena), f.faceIndices, arena);
   if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed };
-  return { edges: remapEdges(edges, f.faceIndices, f.vertexCount), boundaryEdges: remapEdges(boundary, f.faceIndices, f.vertexCount), sealed };
+  const firstCorner = cornerOfVertex(f.faceIndices, f.vertexCount, arena);
+  return { edges: edges.map((v) => firstCorner[v]), boundaryEdges: boundary.map((v) => firstCorner[v]), sealed };
 }
 
 /**
@@ -184,11 +229,11 @@ export function meshNoise(mesh: MeshData): Uint8Array {
   return (mesh.noise = noise);
 }
 
-/** Edges over original vertices → the same edges over the first corner copy of each vertex. */
-function remapEdges(edges: Uint32Array, corners: Uint32Array, nv: number): Uint32Array {
-  const firstCorner = new Uint32Array(nv).fill(0xffffffff);
+/** Each vertex's first corner copy (what edges over original vertices become after face colours split them). */
+function cornerOfVertex(corners: Uint32Array, nv: number, arena: Arena): Uint32Array {
+  const firstCorner = arena.u32(nv).fill(0xffffffff);
   for (let k = 0; k < corners.length; k++) if (firstCorner[corners[k]] === 0xffffffff) firstCorner[corners[k]] = k;
-  return edges.map((v) => firstCorner[v]);
+  return firstCorner;
 }
 
 /** The noise greys as RGBA bytes (alpha 255), so they bind and sample like a colour. */

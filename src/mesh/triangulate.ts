@@ -4,8 +4,11 @@
  */
 export interface Triangulation {
   indices: Uint32Array;
-  /** The polygon each triangle came from. */
-  triangleFace: Uint32Array;
+  /**
+   * The polygon each triangle came from; absent when every polygon is a triangle (triangle t is
+   * polygon t), which spares a large triangle mesh a 4-byte-a-triangle array nobody needs.
+   */
+  triangleFace?: Uint32Array;
 }
 
 /** Newell's normal of a polygon (unnormalised): robust for non-planar and concave polygons. */
@@ -30,12 +33,14 @@ export function triangulate(positions: Float32Array, faceStarts: Uint32Array, fa
     total += n - 2;
     if (n !== 3) allTriangles = false;
   }
-  const triFace = new Uint32Array(total);
   if (allTriangles) {
-    // a triangle mesh (most large files): its index list is the file's, copied in one go
-    for (let f = 0; f < faces; f++) triFace[f] = f;
-    return { indices: faceIndices.slice(faceStarts[0], faceStarts[0] + total * 3), triangleFace: triFace };
+    // A triangle mesh (most large files): its index list is the file's. The same array, not a
+    // copy: fresh memory costs about 3 ms a megabyte to touch on these machines, and the copy of
+    // a million triangles' 12 MB was a fifth of the preparation. So the caller owns both as one.
+    const s = faceStarts[0] ?? 0, n = total * 3;
+    return { indices: s === 0 && faceIndices.length === n ? faceIndices : faceIndices.slice(s, s + n) };
   }
+  const triFace = new Uint32Array(total);
   const out = new Uint32Array(total * 3);
   let t = 0;
   for (let f = 0; f < faces; f++) {

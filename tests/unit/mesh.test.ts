@@ -4,7 +4,8 @@ import { join } from 'node:path';
 import { earClip, triangulate } from '../../src/mesh/triangulate';
 import { vertexNormals } from '../../src/mesh/normals';
 import { polygonEdges } from '../../src/mesh/edges';
-import { meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
+import { Arena } from '../../src/mesh/arena';
+import { copyFaces, facesOf, findEdges, meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import { parseOff } from '../../src/off/parse-off';
 
 /** Signed area of a 2D triangle. */
@@ -40,10 +41,23 @@ describe('triangulation', () => {
   const starts = Uint32Array.of(0, comb.length);
   const idx = Uint32Array.from(comb.keys());
 
+  it('a triangle mesh: its own index list, no triangle map; one polygon among triangles: a copy, and the map', () => {
+    const p = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 2, 0, 0]);
+    const tris = Uint32Array.of(0, 1, 2, 0, 2, 3);
+    const t = triangulate(p, Uint32Array.of(0, 3, 6), tris);
+    expect(t.indices).toBe(tris);
+    expect(t.triangleFace).toBeUndefined();
+    const mixed = Uint32Array.of(0, 1, 2, 0, 1, 2, 3, 1, 4, 2);
+    const m = triangulate(p, Uint32Array.of(0, 3, 7, 10), mixed);
+    expect(m.indices).not.toBe(mixed);
+    expect(Array.from(m.triangleFace!)).toEqual([0, 1, 1, 2]);
+    expect(Array.from(m.indices.subarray(0, 3))).toEqual([0, 1, 2]);
+    expect(Array.from(m.indices.subarray(9))).toEqual([1, 4, 2]);
+  });
   it('ear-clips a concave polygon: area kept, every triangle inside, no overlap', () => {
     const { indices, triangleFace } = triangulate(positions, starts, idx);
     expect(indices.length).toBe((comb.length - 2) * 3);
-    expect(Array.from(triangleFace)).toEqual(new Array(comb.length - 2).fill(0));
+    expect(Array.from(triangleFace!)).toEqual(new Array(comb.length - 2).fill(0));
     let sum = 0;
     for (let t = 0; t < indices.length; t += 3) {
       const a = area2(comb, indices[t], indices[t + 1], indices[t + 2]);
@@ -114,6 +128,24 @@ describe('normals', () => {
   });
 });
 
+describe('scratch arena', () => {
+  it('carves aligned views one after another from the spent part, then fresh arrays; zeroes on request', () => {
+    const buf = new Uint8Array(64).fill(0xab).buffer;
+    const arena = new Arena(buf, 3);
+    const a = arena.u8(5);
+    expect([a.buffer, a.byteOffset, a.length]).toEqual([buf, 4, 5]);
+    expect(a[0]).toBe(0xab); // left-over contents
+    const b = arena.u32(4, true);
+    expect([b.buffer, b.byteOffset]).toEqual([buf, 12]);
+    expect(Array.from(b)).toEqual([0, 0, 0, 0]);
+    const c = arena.i32(9);
+    expect([c.buffer, c.byteOffset]).toEqual([buf, 28]);
+    const d = arena.u32(1); // 28 + 36 = 64: full
+    expect(d.buffer).not.toBe(buf);
+    expect(Array.from(new Arena().u32(3))).toEqual([0, 0, 0]);
+  });
+});
+
 describe('edges and mesh data', () => {
   it('a quad has 4 edges, not the 5 of its triangulation', () => {
     expect(polygonEdges(Uint32Array.of(0, 4), Uint32Array.of(0, 1, 2, 3)).length / 2).toBe(4);
@@ -130,6 +162,40 @@ describe('edges and mesh data', () => {
     expect(Array.from(m.fileColors!.subarray(12, 16))).toEqual([0, 0, 255, 255]);
     expect(m.stats.edges).toBe(5);
     expect(m.stats.triangles).toBe(2);
+  });
+  it('a copy of the faces finds the same edges as the originals; a triangle mesh\'s copy leaves its starts out', () => {
+    for (const name of ['sphere-low.off', 'torus-quads.off', 'cube-face-colors.off']) {
+      const off = parseOff(readFileSync(join(__dirname, '../../public/models', name)));
+      const copy = copyFaces(facesOf(off));
+      expect(copy.faceIndices).not.toBe(off.faceIndices);
+      expect(copy.faceStarts === undefined).toBe(name === 'sphere-low.off');
+      if (copy.faceStarts) expect(copy.faceStarts).not.toBe(off.faceStarts);
+      const a = findEdges(facesOf(off)), b = findEdges(copy);
+      expect(Array.from(b.edges)).toEqual(Array.from(a.edges));
+      expect(b.sealed).toBe(a.sealed);
+      expect(a.edges.length).toBeGreaterThan(0);
+      // written over a spent buffer when it fits (the file's bytes in the worker), else fresh
+      const need = (off.faceIndices.length + (copy.faceStarts?.length ?? 0)) * 4;
+      // (room to spare, left-over bytes in it: the edge sort's scratch arrays are carved from it)
+      const spent = new Uint8Array(need * 8).fill(0xee).buffer;
+      const over = copyFaces(facesOf(off), spent);
+      expect(over.scratchFrom).toBe(need);
+      expect(over.faceIndices.buffer).toBe(spent);
+      if (over.faceStarts) expect(over.faceStarts.buffer).toBe(spent);
+      expect(Array.from(over.faceIndices)).toEqual(Array.from(off.faceIndices));
+      expect(over.faceStarts && Array.from(over.faceStarts)).toEqual(copy.faceStarts && Array.from(off.faceStarts));
+      const small = copyFaces(facesOf(off), new ArrayBuffer(need - 4));
+      expect(small.faceIndices.buffer.byteLength).toBe(off.faceIndices.length * 4);
+      expect(small.scratchFrom).toBeUndefined();
+      const b2 = findEdges(over);
+      expect(Array.from(b2.boundaryEdges)).toEqual(Array.from(a.boundaryEdges));
+      expect(b2.sealed).toBe(a.sealed);
+      expect(b2.edges.buffer).not.toBe(spent); // what it returns is its own
+      expect(Array.from(b2.edges)).toEqual(Array.from(a.edges));
+    }
+    // a triangle mesh's index list is its face list, the same array
+    const tri = parseOff(readFileSync(join(__dirname, '../../public/models/sphere-low.off')));
+    expect(prepareMesh(tri).indices).toBe(tri.faceIndices);
   });
   it('centre and radius of the corpus bunny', () => {
     const m = prepareMesh(parseOff(readFileSync(join(__dirname, '../../../shared/off/corpus/libigl_bunny.off'))));
@@ -203,9 +269,12 @@ describe('edge sets against a naive count', () => {
         }
       }
       const pairs = (u: Uint32Array) => Array.from({ length: u.length / 2 }, (_, i) => `${u[i * 2]},${u[i * 2 + 1]}`).sort();
-      const got = edgeSets(off.faceStarts, off.faceIndices);
-      expect(pairs(got.edges), name).toEqual([...count.keys()].sort());
-      expect(pairs(got.boundary), name).toEqual([...count].filter(([, n]) => n === 1).map(([k]) => k).sort());
+      // scratch arrays fresh, and carved from a buffer full of left-over bytes (as in the edge worker)
+      const spent = new Uint8Array(off.faceIndices.length * 64).fill(0x5a).buffer;
+      for (const got of [edgeSets(off.faceStarts, off.faceIndices), edgeSets(off.faceStarts, off.faceIndices, new Arena(spent, 0))]) {
+        expect(pairs(got.edges), name).toEqual([...count.keys()].sort());
+        expect(pairs(got.boundary), name).toEqual([...count].filter(([, n]) => n === 1).map(([k]) => k).sort());
+      }
     }
   });
 });
