@@ -1,11 +1,17 @@
 import { ChunkAssembler } from './worker-protocol';
 
 /**
+ * Told after each piece of a download: the bytes so far (`total`: as announced, 0 if not), and a
+ * view of them, valid during the call only (the next read may move the buffer).
+ */
+export type OnProgress = (loaded: number, total: number, received: Uint8Array) => void;
+
+/**
  * A model's bytes from a URL, with progress; used by the worker and, where there is none (the
  * one-file library build), by the page. Failures throw an Error whose message says what went wrong
  * (the caller prefixes the file name).
  */
-export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?: (loaded: number, total: number) => void): Promise<ArrayBuffer> {
+export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?: OnProgress): Promise<ArrayBuffer> {
   let res: Response;
   try {
     res = await fetch(url, { signal });
@@ -29,13 +35,13 @@ export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?:
 }
 
 /** Chunk by chunk into a buffer that grows as needed. */
-async function readChunks(body: ReadableStream<Uint8Array>, total: number, onProgress?: (loaded: number, total: number) => void): Promise<ArrayBuffer> {
+async function readChunks(body: ReadableStream<Uint8Array>, total: number, onProgress?: OnProgress): Promise<ArrayBuffer> {
   const whole = new ChunkAssembler(total);
   const reader = body.getReader();
   for (;;) {
     const { done, value } = await reader.read();
     if (done) return whole.done();
-    onProgress?.(whole.add(value), total);
+    onProgress?.(whole.add(value), total, whole.received());
   }
 }
 
@@ -44,7 +50,7 @@ async function readChunks(body: ReadableStream<Uint8Array>, total: number, onPro
  * in as large pieces as have arrived; no chunk objects, no copies). Null, with nothing read, where
  * the stream has no BYOB reader; a body longer than announced is read on by readChunks's rules.
  */
-async function readInto(body: ReadableStream<Uint8Array>, total: number, onProgress?: (loaded: number, total: number) => void): Promise<ArrayBuffer | null> {
+async function readInto(body: ReadableStream<Uint8Array>, total: number, onProgress?: OnProgress): Promise<ArrayBuffer | null> {
   let reader: ReadableStreamBYOBReader;
   try {
     reader = body.getReader({ mode: 'byob' });
@@ -58,7 +64,7 @@ async function readInto(body: ReadableStream<Uint8Array>, total: number, onProgr
     if (done || !value) break;
     buffer = value.buffer as ArrayBuffer; // the read moved the buffer: this is it now
     loaded += value.byteLength;
-    onProgress?.(loaded, total);
+    onProgress?.(loaded, total, new Uint8Array(buffer, 0, loaded));
   }
   if (loaded < total) return buffer.slice(0, loaded); // shorter than announced
   const more = await reader.read(new Uint8Array(1 << 16));
@@ -70,6 +76,6 @@ async function readInto(body: ReadableStream<Uint8Array>, total: number, onProgr
   for (;;) {
     const { done, value } = await reader.read(new Uint8Array(1 << 16));
     if (done || !value) return whole.done();
-    onProgress?.(whole.add(value), total);
+    onProgress?.(whole.add(value), total, whole.received());
   }
 }

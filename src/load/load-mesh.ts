@@ -114,6 +114,8 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
     let mesh: LoadedMesh | null = null;
     // the edges, or why there are none
     let edges: EdgeData | string | null = null;
+    // whether the surface is sealed, told before the edges (see worker-protocol.ts)
+    let sealed: boolean | null = null;
     const spawn = (onReply: (r: WorkerReply) => void, onFailure: (message: string, line?: number) => void): Worker => {
       // written out in full where it is used: that is the form the bundler finds workers by
       const w = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
@@ -139,6 +141,12 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
       settle();
     };
     const onEdges = (r: WorkerReply) => {
+      if ('sealed' in r) {
+        // what the renderer reads at each draw: a mesh already shown is culled from its next frame on
+        sealed = r.sealed;
+        if (mesh) mesh.mesh.sealed = sealed;
+        return;
+      }
       if (!('edges' in r)) return;
       edges = r.edges;
       settle();
@@ -157,11 +165,12 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
         expect(Infinity);
         return helper!.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
       }
-      if ('edges' in r) return onEdges(r);
+      if ('edges' in r || 'sealed' in r) return onEdges(r);
       if (!r.ok) return; // (failures go to `failed`)
       mesh = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
       // edges that came first are in the mesh before it is drawn (which is then culled at once, where it is closed)
       if (edges !== null && typeof edges !== 'string') addEdges(mesh.mesh, edges);
+      else if (sealed !== null) mesh.mesh.sealed = sealed;
       onMesh?.(mesh.mesh);
       settle();
     };

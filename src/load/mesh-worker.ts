@@ -5,6 +5,8 @@ import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
 import { copyFaces, facesOf, findEdges, prepareMeshInStages, type FaceLists } from '../mesh/mesh-data';
 import { fetchBytes } from './fetch-bytes';
+import { reserveForFile } from './reserve-mesh';
+import { releaseReserved, type Prefault } from '../mem/zeroed';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
 /**
@@ -15,6 +17,12 @@ import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequ
  * Below it a second worker's start costs more than it saves.
  */
 const HELPER_CORNERS = 1 << 17;
+
+/** Where a file's counts are looked for: comments before them may take some room. */
+const HEAD_BYTES = 1 << 16;
+
+/** How much of the reserved memory is brought in after each piece of a download (about 3 ms). */
+const PREFAULT_STEP = 1 << 20;
 
 const post = (reply: WorkerReply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(reply, transfer);
 const fail = (message: string) => post({ ok: false, line: 0, column: 0, detail: message, message });
@@ -29,15 +37,29 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
     }
   }
   if ('bytes' in req) return parse(req.bytes);
-  if ('file' in req) return parse(await req.file.arrayBuffer());
+  if ('file' in req) {
+    // the arrays the parse will need are reserved and touched while the file is read
+    const all = req.file.arrayBuffer();
+    reserveForFile(new Uint8Array(await req.file.slice(0, HEAD_BYTES).arrayBuffer()), req.file.size)?.step(Infinity);
+    return parse(await all);
+  }
   let bytes: ArrayBuffer;
   let shown = 0;
+  // undefined: the file's counts not known yet; null: no reservation (see reserveForFile)
+  let prefault: Prefault | null | undefined;
   try {
-    bytes = await fetchBytes(req.url, undefined, (loaded, total) => {
+    bytes = await fetchBytes(req.url, undefined, (loaded, total, received) => {
+      if (prefault === undefined) {
+        const p = reserveForFile(received, total);
+        if (p || loaded >= HEAD_BYTES) prefault = p;
+      }
+      // a few milliseconds a piece: the download goes on meanwhile
+      prefault?.step(PREFAULT_STEP);
       // a message every 1% or so is plenty for a progress bar
       if (loaded - shown >= Math.max(1 << 18, total / 100)) post({ progress: 'fetch', loaded: (shown = loaded), total });
     });
   } catch (e) {
+    releaseReserved();
     return fail((e as Error).message);
   }
   post({ progress: 'parse', loaded: bytes.byteLength, total: bytes.byteLength });
@@ -57,10 +79,12 @@ function parse(bytes: ArrayBuffer): void {
     const helped = faces.faceIndices.length >= HELPER_CORNERS;
     if (helped) post({ faces }, faceTransferables(faces));
     const { mesh } = prepareMeshInStages(off);
+    releaseReserved(); // what the file's counts did not call for
     post({ ok: true, mesh, warnings: off.warnings, bytes: size, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
     // the page draws the mesh meanwhile; the wireframe's edges follow
     if (!helped) edges(faces);
   } catch (e) {
+    releaseReserved();
     if (e instanceof OffParseError) post({ ok: false, line: e.line, column: e.column, detail: e.detail, message: e.message });
     else fail(String((e as Error)?.message ?? e));
   }
@@ -68,6 +92,6 @@ function parse(bytes: ArrayBuffer): void {
 
 function edges(f: FaceLists): void {
   const t0 = performance.now();
-  const e = findEdges(f);
+  const e = findEdges(f, (sealed) => post({ sealed }));
   post({ edges: e, edgesMs: performance.now() - t0 }, [e.edges.buffer as ArrayBuffer, e.boundaryEdges.buffer as ArrayBuffer]);
 }

@@ -11,13 +11,16 @@ export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: str
  * What the mesh worker sends back: download progress, then the mesh (enough to draw; its edges
  * empty), then its polygon edges, or an error. A large mesh's edges are found by a second worker
  * while the first prepares the mesh: the first then sends, before the mesh, a copy of the face
- * lists (`faces`), which the page hands to a second worker (request `edgesOf`), whose one reply
- * is the edges. Those can come before the mesh.
+ * lists (`faces`), which the page hands to a second worker (request `edgesOf`), which replies
+ * with the edges. Those can come before the mesh. Whichever worker finds the edges first says
+ * whether the surface is sealed (`sealed`), which is known sooner and is all a first frame needs
+ * of them (to be culled).
  */
 export type WorkerReply =
   | { progress: 'fetch' | 'parse'; loaded: number; total: number }
   | { faces: FaceLists }
   | { ok: true; mesh: MeshData; warnings: string[]; bytes: number; parseMs: number; prepareMs: number }
+  | { sealed: boolean }
   | { edges: EdgeData; edgesMs: number }
   | { ok: false; line: number; column: number; detail: string; message: string };
 
@@ -51,6 +54,11 @@ export class ChunkAssembler {
     }
     this.out.set(chunk, this.loaded);
     return (this.loaded += chunk.length);
+  }
+
+  /** A view of the bytes received so far (until the next add). */
+  received(): Uint8Array {
+    return this.out.subarray(0, this.loaded);
   }
 
   /** The bytes received (the buffer itself when it is exactly full). */

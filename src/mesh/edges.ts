@@ -1,4 +1,5 @@
-import { Arena } from './arena';
+import { Arena } from '../mem/arena';
+import { zeroed } from '../mem/zeroed';
 
 /**
  * The unique edges of the polygons as in the file (a quad gives its four sides, never the diagonal the
@@ -18,11 +19,15 @@ export function polygonEdges(faceStarts: Uint32Array, faceIndices: Uint32Array):
  * outside such a surface (and not cut by the near plane), every polygon turned away from the eye is
  * hidden behind one turned towards it, so it can be culled without changing a pixel.
  *
- * `arena`: where the scratch arrays come from (fresh ones unless given); what it returns is fresh.
+ * Options: `arena`, where the scratch arrays come from (fresh ones unless given; what it returns is
+ * fresh); `vertexCount`, more than the largest vertex number (found if not given); `onSealed`,
+ * told whether the surface is sealed before the edge lists are built (a fifth of the time at a
+ * million triangles), so that a first frame can be culled sooner.
  */
-export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, arena = new Arena()): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean } {
-  let nv = 0;
-  for (let i = 0; i < faceIndices.length; i++) if (faceIndices[i] >= nv) nv = faceIndices[i] + 1;
+export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts: EdgeSetOptions = {}): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean } {
+  const arena = opts.arena ?? new Arena();
+  let nv = opts.vertexCount ?? 0;
+  if (opts.vertexCount === undefined) for (let i = 0; i < faceIndices.length; i++) if (faceIndices[i] >= nv) nv = faceIndices[i] + 1;
   const start = arena.u32(nv + 1, true);
   const faces = faceStarts.length - 1;
   // pass 1: count the edges by their smaller vertex
@@ -75,9 +80,11 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, aren
     count += w - s;
     for (let i = w; i < e; i++) uses[i] = 0; // the rest of the bucket is not an edge
   }
-  const edges = new Uint32Array(count * 2);
   let nb = 0;
   for (let i = 0; i < uses.length; i++) if (uses[i] === 1) nb++;
+  sealed = sealed && nb === 0 && connected(nv, start, other, uses, arena);
+  opts.onSealed?.(sealed);
+  const edges = new Uint32Array(count * 2);
   const boundary = new Uint32Array(nb * 2);
   for (let v = 0, k = 0, q = 0; v < nv; v++) {
     for (let i = start[v]; i < start[v + 1]; i++) {
@@ -90,22 +97,34 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, aren
       }
     }
   }
-  return { edges, boundary, sealed: sealed && nb === 0 && connected(nv, edges, arena) };
+  return { edges, boundary, sealed };
 }
 
-/** Whether the edges join every vertex they touch into one piece (union-find, path halving). */
-function connected(nv: number, edges: Uint32Array, arena: Arena): boolean {
+export interface EdgeSetOptions {
+  arena?: Arena;
+  vertexCount?: number;
+  onSealed?: (sealed: boolean) => void;
+}
+
+/**
+ * Whether the edges (vertex v and each larger vertex `other[i]` its bucket keeps, `uses[i]` > 0)
+ * join every vertex they touch into one piece (union-find, path halving).
+ */
+function connected(nv: number, start: Uint32Array, other: Uint32Array, uses: Uint8Array, arena: Arena): boolean {
   const parent = arena.i32(nv).fill(-1); // -1: touched by no edge
   const root = (v: number): number => {
     while (parent[v] !== v) v = parent[v] = parent[parent[v]];
     return v;
   };
-  for (let i = 0; i < edges.length; i += 2) {
-    const a = edges[i], b = edges[i + 1];
-    if (parent[a] < 0) parent[a] = a;
-    if (parent[b] < 0) parent[b] = b;
-    const ra = root(a), rb = root(b);
-    if (ra !== rb) parent[ra < rb ? rb : ra] = ra < rb ? ra : rb;
+  for (let a = 0; a < nv; a++) {
+    for (let i = start[a]; i < start[a + 1]; i++) {
+      if (uses[i] === 0) continue;
+      const b = other[i];
+      if (parent[a] < 0) parent[a] = a;
+      if (parent[b] < 0) parent[b] = b;
+      const ra = root(a), rb = root(b);
+      if (ra !== rb) parent[ra < rb ? rb : ra] = ra < rb ? ra : rb;
+    }
   }
   let pieces = 0;
   for (let v = 0; v < nv; v++) if (parent[v] === v) pieces++;
@@ -118,7 +137,7 @@ function connected(nv: number, edges: Uint32Array, arena: Arena): boolean {
  */
 export function triangleSideFlags(indices: Uint32Array, triangleFace: Uint32Array | undefined, faceStarts: Uint32Array, faceIndices: Uint32Array): Uint8Array {
   const n = indices.length / 3;
-  const flags = new Uint8Array(n);
+  const flags = zeroed(Uint8Array, n);
   // no triangle map: every polygon is a triangle, and all three of its sides are polygon sides
   if (!triangleFace) return flags.fill(7);
   for (let t = 0; t < n; t++) {

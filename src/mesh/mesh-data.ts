@@ -4,7 +4,7 @@ import { normalizeAll, vertexNormals } from './normals';
 import { edgeSets, triangleSideFlags } from './edges';
 import { fractalNoise } from './noise';
 import { packAndQuantizeNormals } from './pack-normals';
-import { Arena } from './arena';
+import { Arena } from '../mem/arena';
 
 /** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
 export interface MeshData {
@@ -27,7 +27,8 @@ export interface MeshData {
   /** The edges used by only one polygon (the border of an open mesh). */
   boundaryEdges: Uint32Array;
   /**
-   * One closed, consistently wound surface (see edgeSets): false until the edges are found.
+   * One closed, consistently wound surface (see edgeSets): false until known (a worker's edge sort
+   * says it just before its edge lists, which may be after the mesh is drawn).
    * With `volumeSign`, what lets the renderer cull the faces turned away from an eye outside it.
    */
   sealed: boolean;
@@ -200,10 +201,14 @@ function triangleStarts(corners: number, arena: Arena): Uint32Array {
   return s;
 }
 
-/** The polygon edges over the mesh's vertices (prepareMeshInStages's second step). */
-export function findEdges(f: FaceLists): EdgeData {
+/**
+ * The polygon edges over the mesh's vertices (prepareMeshInStages's second step); `onSealed` is
+ * told whether the surface is sealed before the edge lists are built (see edgeSets).
+ */
+export function findEdges(f: FaceLists, onSealed?: (sealed: boolean) => void): EdgeData {
   const arena = new Arena(f.scratchFrom === undefined ? undefined : (f.faceIndices.buffer as ArrayBuffer), f.scratchFrom);
-  const { edges, boundary, sealed } = edgeSets(f.faceStarts ?? triangleStarts(f.faceIndices.length, arena), f.faceIndices, arena);
+  const starts = f.faceStarts ?? triangleStarts(f.faceIndices.length, arena);
+  const { edges, boundary, sealed } = edgeSets(starts, f.faceIndices, { arena, vertexCount: f.vertexCount, onSealed });
   if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed };
   const firstCorner = cornerOfVertex(f.faceIndices, f.vertexCount, arena);
   return { edges: edges.map((v) => firstCorner[v]), boundaryEdges: boundary.map((v) => firstCorner[v]), sealed };

@@ -1,4 +1,5 @@
 import { newellNormal } from './triangulate';
+import { zeroed } from '../mem/zeroed';
 
 /**
  * Area-weighted vertex normals over the file's polygons: each polygon adds its Newell normal (length
@@ -6,7 +7,7 @@ import { newellNormal } from './triangulate';
  * result does not depend on how a quad was split. Vertices no face touches get +Z.
  */
 export function vertexNormals(positions: Float32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): { normals: Float32Array; degenerate: number } {
-  const n = new Float32Array(positions.length);
+  const n = zeroed(Float32Array, positions.length);
   let degenerate = 0;
   const p = positions;
   for (let f = 0; f + 1 < faceStarts.length; f++) {

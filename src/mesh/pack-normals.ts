@@ -1,3 +1,5 @@
+import { zeroed } from '../mem/zeroed';
+
 /**
  * Normals as 10:10:10:2 signed normalised integers (gl.INT_2_10_10_10_REV): 4 bytes a vertex instead
  * of 12, with a step of 1/511 per component (under 0.1° of direction). The float normals are snapped
@@ -12,7 +14,7 @@ function snorm(v: number): number {
 
 /** The 10:10:10:2 words of unit normals; snaps `n` in place to what those words decode to. */
 export function packAndQuantizeNormals(n: Float32Array): Int32Array {
-  const out = new Int32Array(n.length / 3);
+  const out = zeroed(Int32Array, n.length / 3);
   for (let i = 0; i < out.length; i++) {
     const x = snorm(n[i * 3]), y = snorm(n[i * 3 + 1]), z = snorm(n[i * 3 + 2]);
     n[i * 3] = x / S;

@@ -3,6 +3,7 @@ import type { Scanner } from './scanner';
 import type { VertexLayout } from './header';
 import type { WarningSet } from './off-mesh';
 import { writeColormap, writeGrey, writeRgba } from './color';
+import { zeroed } from '../mem/zeroed';
 
 /**
  * Parsed data before recentring. Positions are stored in float32 relative to `base` (the first
@@ -66,10 +67,10 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   const { nv, nf } = counts;
   const dim = layout.dim;
   const need = dim + (layout.normal ? 3 : 0) + (layout.texcoord ? 2 : 0);
-  const positions = new Float32Array(nv * 3);
+  const positions = zeroed(Float32Array, nv * 3);
   const base: [number, number, number] = [0, 0, 0];
-  const normals = layout.normal ? new Float32Array(nv * 3) : undefined;
-  let colors = layout.color ? new Float32Array(nv * 4) : undefined;
+  const normals = layout.normal ? zeroed(Float32Array, nv * 3) : undefined;
+  let colors = layout.color ? zeroed(Float32Array, nv * 4) : undefined;
   let badVertex: Uint8Array | undefined;
   const line = new Float64Array(32);
   // Stream mode: records are not one per line (e.g. the whole file on one line), so nothing can be
@@ -160,9 +161,9 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
 
   // faces
   let cap = Math.max(nf * 3, 16);
-  let indices = new Uint32Array(cap);
+  let indices = zeroed(Uint32Array, cap);
   let len = 0;
-  const starts = new Uint32Array(nf + 1);
+  const starts = zeroed(Uint32Array, nf + 1);
   let faceColors: Float32Array | undefined;
   let kept = 0;
   for (let f = 0; f < nf; f++) {

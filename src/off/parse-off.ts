@@ -1,8 +1,8 @@
 import { OffParseError } from './off-error';
 import { type OffMesh, WarningSet } from './off-mesh';
 import { Scanner } from './scanner';
-import { readHeader } from './header';
-import { parseAsciiBody, readCounts, type RawMesh } from './parse-ascii';
+import { readHeader, type VertexLayout } from './header';
+import { parseAsciiBody, readCount, readCounts, type RawMesh } from './parse-ascii';
 import { parseBinaryBody } from './parse-binary';
 
 /**
@@ -31,6 +31,24 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   }
   bytes = new Uint8Array(0);
   return finish(raw, layout.keyword, layout.binary, warnings);
+}
+
+/**
+ * What the first bytes of an ASCII OFF file announce: its vertex layout and counts. Undefined where
+ * they do not say yet (the counts may be cut off), for a binary file, or for a broken header (the
+ * parse reports that). Trusts nothing: for reserving memory ahead of the parse, which checks again.
+ */
+export function peekCounts(head: Uint8Array): { layout: VertexLayout; nv: number; nf: number } | undefined {
+  try {
+    const s = new Scanner(head, head[0] === 0xef && head[1] === 0xbb && head[2] === 0xbf ? 3 : 0);
+    const layout = readHeader(s, new WarningSet());
+    if (layout.binary) return undefined;
+    const nv = layout.gluedCount >= 0 ? layout.gluedCount : readCount(s, 'vertices');
+    const nf = readCount(s, 'faces');
+    return s.pos < head.length ? { layout, nv, nf } : undefined;
+  } catch {
+    return undefined;
+  }
 }
 
 /**

@@ -25,3 +25,81 @@ describe('ChunkAssembler (a download into one buffer)', () => {
     expect(out.every((b) => b === 7)).toBe(true);
   });
 });
+
+describe('memory reserved from a file\'s counts while it downloads', async () => {
+  const { reserveForFile } = await import('../../src/load/reserve-mesh');
+  const { releaseReserved, reservedCount, zeroed, reserve, Prefault } = await import('../../src/mem/zeroed');
+  const { parseOff, peekCounts } = await import('../../src/off/parse-off');
+  const { prepareMeshInStages } = await import('../../src/mesh/mesh-data');
+  /** An n×n grid of vertices (triangles, or quads), with a header comment: over 1 MB at n = 200. */
+  const grid = (n: number, header: string, quads = false, extra = '') => {
+    const v: string[] = [];
+    for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) v.push(`${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${(Math.sin(i + j) / 9).toFixed(6)}${extra}`);
+    const f: string[] = [];
+    for (let i = 0; i + 1 < n; i++) for (let j = 0; j + 1 < n; j++) {
+      const a = i * n + j, b = a + 1, c = a + n, d = c + 1;
+      if (quads) f.push(`4 ${a} ${b} ${d} ${c}`);
+      else f.push(`3 ${a} ${b} ${d}`, `3 ${a} ${d} ${c}`);
+    }
+    return new TextEncoder().encode(`${header}\n# made by the test\n${n * n} ${f.length} 0\n${v.join('\n')}\n${f.join('\n')}\n`);
+  };
+
+  it('peekCounts: the layout and counts of a head; nothing where they are cut off, binary or broken', () => {
+    const file = grid(20, 'NOFF', false, ' 0 0 1');
+    const c = peekCounts(file.subarray(0, 40))!;
+    expect([c.nv, c.nf, c.layout.normal]).toEqual([400, 722, true]);
+    expect(peekCounts(file.subarray(0, 28))).toBeUndefined(); // "400 72": the face count cut off
+    expect(peekCounts(new TextEncoder().encode('OFF BINARY\n'))).toBeUndefined();
+    expect(peekCounts(new TextEncoder().encode('OFF\n-3 2 0\n'))).toBeUndefined();
+    expect(peekCounts(new TextEncoder().encode('4 2 0\n0 0 0\n'))).toMatchObject({ nv: 4, nf: 2 }); // headerless
+  });
+
+  it('the parse and the preparation take every array reserved for a triangle mesh, and compute the same', () => {
+    for (const [header, extra] of [['OFF', ''], ['NOFF', ' 0 0 1'], ['COFF', ' 1 0 0 1']]) {
+      const file = grid(200, header, false, extra);
+      expect(file.length).toBeGreaterThan(1 << 20);
+      const plain = prepareMeshInStages(parseOff(file)).mesh;
+      const p = reserveForFile(file.subarray(0, 100), file.length)!;
+      expect(p, header).not.toBeNull();
+      const n = reservedCount();
+      expect(n).toBe(header === 'COFF' ? 7 : 6);
+      while (p.step(1 << 16));
+      const off = parseOff(file);
+      const { mesh } = prepareMeshInStages(off);
+      expect(reservedCount(), header).toBe(0);
+      for (const k of ['positions', 'normals', 'packedNormals', 'indices', 'sideFlags'] as const) {
+        expect(Array.from(mesh[k]), `${header} ${k}`).toEqual(Array.from(plain[k]));
+      }
+      releaseReserved();
+    }
+  });
+
+  it('quads: what does not match is left over and released; small, binary or impossible files: no reservation', () => {
+    const file = grid(200, 'OFF', true);
+    reserveForFile(file.subarray(0, 100), file.length);
+    prepareMeshInStages(parseOff(file));
+    expect(reservedCount()).toBe(1); // the triangle bytes (2 a face, not 1); the corner list, 3 a face, is taken and grown
+    releaseReserved();
+    expect(reservedCount()).toBe(0);
+    expect(reserveForFile(grid(20, 'OFF').subarray(0, 100), 20_000)).toBeNull();
+    expect(reserveForFile(new TextEncoder().encode('OFF\n1000000 2000000 0\n'), 2 << 20)).toBeNull(); // cannot fit
+    expect(reserveForFile(new TextEncoder().encode('OFF BINARY\n'), 2 << 20)).toBeNull();
+  });
+
+  it('zeroed: a reserved array of that type and length if there is one, else fresh; Prefault writes zeros in steps', () => {
+    const r = reserve(Float32Array, 5);
+    expect(zeroed(Uint32Array, 5)).not.toBe(r);
+    expect(zeroed(Float32Array, 4)).not.toBe(r);
+    expect(zeroed(Float32Array, 5)).toBe(r);
+    expect(zeroed(Float32Array, 5)).not.toBe(r); // taken once
+    const p = new Prefault();
+    const a = reserve(Uint32Array, 3), b = reserve(Uint8Array, 6);
+    p.add(a);
+    p.add(b);
+    expect(p.step(8)).toBe(true); // 2 words of a
+    expect(p.step(8)).toBe(true); // the last word of a, 4 bytes of b
+    expect(p.step(8)).toBe(false);
+    expect([...a, ...b].every((x) => x === 0)).toBe(true);
+    releaseReserved();
+  });
+});

@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { earClip, triangulate } from '../../src/mesh/triangulate';
 import { vertexNormals } from '../../src/mesh/normals';
 import { polygonEdges } from '../../src/mesh/edges';
-import { Arena } from '../../src/mesh/arena';
+import { Arena } from '../../src/mem/arena';
 import { copyFaces, facesOf, findEdges, meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import { parseOff } from '../../src/off/parse-off';
 
@@ -271,7 +271,7 @@ describe('edge sets against a naive count', () => {
       const pairs = (u: Uint32Array) => Array.from({ length: u.length / 2 }, (_, i) => `${u[i * 2]},${u[i * 2 + 1]}`).sort();
       // scratch arrays fresh, and carved from a buffer full of left-over bytes (as in the edge worker)
       const spent = new Uint8Array(off.faceIndices.length * 64).fill(0x5a).buffer;
-      for (const got of [edgeSets(off.faceStarts, off.faceIndices), edgeSets(off.faceStarts, off.faceIndices, new Arena(spent, 0))]) {
+      for (const got of [edgeSets(off.faceStarts, off.faceIndices), edgeSets(off.faceStarts, off.faceIndices, { arena: new Arena(spent, 0), vertexCount: off.vertexCount })]) {
         expect(pairs(got.edges), name).toEqual([...count.keys()].sort());
         expect(pairs(got.boundary), name).toEqual([...count].filter(([, n]) => n === 1).map(([k]) => k).sort());
       }
@@ -351,8 +351,14 @@ describe('sealed surfaces (what lets the renderer cull the faces turned away)', 
           continue; // the corpus keeps broken files too
         }
         if (off.faceCount === 0) continue;
-        const got = edgeSets(off.faceStarts, off.faceIndices).sealed;
+        // told early (before the edge lists are built), through the worker's path too: the same verdict
+        const told: boolean[] = [];
+        const got = edgeSets(off.faceStarts, off.faceIndices, { onSealed: (v) => told.push(v) }).sealed;
         expect(got, name).toBe(naiveSealed(off.faceStarts, off.faceIndices));
+        expect(told, name).toEqual([got]);
+        const early: boolean[] = [];
+        expect(findEdges(copyFaces(facesOf(off)), (v) => early.push(v)).sealed, name).toBe(got);
+        expect(early, name).toEqual([got]);
         checked++;
         if (got) sealed++;
       }
