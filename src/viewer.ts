@@ -8,7 +8,7 @@ import { paneLayout, type Pane } from './layout';
 import { ShaderCompileError } from './gl/program';
 import { SHADER_SOURCES } from './shading/sources';
 import { loadMesh, LoadError, modelUrl, type MeshSource } from './load/load-mesh';
-import type { MeshData, MeshStats } from './mesh/mesh-data';
+import type { MeshData, MeshSizes, MeshStats } from './mesh/mesh-data';
 import { MessageBox } from './ui/message-box';
 import { ProgressBox } from './ui/progress-box';
 import { HelpOverlay } from './ui/help-overlay';
@@ -194,7 +194,11 @@ export class Viewer extends EventTarget {
       this.bounds = { center: mesh.center, radius: mesh.radius };
       this.pumpUpload();
     };
-    const job = loadMesh(source, label, { signal: abort.signal, onProgress, onMesh }).then(
+    // a large file's GPU buffers are made while it downloads, from the sizes its counts announce
+    const onSizes = (sizes: MeshSizes) => {
+      if (token === this.loadToken && !this.disposed) this.renderer?.reserveBuffers(sizes);
+    };
+    const job = loadMesh(source, label, { signal: abort.signal, onProgress, onMesh, onSizes }).then(
       (r) => {
         if (token !== this.loadToken || this.disposed) return;
         // a worker load's mesh is up already and its edges just came; any other load uploads now
@@ -212,6 +216,7 @@ export class Viewer extends EventTarget {
       (e: unknown) => {
         if (token !== this.loadToken || this.disposed) return;
         this.progress.hide();
+        this.renderer?.dropReservedBuffers();
         const err = e instanceof LoadError ? e : new LoadError(label, String((e as Error)?.message ?? e));
         this.message.show(err.message, 'error');
         // the previous mesh stays: put its name back so the hash and panel tell the truth
@@ -408,9 +413,9 @@ export class Viewer extends EventTarget {
   }
 
   /** Testing and teaching aids: compile every variant; count compiles; compile with patched files. */
-  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number; autoCulled: number } {
+  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number; autoCulled: number; reusedBuffers: number } {
     const r = this.renderer;
-    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0, autoCulled: r?.autoCulled ?? 0 };
+    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0, autoCulled: r?.autoCulled ?? 0, reusedBuffers: r?.reusedBuffers ?? 0 };
   }
   compileAllVariants(): number {
     return this.renderer?.compileAll() ?? 0;

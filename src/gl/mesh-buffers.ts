@@ -1,6 +1,41 @@
-import { greyToRgba, meshNoise, type MeshData } from '../mesh/mesh-data';
+import { greyToRgba, meshNoise, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import type { ColorSource } from '../settings';
 import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
+
+/**
+ * GPU buffers made, empty, before their mesh is here, from the sizes a file's counts announce:
+ * the GPU side clears a new buffer's memory when it is made (for SwiftShader, 20 MB cost about
+ * 75 ms), and while the file downloads that costs the first frame nothing. MeshBuffers takes the
+ * one of each target and size it needs; what it does not take is deleted.
+ */
+export class ReservedBuffers {
+  private readonly list: { target: number; bytes: number; buffer: WebGLBuffer }[] = [];
+
+  constructor(private readonly gl: WebGL2RenderingContext, sizes: MeshSizes) {
+    const v = sizes.vertices;
+    // positions, packed normals, vertex colours (as MeshBuffers lays them out), triangle indices
+    const wanted: [number, number][] = [[gl.ARRAY_BUFFER, v * 12], [gl.ARRAY_BUFFER, v * 4], [gl.ELEMENT_ARRAY_BUFFER, sizes.triangles * 12]];
+    if (sizes.vertexColors) wanted.push([gl.ARRAY_BUFFER, v * 4]);
+    for (const [target, bytes] of wanted) {
+      if (bytes === 0) continue;
+      const buffer = gl.createBuffer()!;
+      gl.bindVertexArray(null); // an element buffer bound here must not land in a VAO
+      gl.bindBuffer(target, buffer);
+      gl.bufferData(target, bytes, gl.STATIC_DRAW);
+      this.list.push({ target, bytes, buffer });
+    }
+  }
+
+  /** A reserved buffer of this target and size, or null. */
+  take(target: number, bytes: number): WebGLBuffer | null {
+    const i = this.list.findIndex((r) => r.target === target && r.bytes === bytes);
+    return i < 0 ? null : this.list.splice(i, 1)[0].buffer;
+  }
+
+  dispose(): void {
+    for (const r of this.list.splice(0)) this.gl.deleteBuffer(r.buffer);
+  }
+}
 
 /**
  * The mesh on the GPU: one VAO over positions, normals and the colour streams and a triangle index
@@ -18,10 +53,12 @@ export class MeshBuffers {
   private readonly mesh: MeshData;
   /** Bytes uploaded for the surface (positions, normals, colours, indices), for the memory figure. */
   bytes = 0;
+  /** How many of its buffers were made before the mesh came (ReservedBuffers). */
+  reusedBuffers = 0;
   private colorSource: ColorSource | null = null;
   private disposed = false;
 
-  constructor(gl: WebGL2RenderingContext, mesh: MeshData) {
+  constructor(gl: WebGL2RenderingContext, mesh: MeshData, private readonly reserved: ReservedBuffers | null = null) {
     this.gl = gl;
     this.vao = gl.createVertexArray()!;
     gl.bindVertexArray(this.vao);
@@ -47,9 +84,15 @@ export class MeshBuffers {
   /** Allocates the buffer now; its bytes go in slices (upload), so no single task copies them all. */
   private buffer(target: number, data: ArrayBufferView): WebGLBuffer {
     const gl = this.gl;
-    const b = gl.createBuffer()!;
-    gl.bindBuffer(target, b);
-    gl.bufferData(target, data.byteLength, gl.STATIC_DRAW);
+    let b = this.reserved?.take(target, data.byteLength) ?? null;
+    if (b) {
+      this.reusedBuffers++;
+      gl.bindBuffer(target, b);
+    } else {
+      b = gl.createBuffer()!;
+      gl.bindBuffer(target, b);
+      gl.bufferData(target, data.byteLength, gl.STATIC_DRAW);
+    }
     this.queue.push({ target, buffer: b, data: new Uint8Array(data.buffer, data.byteOffset, data.byteLength), sent: 0 });
     this.buffers.push(b);
     this.bytes += data.byteLength;

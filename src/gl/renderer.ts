@@ -1,9 +1,9 @@
 import { modelBeyondNearPlane, type FrameMatrices } from '../camera/orbit';
-import type { MeshData } from '../mesh/mesh-data';
+import type { MeshData, MeshSizes } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants } from '../shading/variants';
 import type { Defines } from '../shading/assemble';
-import { MeshBuffers } from './mesh-buffers';
+import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { EdgeBuffers } from './edge-buffers';
 import { PullBuffers, PULL_UNITS } from './pull-buffers';
 import { ProgramCache } from './program-cache';
@@ -73,8 +73,28 @@ export class Renderer {
    */
   setMesh(mesh: MeshData): void {
     this.pending?.buffers.dispose();
-    this.pending = { buffers: new MeshBuffers(this.gl, mesh), mesh };
+    this.pending = { buffers: new MeshBuffers(this.gl, mesh, this.reserved), mesh };
+    this.dropReservedBuffers();
     this.uploads++;
+  }
+
+  private reserved: ReservedBuffers | null = null;
+
+  /** Makes the next mesh's buffers now, from the sizes its file announces (see ReservedBuffers). */
+  reserveBuffers(sizes: MeshSizes): void {
+    this.dropReservedBuffers();
+    this.reserved = new ReservedBuffers(this.gl, sizes);
+  }
+
+  /** Deletes buffers reserved for a mesh that did not come (or took none of them). */
+  dropReservedBuffers(): void {
+    this.reserved?.dispose();
+    this.reserved = null;
+  }
+
+  /** How many of the current mesh's buffers were made before it came. */
+  get reusedBuffers(): number {
+    return (this.pending?.buffers ?? this.buffers)?.reusedBuffers ?? 0;
   }
 
   /** A mesh is still being uploaded. */
@@ -484,6 +504,7 @@ export class Renderer {
     this.buffers?.dispose();
     this.pending?.buffers.dispose();
     this.buffers = this.pending = null;
+    this.dropReservedBuffers();
     this.disposeWire();
     this.disposeBack();
     for (const f of FENCES) this.cancelSync(f);

@@ -1,6 +1,6 @@
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
-import { addEdges, prepareMesh, type EdgeData, type MeshData } from '../mesh/mesh-data';
+import { addEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 import { fetchBytes } from './fetch-bytes';
 
@@ -59,6 +59,8 @@ export interface LoadOptions {
    * being found (empty until the load resolves, which fills them in).
    */
   onMesh?: (mesh: MeshData) => void;
+  /** Called, for a large file loaded in the worker, with the sizes its counts announce (see MeshSizes). */
+  onSizes?: (sizes: MeshSizes) => void;
 }
 
 export async function loadMesh(source: MeshSource, name: string, opts: LoadOptions = {}): Promise<LoadedMesh> {
@@ -161,6 +163,7 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
         expect(r.total);
         return onProgress?.(r.progress, r.loaded, r.total);
       }
+      if ('sizes' in r) return opts.onSizes?.(r.sizes);
       if ('faces' in r) {
         expect(Infinity);
         return helper!.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));

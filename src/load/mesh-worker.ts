@@ -40,7 +40,9 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
   if ('file' in req) {
     // the arrays the parse will need are reserved and touched while the file is read
     const all = req.file.arrayBuffer();
-    reserveForFile(new Uint8Array(await req.file.slice(0, HEAD_BYTES).arrayBuffer()), req.file.size)?.step(Infinity);
+    const r = reserveForFile(new Uint8Array(await req.file.slice(0, HEAD_BYTES).arrayBuffer()), req.file.size);
+    if (r) post({ sizes: r.sizes });
+    r?.prefault.step(Infinity);
     return parse(await all);
   }
   let bytes: ArrayBuffer;
@@ -50,8 +52,9 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
   try {
     bytes = await fetchBytes(req.url, undefined, (loaded, total, received) => {
       if (prefault === undefined) {
-        const p = reserveForFile(received, total);
-        if (p || loaded >= HEAD_BYTES) prefault = p;
+        const r = reserveForFile(received, total);
+        if (r || loaded >= HEAD_BYTES) prefault = r?.prefault ?? null;
+        if (r) post({ sizes: r.sizes });
       }
       // a few milliseconds a piece: the download goes on meanwhile
       prefault?.step(PREFAULT_STEP);

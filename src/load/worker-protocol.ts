@@ -1,4 +1,4 @@
-import type { EdgeData, FaceLists, MeshData } from '../mesh/mesh-data';
+import type { EdgeData, FaceLists, MeshData, MeshSizes } from '../mesh/mesh-data';
 
 /**
  * What the mesh worker is sent: the bytes (moved, not copied), a dropped File, or the URL of a large
@@ -18,6 +18,7 @@ export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: str
  */
 export type WorkerReply =
   | { progress: 'fetch' | 'parse'; loaded: number; total: number }
+  | { sizes: MeshSizes }
   | { faces: FaceLists }
   | { ok: true; mesh: MeshData; warnings: string[]; bytes: number; parseMs: number; prepareMs: number }
   | { sealed: boolean }

@@ -64,6 +64,17 @@ export function prepareMesh(off: OffMesh): MeshData {
   return addEdges(mesh, edges());
 }
 
+/**
+ * What a large file's counts announce, from its first bytes, while the rest downloads: the page
+ * can make the GPU buffers meanwhile (see ReservedBuffers in gl/mesh-buffers.ts). `triangles` is the face count, which is
+ * right for a triangle mesh; a buffer whose size turns out otherwise is made when the mesh comes.
+ */
+export interface MeshSizes {
+  vertices: number;
+  triangles: number;
+  vertexColors: boolean;
+}
+
 /** The polygon edges of a MeshData: not needed to draw the first frame. */
 export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges' | 'sealed'>;
 

@@ -151,8 +151,8 @@ test('a page that opens on a model draws it once: showing the canvas with that f
   await page.waitForFunction(() => (window as any).shadingLab.viewer.frame > 1);
 });
 
-/** A torus of n x n quads: a closed surface, wound counter-clockwise seen from outside. */
-function torus(n: number): string {
+/** A torus of n x n quads (or 2 n x n triangles): a closed surface, wound counter-clockwise seen from outside. */
+function torus(n: number, triangles = false): string {
   const lines = ['OFF', `${n * n} ${n * n} 0`];
   for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
     const u = (2 * Math.PI * i) / n, v = (2 * Math.PI * j) / n;
@@ -160,9 +160,97 @@ function torus(n: number): string {
     lines.push(`${(r * Math.cos(u)).toFixed(6)} ${(r * Math.sin(u)).toFixed(6)} ${(0.4 * Math.sin(v)).toFixed(6)}`);
   }
   const at = (i: number, j: number) => (j % n) * n + (i % n);
-  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) lines.push(`4 ${at(i, j)} ${at(i + 1, j)} ${at(i + 1, j + 1)} ${at(i, j + 1)}`);
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+    const [a, b, c, d] = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+    if (triangles) lines.push(`3 ${a} ${b} ${c}`, `3 ${a} ${c} ${d}`);
+    else lines.push(`4 ${a} ${b} ${c} ${d}`);
+  }
+  if (triangles) lines[1] = `${n * n} ${2 * n * n} 0`;
   return lines.join('\n') + '\n';
 }
+
+test('a large file\'s GPU buffers are made while it downloads, from its counts; the image is the one its bytes give', async ({ page }) => {
+  const body = torus(200, true); // 80,000 triangles, about 2 MB
+  expect(body.length).toBeGreaterThan(1 << 20);
+  await page.route('**/torus-tri.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await openApp(page, 'model=cube&cam=20,-35,3.2');
+  const load = (how: 'url' | 'bytes') => page.evaluate(async ([how, text]) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(how === 'url' ? 'torus-tri.off' : new TextEncoder().encode(text).buffer, 'torus-tri.off');
+    await v.ready();
+    return { reused: v.renderStats.reusedBuffers, stats: v.stats };
+  }, [how, how === 'bytes' ? body : ''] as const);
+  const fromUrl = await load('url');
+  // positions, packed normals and triangle indices: the sizes the counts announced
+  expect(fromUrl.reused).toBe(3);
+  expect(fromUrl.stats).toMatchObject({ vertices: 40000, triangles: 80000, worker: true, sealed: true });
+  const a = await shown(page);
+  const fromBytes = await load('bytes'); // bytes in hand: no download to make them during, no reservation
+  expect(fromBytes.reused).toBe(0);
+  const b = await shown(page);
+  expect(a.equals(b)).toBe(true);
+  // a file whose counts do not match what comes (quads: twice the triangles) takes the buffers that fit
+  await page.route('**/torus-quads.off', (route) => route.fulfill({ body: torus(200), contentType: 'application/octet-stream' }));
+  const quads = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load('torus-quads.off');
+    await v.ready();
+    return v.renderStats.reusedBuffers;
+  });
+  expect(quads).toBe(2);
+});
+
+test('the edge worker says the surface is sealed before it sends the edges: a mesh drawn before its edges is culled', async ({ page }) => {
+  // the mesh waits for the `sealed` message, and the edges wait until the mesh's first frame is drawn
+  await page.addInitScript(() => {
+    const Base = window.Worker;
+    const w = window as any;
+    // nothing is held until hold() (the first model loads as usual)
+    w.order = [];
+    let sealedSeen = () => {};
+    let sealed = Promise.resolve();
+    let framed = () => {};
+    w.frameDrawn = Promise.resolve();
+    w.hold = () => {
+      w.order = [];
+      sealed = new Promise<void>((r) => (sealedSeen = r));
+      w.frameDrawn = new Promise<void>((r) => (framed = r));
+    };
+    w.markFrame = () => framed();
+    window.Worker = class extends Base {
+      set onmessage(h: ((ev: MessageEvent) => void) | null) {
+        super.onmessage = h && ((ev: MessageEvent) => {
+          const d = ev.data;
+          if ('sealed' in d) { w.order.push(`sealed ${d.sealed}`); sealedSeen(); return h(ev); }
+          if ('mesh' in d) return void sealed.then(() => { w.order.push('mesh'); h(ev); });
+          if ('edges' in d) return void w.frameDrawn.then(() => { w.order.push('edges'); h(ev); });
+          return h(ev);
+        });
+      }
+    } as typeof Worker;
+  });
+  const body = torus(200);
+  await page.route('**/torus-200.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await openApp(page, 'model=cube');
+  const r = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const w = window as any;
+    w.hold();
+    const culled: number[] = [];
+    v.addEventListener('frame', () => {
+      if (!v.showsMesh || v.meshData?.stats.faces !== 40000) return;
+      culled.push(v.renderStats.autoCulled);
+      w.order.push('frame');
+      w.markFrame();
+    });
+    await v.load('torus-200.off');
+    await v.ready();
+    return { order: w.order, culled, stats: v.stats };
+  });
+  expect(r.order).toEqual(['sealed true', 'mesh', 'frame', 'edges']);
+  expect(r.culled).toEqual([1]);
+  expect(r.stats).toMatchObject({ faces: 40000, edges: 80000, sealed: true });
+});
 
 test('a large mesh\'s edges are found by a second worker; when they come before the mesh, its first frame is already culled', async ({ page }) => {
   // after hold(), every mesh message waits until some worker has sent edges: the order a fast edge

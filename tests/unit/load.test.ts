@@ -59,8 +59,10 @@ describe('memory reserved from a file\'s counts while it downloads', async () =>
       const file = grid(200, header, false, extra);
       expect(file.length).toBeGreaterThan(1 << 20);
       const plain = prepareMeshInStages(parseOff(file)).mesh;
-      const p = reserveForFile(file.subarray(0, 100), file.length)!;
-      expect(p, header).not.toBeNull();
+      const r = reserveForFile(file.subarray(0, 100), file.length)!;
+      expect(r, header).not.toBeNull();
+      expect(r.sizes).toEqual({ vertices: 40000, triangles: 2 * 199 * 199, vertexColors: header === 'COFF' });
+      const p = r.prefault;
       const n = reservedCount();
       expect(n).toBe(header === 'COFF' ? 7 : 6);
       while (p.step(1 << 16));
