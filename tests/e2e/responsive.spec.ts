@@ -301,8 +301,8 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
 });
 
 test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
-  // the second worker gets face lists it cannot read, so it fails: before the mesh comes, or after
-  // it where its failure is held back (delayFailures)
+  // the second worker gets face lists it cannot read, so it fails: before the mesh comes (the mesh
+  // is held until then, once armed), or after it where its failure is held back (delayFailures)
   await page.addInitScript(() => {
     const post = Worker.prototype.postMessage;
     Worker.prototype.postMessage = function (this: Worker, msg: any, transfer?: any) {
@@ -311,6 +311,9 @@ test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a w
     } as typeof Worker.prototype.postMessage;
     const w = window as any;
     w.order = [];
+    let failureSeen = () => {};
+    let failure = Promise.resolve();
+    w.arm = () => void (failure = new Promise<void>((r) => (failureSeen = r)));
     const Base = window.Worker;
     window.Worker = class extends Base {
       set onmessage(h: ((ev: MessageEvent) => void) | null) {
@@ -319,8 +322,10 @@ test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a w
           const deliver = () => {
             if (what) w.order.push(what);
             h(ev);
+            if (what === 'failure') failureSeen();
           };
           if (what === 'failure' && w.delayFailures) setTimeout(deliver, 1500);
+          else if (what === 'mesh' && !w.delayFailures) void failure.then(deliver);
           else deliver();
         });
       }
@@ -335,6 +340,7 @@ test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a w
       const w = window as any;
       w.delayFailures = delay;
       w.order = [];
+      if (!delay) w.arm();
       let error = '';
       v.addEventListener('error', (e: CustomEvent) => (error = String(e.detail?.message)));
       await v.load('big-grid.off', delay ? 'grid-b.off' : 'grid-a.off');
