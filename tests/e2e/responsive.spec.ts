@@ -169,6 +169,13 @@ function torus(n: number, triangles = false): string {
   return lines.join('\n') + '\n';
 }
 
+/** Opens the app on the cube, with torus-200.off (40,000 quads: 160,000 corners, above the second worker's threshold) served. */
+async function openWithTorus(page: Page): Promise<void> {
+  const body = torus(200);
+  await page.route('**/torus-200.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await openApp(page, 'model=cube');
+}
+
 test('a large file\'s GPU buffers are made while it downloads, from its counts; the image is the one its bytes give', async ({ page }) => {
   const body = torus(200, true); // 80,000 triangles, about 2 MB
   expect(body.length).toBeGreaterThan(1 << 20);
@@ -229,9 +236,7 @@ test('the edge worker says the surface is sealed before it sends the edges: a me
       }
     } as typeof Worker;
   });
-  const body = torus(200);
-  await page.route('**/torus-200.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
-  await openApp(page, 'model=cube');
+  await openWithTorus(page);
   const r = await page.evaluate(async () => {
     const v = (window as any).shadingLab.viewer;
     const w = window as any;
@@ -280,9 +285,7 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
       }
     } as typeof Worker;
   });
-  const body = torus(200); // 40,000 quads: 160,000 corners, above the second worker's threshold
-  await page.route('**/torus-200.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
-  await openApp(page, 'model=cube');
+  await openWithTorus(page);
   const r = await page.evaluate(async () => {
     const v = (window as any).shadingLab.viewer;
     const w = window as any;
