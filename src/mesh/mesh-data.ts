@@ -1,5 +1,5 @@
 import type { OffMesh } from '../off/off-mesh';
-import { triangulate } from './triangulate';
+import { allTriangles, triangulate } from './triangulate';
 import { normalizeAll, vertexNormals } from './normals';
 import { edgeSets, triangleSideFlags } from './edges';
 import { fractalNoise } from './noise';
@@ -190,8 +190,7 @@ export function facesOf(off: OffMesh): FaceLists {
  */
 export function copyFaces(f: FaceLists, into?: ArrayBuffer): FaceLists {
   const { faceStarts: s, faceIndices } = f;
-  let triangles = !s || (s[0] === 0 && s[s.length - 1] === faceIndices.length);
-  if (s) for (let i = 1; i < s.length && triangles; i++) triangles = s[i] - s[i - 1] === 3;
+  const triangles = !s || (s[0] === 0 && s[s.length - 1] === faceIndices.length && allTriangles(s));
   const n = faceIndices.length, ns = triangles ? 0 : s!.length;
   const reuse = into && (n + ns) * 4 <= into.byteLength;
   const indices = reuse ? new Uint32Array(into, 0, n) : new Uint32Array(n);

@@ -24,22 +24,23 @@ export function newellNormal(positions: Float32Array, idx: ArrayLike<number>, st
   return [nx, ny, nz];
 }
 
+/** Whether every polygon of these face starts has exactly 3 corners. */
+export function allTriangles(faceStarts: Uint32Array): boolean {
+  for (let f = 0; f + 1 < faceStarts.length; f++) if (faceStarts[f + 1] - faceStarts[f] !== 3) return false;
+  return true;
+}
+
 export function triangulate(positions: Float32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): Triangulation {
   const faces = faceStarts.length - 1;
-  let total = 0;
-  let allTriangles = true;
-  for (let f = 0; f < faces; f++) {
-    const n = faceStarts[f + 1] - faceStarts[f];
-    total += n - 2;
-    if (n !== 3) allTriangles = false;
-  }
-  if (allTriangles) {
+  if (allTriangles(faceStarts)) {
     // A triangle mesh (most large files): its index list is the file's. The same array, not a
     // copy: fresh memory costs about 3 ms a megabyte to touch on these machines, and the copy of
     // a million triangles' 12 MB was a fifth of the preparation. So the caller owns both as one.
-    const s = faceStarts[0] ?? 0, n = total * 3;
+    const s = faceStarts[0] ?? 0, n = faces * 3;
     return { indices: s === 0 && faceIndices.length === n ? faceIndices : faceIndices.slice(s, s + n) };
   }
+  let total = 0;
+  for (let f = 0; f < faces; f++) total += faceStarts[f + 1] - faceStarts[f] - 2;
   const triFace = new Uint32Array(total);
   const out = new Uint32Array(total * 3);
   let t = 0;

@@ -13,9 +13,7 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   let bytes: Uint8Array =
     typeof input === 'string' ? new TextEncoder().encode(input) : input instanceof Uint8Array ? input : new Uint8Array(input);
   const warnings = new WarningSet();
-  let start = 0;
-  if (bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf) start = 3; // UTF-8 BOM
-  const s = new Scanner(bytes, start);
+  const s = new Scanner(bytes, bomLength(bytes));
   const layout = readHeader(s, warnings);
   let raw: RawMesh;
   if (layout.binary) {
@@ -33,6 +31,11 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   return finish(raw, layout.keyword, layout.binary, warnings);
 }
 
+/** The length of a UTF-8 byte order mark at the start (3), or 0. */
+function bomLength(bytes: Uint8Array): number {
+  return bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf ? 3 : 0;
+}
+
 /**
  * What the first bytes of an ASCII OFF file announce: its vertex layout and counts. Undefined where
  * they do not say yet (the counts may be cut off), for a binary file, or for a broken header (the
@@ -40,7 +43,7 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
  */
 export function peekCounts(head: Uint8Array): { layout: VertexLayout; nv: number; nf: number } | undefined {
   try {
-    const s = new Scanner(head, head[0] === 0xef && head[1] === 0xbb && head[2] === 0xbf ? 3 : 0);
+    const s = new Scanner(head, bomLength(head));
     const layout = readHeader(s, new WarningSet());
     if (layout.binary) return undefined;
     const nv = layout.gluedCount >= 0 ? layout.gluedCount : readCount(s, 'vertices');
