@@ -207,35 +207,62 @@ test('a large file\'s GPU buffers are made while it downloads, from its counts; 
   expect(quads).toBe(2);
 });
 
-test('the edge worker says the surface is sealed before it sends the edges: a mesh drawn before its edges is culled', async ({ page }) => {
-  // the mesh waits for the `sealed` message, and the edges wait until the mesh's first frame is drawn
-  await page.addInitScript(() => {
+/**
+ * Before the page loads: once `window.hold()` arms it, each worker reply of a kind in `holds`
+ * ('sealed', 'edges', 'mesh') waits for the event named there, which is the delivery of a reply of
+ * that kind or `window.signal(name)`. `window.order` lists the replies in the order they were
+ * delivered since hold() (`sealed true` with its verdict), and `window.workersMade` the workers made.
+ */
+async function holdReplies(page: Page, holds: Record<string, string>): Promise<void> {
+  await page.addInitScript((holds: Record<string, string>) => {
     const Base = window.Worker;
     const w = window as any;
-    // nothing is held until hold() (the first model loads as usual)
-    w.order = [];
-    let sealedSeen = () => {};
-    let sealed = Promise.resolve();
-    let framed = () => {};
-    w.frameDrawn = Promise.resolve();
-    w.hold = () => {
-      w.order = [];
-      sealed = new Promise<void>((r) => (sealedSeen = r));
-      w.frameDrawn = new Promise<void>((r) => (framed = r));
+    let gates = new Map<string, { open: Promise<void>; release: () => void }>();
+    const gate = (name: string) => {
+      let g = gates.get(name);
+      if (!g) {
+        let release = () => {};
+        const open = new Promise<void>((r) => (release = r));
+        gates.set(name, (g = { open, release }));
+      }
+      return g;
     };
-    w.markFrame = () => framed();
+    let armed = false;
+    w.order = [];
+    w.workersMade = 0;
+    w.hold = () => {
+      gates = new Map();
+      w.order = [];
+      w.workersMade = 0;
+      armed = true;
+    };
+    w.signal = (name: string) => gate(name).release();
     window.Worker = class extends Base {
+      constructor(url: string | URL, opts?: WorkerOptions) {
+        super(url, opts);
+        w.workersMade++;
+      }
       set onmessage(h: ((ev: MessageEvent) => void) | null) {
         super.onmessage = h && ((ev: MessageEvent) => {
-          const d = ev.data;
-          if ('sealed' in d) { w.order.push(`sealed ${d.sealed}`); sealedSeen(); return h(ev); }
-          if ('mesh' in d) return void sealed.then(() => { w.order.push('mesh'); h(ev); });
-          if ('edges' in d) return void w.frameDrawn.then(() => { w.order.push('edges'); h(ev); });
-          return h(ev);
+          const kind = ['sealed', 'edges', 'mesh'].find((k) => k in ev.data);
+          const deliver = () => {
+            if (kind && armed) {
+              w.order.push(kind === 'sealed' ? `sealed ${ev.data.sealed}` : kind);
+              w.signal(kind);
+            }
+            h(ev);
+          };
+          if (armed && kind && holds[kind]) void gate(holds[kind]).open.then(deliver);
+          else deliver();
         });
       }
     } as typeof Worker;
-  });
+  }, holds);
+}
+
+test('the edge worker says the surface is sealed before it sends the edges: a mesh drawn before its edges is culled', async ({ page }) => {
+  // the mesh waits for the `sealed` message, and the edges wait until the mesh's first frame is drawn
+  await holdReplies(page, { mesh: 'sealed', edges: 'frame' });
   await openWithTorus(page);
   const r = await page.evaluate(async () => {
     const v = (window as any).shadingLab.viewer;
@@ -246,7 +273,7 @@ test('the edge worker says the surface is sealed before it sends the edges: a me
       if (!v.showsMesh || v.meshData?.stats.faces !== 40000) return;
       culled.push(v.renderStats.autoCulled);
       w.order.push('frame');
-      w.markFrame();
+      w.signal('frame');
     });
     await v.load('torus-200.off');
     await v.ready();
@@ -258,33 +285,8 @@ test('the edge worker says the surface is sealed before it sends the edges: a me
 });
 
 test('a large mesh\'s edges are found by a second worker; when they come before the mesh, its first frame is already culled', async ({ page }) => {
-  // after hold(), every mesh message waits until some worker has sent edges: the order a fast edge
-  // worker gives
-  await page.addInitScript(() => {
-    const Base = window.Worker;
-    const w = window as any;
-    let edgesSeen = () => {};
-    let edges = Promise.resolve();
-    w.hold = () => {
-      w.workersMade = 0;
-      w.order = [];
-      edges = new Promise<void>((r) => (edgesSeen = r));
-    };
-    w.hold();
-    window.Worker = class extends Base {
-      constructor(url: string | URL, opts?: WorkerOptions) {
-        super(url, opts);
-        w.workersMade++;
-      }
-      set onmessage(h: ((ev: MessageEvent) => void) | null) {
-        super.onmessage = h && ((ev: MessageEvent) => {
-          if ('edges' in ev.data) { w.order.push('edges'); edgesSeen(); return h(ev); }
-          if ('mesh' in ev.data) return void edges.then(() => { w.order.push('mesh'); h(ev); });
-          return h(ev);
-        });
-      }
-    } as typeof Worker;
-  });
+  // every mesh message waits until some worker has sent edges: the order a fast edge worker gives
+  await holdReplies(page, { mesh: 'edges' });
   await openWithTorus(page);
   const r = await page.evaluate(async () => {
     const v = (window as any).shadingLab.viewer;
@@ -297,7 +299,8 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
     return { made: w.workersMade, order: w.order, culled, stats: v.stats };
   });
   expect(r.made).toBe(2);
-  expect(r.order).toEqual(['edges', 'mesh']);
+  // (the edge worker's verdict comes before its edges)
+  expect(r.order).toEqual(['sealed true', 'edges', 'mesh']);
   expect(r.stats).toMatchObject({ name: 'torus-200.off', faces: 40000, triangles: 80000, edges: 80000, sealed: true, worker: true });
   // the first frame of the torus culled its faces turned away, and it is the only frame drawn
   expect(r.culled).toEqual([1]);
