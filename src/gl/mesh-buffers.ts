@@ -2,6 +2,14 @@ import { greyToRgba, meshNoise, type MeshData, type MeshSizes } from '../mesh/me
 import type { ColorSource } from '../settings';
 import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
 
+/** A new buffer of `bytes` zeros (the GPU side clears it), left bound to `target`. */
+function emptyBuffer(gl: WebGL2RenderingContext, target: number, bytes: number): WebGLBuffer {
+  const b = gl.createBuffer()!;
+  gl.bindBuffer(target, b);
+  gl.bufferData(target, bytes, gl.STATIC_DRAW);
+  return b;
+}
+
 /**
  * GPU buffers made, empty, before their mesh is here, from the sizes a file's counts announce:
  * the GPU side clears a new buffer's memory when it is made (for SwiftShader, 20 MB cost about
@@ -18,11 +26,8 @@ export class ReservedBuffers {
     if (sizes.vertexColors) wanted.push([gl.ARRAY_BUFFER, v * 4]);
     for (const [target, bytes] of wanted) {
       if (bytes === 0) continue;
-      const buffer = gl.createBuffer()!;
       gl.bindVertexArray(null); // an element buffer bound here must not land in a VAO
-      gl.bindBuffer(target, buffer);
-      gl.bufferData(target, bytes, gl.STATIC_DRAW);
-      this.list.push({ target, bytes, buffer });
+      this.list.push({ target, bytes, buffer: emptyBuffer(gl, target, bytes) });
     }
   }
 
@@ -84,15 +89,10 @@ export class MeshBuffers {
   /** Allocates the buffer now; its bytes go in slices (upload), so no single task copies them all. */
   private buffer(target: number, data: ArrayBufferView): WebGLBuffer {
     const gl = this.gl;
-    let b = this.reserved?.take(target, data.byteLength) ?? null;
-    if (b) {
-      this.reusedBuffers++;
-      gl.bindBuffer(target, b);
-    } else {
-      b = gl.createBuffer()!;
-      gl.bindBuffer(target, b);
-      gl.bufferData(target, data.byteLength, gl.STATIC_DRAW);
-    }
+    const reserved = this.reserved?.take(target, data.byteLength) ?? null;
+    if (reserved) this.reusedBuffers++;
+    const b = reserved ?? emptyBuffer(gl, target, data.byteLength);
+    gl.bindBuffer(target, b);
     this.queue.push({ target, buffer: b, data: new Uint8Array(data.buffer, data.byteOffset, data.byteLength), sent: 0 });
     this.buffers.push(b);
     this.bytes += data.byteLength;
