@@ -184,9 +184,10 @@ export class Viewer extends EventTarget {
       if (visible && !early && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
     };
     // a worker load hands the mesh over before its edges are found: upload and draw it at once
-    const onMesh = (mesh: MeshData) => {
+    const onMesh = (mesh: MeshData, sealedToCome = false) => {
       if (token !== this.loadToken || this.disposed) return;
       early = mesh;
+      this.sealedWait = sealedToCome ? { until: 0 } : null;
       this.meshData = mesh;
       clearTimeout(timer);
       this.progress.hide();
@@ -198,9 +199,14 @@ export class Viewer extends EventTarget {
     const onSizes = (sizes: MeshSizes) => {
       if (token === this.loadToken && !this.disposed) this.renderer?.reserveBuffers(sizes);
     };
-    const job = loadMesh(source, label, { signal: abort.signal, onProgress, onMesh, onSizes }).then(
+    // the verdict a heavy first frame may be waiting for (see sealedWaitMs): the next tick draws it
+    const onSealed = () => {
+      if (token === this.loadToken) this.sealedWait = null;
+    };
+    const job = loadMesh(source, label, { signal: abort.signal, onProgress, onMesh, onSealed, onSizes }).then(
       (r) => {
         if (token !== this.loadToken || this.disposed) return;
+        this.sealedWait = null;
         // a worker load's mesh is up already and its edges just came; any other load uploads now
         const edgesCame = early === r.mesh;
         if (edgesCame) this.renderer?.edgesChanged();
@@ -264,6 +270,19 @@ export class Viewer extends EventTarget {
    */
   deferAbove = 150_000;
 
+  /**
+   * How long (ms) a mesh's first frame, when it is a heavy one (see deferAbove) and the GPU draws in
+   * software, may wait once the mesh is on the GPU for the edge worker's word on whether the
+   * surface is sealed, when that is still to come. A sealed surface is drawn with its faces turned
+   * away culled, which under SwiftShader takes about 0.2 s off a million-triangle frame; the word
+   * mostly comes while the mesh uploads, and when it does not, within a few tens of milliseconds.
+   * A hardware GPU draws that frame in milliseconds, culled or not: it does not wait.
+   */
+  sealedWaitMs = 100;
+
+  /** The first frame of the mesh just loaded waits for its sealed verdict (until: the deadline, 0 = not started). */
+  private sealedWait: { until: number } | null = null;
+
   /** A load shows its progress box once it has taken this long (ms): quick loads show none. */
   progressDelay = 300;
 
@@ -323,6 +342,14 @@ export class Viewer extends EventTarget {
     // programs are compiled meanwhile, and the load draws when it lands
     if (!r.hasMesh && this.loading) return;
     if (r.frameCost(views) < this.deferAbove) return this.render();
+    if (this.sealedWait && r.software) {
+      // a heavy first frame drawn in software: give the sealed verdict its moment (the ticks go on
+      // meanwhile, and the first after it comes draws)
+      const now = performance.now();
+      this.sealedWait.until ||= now + this.sealedWaitMs;
+      if (now < this.sealedWait.until) return this.schedule();
+      this.sealedWait = null;
+    }
     this.dirty = false;
     this.drawing(() => r.drawDeferred(views, width, height, this.animationTime(), window.devicePixelRatio || 1));
     this.schedule();
@@ -413,9 +440,9 @@ export class Viewer extends EventTarget {
   }
 
   /** Testing and teaching aids: compile every variant; count compiles; compile with patched files. */
-  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number; autoCulled: number; reusedBuffers: number } {
+  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number; autoCulled: number; reusedBuffers: number; software: boolean } {
     const r = this.renderer;
-    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0, autoCulled: r?.autoCulled ?? 0, reusedBuffers: r?.reusedBuffers ?? 0 };
+    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0, autoCulled: r?.autoCulled ?? 0, reusedBuffers: r?.reusedBuffers ?? 0, software: r?.software ?? false };
   }
   compileAllVariants(): number {
     return this.renderer?.compileAll() ?? 0;

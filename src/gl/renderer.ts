@@ -53,6 +53,26 @@ export class Renderer {
     this.fenceNow('startup');
   }
 
+  private softwareGpu: boolean | undefined;
+
+  /**
+   * Whether this context draws in software (SwiftShader, llvmpipe, Windows' WARP), where a million
+   * triangles take a good part of a second to draw and work saved on the GPU is worth a short wait.
+   * From the renderer's name (Chrome masks it unless asked through WEBGL_debug_renderer_info).
+   */
+  get software(): boolean {
+    if (this.softwareGpu === undefined) {
+      const gl = this.gl;
+      let name = String(gl.getParameter(gl.RENDERER) ?? '');
+      if (/^webkit webgl$/i.test(name)) {
+        const info = gl.getExtension('WEBGL_debug_renderer_info');
+        if (info) name = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? name);
+      }
+      this.softwareGpu = /swiftshader|llvmpipe|softpipe|basic render driver|software/i.test(name);
+    }
+    return this.softwareGpu;
+  }
+
   /** How many programs were compiled and linked so far. */
   get compiles(): number {
     return this.cache.compiles;

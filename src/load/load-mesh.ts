@@ -56,9 +56,12 @@ export interface LoadOptions {
   onProgress?: (stage: 'fetch' | 'parse', loaded: number, total: number) => void;
   /**
    * Called, for a load in the worker, as soon as the mesh can be drawn: its polygon edges are still
-   * being found (empty until the load resolves, which fills them in).
+   * being found (empty until the load resolves, which fills them in). `sealedToCome`: whether the
+   * surface is sealed is not known yet either, and `onSealed` will tell.
    */
-  onMesh?: (mesh: MeshData) => void;
+  onMesh?: (mesh: MeshData, sealedToCome: boolean) => void;
+  /** Called when a mesh already handed to `onMesh` is found sealed or not (`mesh.sealed` is set). */
+  onSealed?: (sealed: boolean) => void;
   /** Called, for a large file loaded in the worker, with the sizes its counts announce (see MeshSizes). */
   onSizes?: (sizes: MeshSizes) => void;
 }
@@ -109,7 +112,7 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
  * cannot be found fail nothing but the wireframe: the load ends with the mesh and a warning.
  */
 function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOptions): Promise<LoadedMesh> {
-  const { signal, onProgress, onMesh } = opts;
+  const { signal, onProgress, onMesh, onSealed } = opts;
   return new Promise((resolve, reject) => {
     const workers: Worker[] = [];
     const stop = () => workers.forEach((w) => w.terminate());
@@ -146,7 +149,10 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
       if ('sealed' in r) {
         // what the renderer reads at each draw: a mesh already shown is culled from its next frame on
         sealed = r.sealed;
-        if (mesh) mesh.mesh.sealed = sealed;
+        if (mesh) {
+          mesh.mesh.sealed = sealed;
+          onSealed?.(sealed);
+        }
         return;
       }
       if (!('edges' in r)) return;
@@ -174,7 +180,7 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
       // edges that came first are in the mesh before it is drawn (which is then culled at once, where it is closed)
       if (edges !== null && typeof edges !== 'string') addEdges(mesh.mesh, edges);
       else if (sealed !== null) mesh.mesh.sealed = sealed;
-      onMesh?.(mesh.mesh);
+      onMesh?.(mesh.mesh, sealed === null && edges === null);
       settle();
     };
     const failed = (message: string, line = 0) => {

@@ -284,6 +284,66 @@ test('the edge worker says the surface is sealed before it sends the edges: a me
   expect(r.stats).toMatchObject({ faces: 40000, edges: 80000, sealed: true });
 });
 
+/**
+ * Loads the torus (40,000 quads) with its first frame counted as a heavy one (deferAbove = 0) and
+ * `waitMs` as the viewer's sealedWaitMs; once the mesh reply is delivered, `window.signal('late')`
+ * is sent `lateMs` later. Returns the delivery order (with 'frame' for each torus frame), each
+ * frame's culling and the time from the mesh's delivery to the first frame.
+ */
+async function loadTorusWaiting(page: Page, waitMs: number, lateMs: number) {
+  return page.evaluate(async ([waitMs, lateMs]) => {
+    const v = (window as any).shadingLab.viewer;
+    const w = window as any;
+    v.deferAbove = 0;
+    v.sealedWaitMs = waitMs;
+    w.hold();
+    const culled: number[] = [];
+    let meshAt = 0;
+    let firstAt = 0;
+    const poll = setInterval(() => {
+      if (!w.order.includes('mesh')) return;
+      clearInterval(poll);
+      meshAt = performance.now();
+      setTimeout(() => w.signal('late'), lateMs);
+    }, 1);
+    v.addEventListener('frame', () => {
+      if (!v.showsMesh || v.meshData?.stats.faces !== 40000) return;
+      firstAt ||= performance.now();
+      culled.push(v.renderStats.autoCulled);
+      w.order.push('frame');
+      w.signal('frame');
+    });
+    await v.load('torus-200.off');
+    await v.ready();
+    return { order: w.order, culled, waited: firstAt - meshAt, software: v.renderStats.software, stats: v.stats };
+  }, [waitMs, lateMs] as const);
+}
+
+test('drawn in software, a heavy first frame waits for the sealed verdict that is still to come, and is culled', async ({ page }) => {
+  // the verdict comes 300 ms after the mesh, well after its upload, and the edges (which would tell
+  // it too) after the frame; the frame may wait 5 s for the verdict
+  await holdReplies(page, { sealed: 'late', edges: 'frame' });
+  await openWithTorus(page);
+  const r = await loadTorusWaiting(page, 5000, 300);
+  expect(r.software).toBe(true); // SwiftShader
+  expect(r.order.slice(0, 3)).toEqual(['mesh', 'sealed true', 'frame']);
+  expect(r.culled).toEqual([1]);
+  expect(r.waited).toBeGreaterThanOrEqual(290);
+  expect(r.stats).toMatchObject({ faces: 40000, sealed: true });
+});
+
+test('a heavy first frame waits for the sealed verdict no longer than sealedWaitMs, then is drawn unculled', async ({ page }) => {
+  // the verdict (and the edges, which would tell it too) are held until the frame is shown: the
+  // frame must not wait for them beyond 600 ms (without the wait it is shown about 0.2 s after the mesh)
+  await holdReplies(page, { sealed: 'frame', edges: 'frame' });
+  await openWithTorus(page);
+  const r = await loadTorusWaiting(page, 600, 0);
+  expect(r.order.slice(0, 3)).toEqual(['mesh', 'frame', 'sealed true']);
+  expect(r.culled).toEqual([0]);
+  expect(r.waited).toBeGreaterThanOrEqual(590);
+  expect(r.stats).toMatchObject({ faces: 40000, sealed: true });
+});
+
 test('a large mesh\'s edges are found by a second worker; when they come before the mesh, its first frame is already culled', async ({ page }) => {
   // every mesh message waits until some worker has sent edges: the order a fast edge worker gives
   await holdReplies(page, { mesh: 'edges' });
