@@ -135,10 +135,13 @@ const firstUrls = {
   firstThree: `${base}bench/pages/three.html#model=/bench/generated/ico-1m.off`,
 };
 const firstRuns = Object.fromEntries(Object.keys(firstUrls).map((k) => [k, []]));
-for (let i = 0; i < (quick ? 2 : 4); i++) for (const [k, url] of Object.entries(firstUrls)) firstRuns[k].push(await firstFrame(url)); // interleaved
+// 9 navigations each: the time of one varies by a fifth or more on this machine; the ratio is the
+// median of the per-round ratios (each round opens the three pages one after the other)
+for (let i = 0; i < (quick ? 2 : 9); i++) for (const [k, url] of Object.entries(firstUrls)) firstRuns[k].push(await firstFrame(url)); // interleaved
 for (const [k, runs] of Object.entries(firstRuns)) {
   const t = runs.map((r) => r.ms).sort((a, b) => a - b);
-  browserRows[k] = { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], longest: Math.max(...runs.map((r) => r.longest)), each: runs.map((r) => r.longest), culled: runs.filter((r) => r.culled).length };
+  const ratios = runs.map((r, i) => r.ms / firstRuns.firstRaw[i].ms).sort((a, b) => a - b);
+  browserRows[k] = { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], ratio: ratios[ratios.length >> 1], longest: Math.max(...runs.map((r) => r.longest)), each: runs.map((r) => r.longest), culled: runs.filter((r) => r.culled).length };
 }
 console.log('  first frames done');
 
@@ -259,11 +262,11 @@ out(`| three.js MeshPhongMaterial | ${f(b.threePhong)} | ${x(b.threePhong, b.raw
 out(`| ours, compare layout, 4 panes of the 100k mesh, light moved every frame | ${f(b.grid)} | ${(1000 / b.grid.median).toFixed(1)} frames/s |`);
 out(`| three.js wireframe: true | ${f(b.threeWire)} | ${x(b.threeWire, b.raw).toFixed(2)}x (${x(b.threeWire, b.threePhong).toFixed(2)}x its solid frame) |`);
 out('');
-out('| first frame after navigation, 1M OFF | time | vs raw page | longest main-thread task |');
+out('| first frame after navigation, 1M OFF | time | vs raw page: median of per-round ratios (ratio of medians) | longest main-thread task |');
 out('|---|---|---|---|');
 out(`| raw: fetch + minimal scanner + upload + constant-colour draw | ${f(b.firstRaw)} | 1.00x | ${b.firstRaw.longest.toFixed(0)} ms |`);
-out(`| ours (worker parse, Phong) | ${f(b.firstOurs)} | ${x(b.firstOurs, b.firstRaw).toFixed(2)}x | ${b.firstOurs.longest.toFixed(0)} ms |`);
-out(`| three.js + split-based parse | ${f(b.firstThree)} | ${x(b.firstThree, b.firstRaw).toFixed(2)}x | ${b.firstThree.longest.toFixed(0)} ms |`);
+out(`| ours (worker parse, Phong) | ${f(b.firstOurs)} | ${b.firstOurs.ratio.toFixed(2)}x (${x(b.firstOurs, b.firstRaw).toFixed(2)}x) | ${b.firstOurs.longest.toFixed(0)} ms |`);
+out(`| three.js + split-based parse | ${f(b.firstThree)} | ${b.firstThree.ratio.toFixed(2)}x (${x(b.firstThree, b.firstRaw).toFixed(2)}x) | ${b.firstThree.longest.toFixed(0)} ms |`);
 out('');
 out(`Longest main-thread task per navigation of ours: ${b.firstOurs.each.map((t) => t.toFixed(0)).join(', ')} ms. Its first frame was culled (the edges, found by a second worker, came before its draw) in ${b.firstOurs.culled} of ${b.firstOurs.each.length} navigations. While the light is dragged on the loaded 1M mesh (5 moves, ${b.dragTasks.frameMs.toFixed(0)} ms a frame): longest task ${b.dragTasks.longest.toFixed(0)} ms.`);
 const bpt = b.switching.surfaceBytes / b.switching.triangles;
@@ -277,7 +280,7 @@ const target = (ok, text) => out(`${ok ? 'PASS' : 'FAIL'}  ${text}`);
 target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (rounds interleaved): 1M ${r1m.ratio.toFixed(2)}x, 4M ${r4m.ratio.toFixed(2)}x`);
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
-target(x(b.firstOurs, b.firstRaw) <= 1.1, `first frame ≤ 1.1x the minimal page: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x`);
+target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(2)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled)`);
 target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(2)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count

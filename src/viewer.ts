@@ -165,7 +165,8 @@ export class Viewer extends EventTarget {
   private startLoad(source: MeshSource, name?: string, model?: string): Promise<void> {
     const label = name ?? (typeof source === 'string' ? source.split('/').pop()! : source instanceof File ? source.name : 'model.off');
     const token = ++this.loadToken;
-    this.abort?.abort();
+    this.abort?.abort(); // (its workers stop: a verdict the shown mesh waited for will not come)
+    this.sealedWait = null;
     const abort = (this.abort = new AbortController());
     // the bar appears only for loads that take a while (progressDelay), then follows the download
     let last: [string, number | null] = [`Loading ${label}…`, null];
