@@ -264,49 +264,41 @@ test('the edge worker says the surface is sealed before it sends the edges: a me
   // the mesh waits for the `sealed` message, and the edges wait until the mesh's first frame is drawn
   await holdReplies(page, { mesh: 'sealed', edges: 'frame' });
   await openWithTorus(page);
-  const r = await page.evaluate(async () => {
-    const v = (window as any).shadingLab.viewer;
-    const w = window as any;
-    w.hold();
-    const culled: number[] = [];
-    v.addEventListener('frame', () => {
-      if (!v.showsMesh || v.meshData?.stats.faces !== 40000) return;
-      culled.push(v.renderStats.autoCulled);
-      w.order.push('frame');
-      w.signal('frame');
-    });
-    await v.load('torus-200.off');
-    await v.ready();
-    return { order: w.order, culled, stats: v.stats };
-  });
+  const r = await loadTorus(page);
   expect(r.order).toEqual(['sealed true', 'mesh', 'frame', 'edges']);
   expect(r.culled).toEqual([1]);
   expect(r.stats).toMatchObject({ faces: 40000, edges: 80000, sealed: true });
 });
 
 /**
- * Loads the torus (40,000 quads) with its first frame counted as a heavy one (deferAbove = 0) and
- * `waitMs` as the viewer's sealedWaitMs; once the mesh reply is delivered, `window.signal('late')`
- * is sent `lateMs` later. Returns the delivery order (with 'frame' for each torus frame), each
- * frame's culling and the time from the mesh's delivery to the first frame.
+ * Loads the torus (40,000 quads) once holdReplies is armed. With `waitMs`, its first frame counts as
+ * a heavy one (deferAbove = 0) and may wait `waitMs` for the sealed verdict (sealedWaitMs); with
+ * `lateMs`, `window.signal('late')` is sent that long after the mesh reply is delivered. Returns
+ * the delivery order (with 'frame' for each torus frame), each torus frame's culling, how many
+ * frames were drawn in all, the time from the mesh's delivery to the first frame, and the
+ * workers made.
  */
-async function loadTorusWaiting(page: Page, waitMs: number, lateMs: number) {
-  return page.evaluate(async ([waitMs, lateMs]) => {
+async function loadTorus(page: Page, opts: { waitMs?: number; lateMs?: number } = {}) {
+  return page.evaluate(async ({ waitMs, lateMs }) => {
     const v = (window as any).shadingLab.viewer;
     const w = window as any;
-    v.deferAbove = 0;
-    v.sealedWaitMs = waitMs;
+    if (waitMs !== undefined) {
+      v.deferAbove = 0;
+      v.sealedWaitMs = waitMs;
+    }
     w.hold();
     const culled: number[] = [];
+    let frames = 0;
     let meshAt = 0;
     let firstAt = 0;
     const poll = setInterval(() => {
       if (!w.order.includes('mesh')) return;
       clearInterval(poll);
       meshAt = performance.now();
-      setTimeout(() => w.signal('late'), lateMs);
+      if (lateMs !== undefined) setTimeout(() => w.signal('late'), lateMs);
     }, 1);
     v.addEventListener('frame', () => {
+      frames++;
       if (!v.showsMesh || v.meshData?.stats.faces !== 40000) return;
       firstAt ||= performance.now();
       culled.push(v.renderStats.autoCulled);
@@ -315,8 +307,9 @@ async function loadTorusWaiting(page: Page, waitMs: number, lateMs: number) {
     });
     await v.load('torus-200.off');
     await v.ready();
-    return { order: w.order, culled, waited: firstAt - meshAt, software: v.renderStats.software, stats: v.stats };
-  }, [waitMs, lateMs] as const);
+    clearInterval(poll);
+    return { order: w.order, culled, frames, waited: firstAt - meshAt, made: w.workersMade, software: v.renderStats.software, stats: v.stats };
+  }, opts);
 }
 
 test('drawn in software, a heavy first frame waits for the sealed verdict that is still to come, and is culled', async ({ page }) => {
@@ -324,7 +317,7 @@ test('drawn in software, a heavy first frame waits for the sealed verdict that i
   // it too) after the frame; the frame may wait 5 s for the verdict
   await holdReplies(page, { sealed: 'late', edges: 'frame' });
   await openWithTorus(page);
-  const r = await loadTorusWaiting(page, 5000, 300);
+  const r = await loadTorus(page, { waitMs: 5000, lateMs: 300 });
   expect(r.software).toBe(true); // SwiftShader
   expect(r.order.slice(0, 3)).toEqual(['mesh', 'sealed true', 'frame']);
   expect(r.culled).toEqual([1]);
@@ -337,7 +330,7 @@ test('a heavy first frame waits for the sealed verdict no longer than sealedWait
   // frame must not wait for them beyond 600 ms (without the wait it is shown about 0.2 s after the mesh)
   await holdReplies(page, { sealed: 'frame', edges: 'frame' });
   await openWithTorus(page);
-  const r = await loadTorusWaiting(page, 600, 0);
+  const r = await loadTorus(page, { waitMs: 600 });
   expect(r.order.slice(0, 3)).toEqual(['mesh', 'frame', 'sealed true']);
   expect(r.culled).toEqual([0]);
   expect(r.waited).toBeGreaterThanOrEqual(590);
@@ -348,22 +341,14 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
   // every mesh message waits until some worker has sent edges: the order a fast edge worker gives
   await holdReplies(page, { mesh: 'edges' });
   await openWithTorus(page);
-  const r = await page.evaluate(async () => {
-    const v = (window as any).shadingLab.viewer;
-    const w = window as any;
-    w.hold();
-    const culled: number[] = [];
-    v.addEventListener('frame', () => culled.push(v.renderStats.autoCulled));
-    await v.load('torus-200.off');
-    await v.ready();
-    return { made: w.workersMade, order: w.order, culled, stats: v.stats };
-  });
+  const r = await loadTorus(page);
   expect(r.made).toBe(2);
   // (the edge worker's verdict comes before its edges)
-  expect(r.order).toEqual(['sealed true', 'edges', 'mesh']);
+  expect(r.order).toEqual(['sealed true', 'edges', 'mesh', 'frame']);
   expect(r.stats).toMatchObject({ name: 'torus-200.off', faces: 40000, triangles: 80000, edges: 80000, sealed: true, worker: true });
   // the first frame of the torus culled its faces turned away, and it is the only frame drawn
   expect(r.culled).toEqual([1]);
+  expect(r.frames).toBe(1);
 });
 
 test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
