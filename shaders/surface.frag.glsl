@@ -20,6 +20,7 @@ uniform float uWireHalfWidth; // device pixels
 #endif
 
 #include "lib/scene.glsl"
+#include "lib/eye.glsl"
 
 out vec4 fragColor;
 
@@ -47,7 +48,7 @@ void main() {
 #elif DEBUG_LIGHT
   fragColor = vec4(-uLightDir * 0.5 + 0.5, 1.0); // l towards the light, as a colour
 #elif DEBUG_VIEW
-  fragColor = vec4(normalize(uCameraPos - vWorldPos) * 0.5 + 0.5, 1.0); // e, from inverse(view)
+  fragColor = vec4(eyeDirection() * 0.5 + 0.5, 1.0); // e, the one Phong shading uses
 #elif NEEDS_COLOR
   fragColor = vec4(vColor, 1.0); // lit per vertex, or not lit at all
 #elif UNLIT
@@ -59,7 +60,7 @@ void main() {
 #else
   vec3 albedo = albedoOf(vec3(1.0), n);
 #endif
-  fragColor = vec4(phongIllumination(n, vWorldPos, albedo), 1.0);
+  fragColor = vec4(phongIllumination(n, eyeDirection(), albedo), 1.0);
 #endif
 #if WIRE
   // The wireframe in the surface pass: the distance to each side in pixels is the barycentric

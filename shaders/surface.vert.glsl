@@ -50,7 +50,7 @@ void main() {
   vec3 n = normalize(uNormalMatrix * aNormal);
 #if VERTEX_LIGHTING
   // the illumination model per vertex; Gouraud interpolates the colour, flat keeps the provoking vertex's
-  vColor = phongIllumination(n, world.xyz, albedoOf(aColor.rgb, n));
+  vColor = phongIllumination(n, normalize(uCameraPos - world.xyz), albedoOf(aColor.rgb, n));
 #elif NEEDS_COLOR
   vColor = albedoOf(aColor.rgb, n); // unlit: the surface colour, no light at all
 #endif

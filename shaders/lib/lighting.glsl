@@ -2,7 +2,8 @@
 //   Lf = ρa·La + ρd·Ld·max(−n·l, 0) + ρs·Ls·max(r·e, 0)^s
 // n: unit surface normal; l: unit direction the light travels (from the light towards the surface);
 // r = reflect(l, n), the mirror direction of l about n; e: unit vector from the surface to the eye.
-// Gouraud shading calls it per vertex, Phong shading per fragment: the same function in two stages.
+// Gouraud shading calls it per vertex, Phong shading per fragment: the same function in two stages
+// (e from the vertex's position in the one, from the fragment's pixel in the other: lib/eye.glsl).
 // Variants: BLINN puts max(n·h, 0)^s with h = (−l + e)/|−l + e| (the half vector between the
 // directions towards the light and the eye) in place of max(r·e, 0)^s; TOON quantises the terms.
 
@@ -19,9 +20,8 @@ uniform vec3 uTerms;      // which terms to show (the lab's Figure 2): 1 or 0 fo
 uniform float uToonLevels; // N, the number of diffuse levels of the toon variant
 
 // The scalar factors of the three terms: 1, max(−n·l, 0) and the specular lobe.
-vec3 phongFactors(vec3 n, vec3 worldPos) {
+vec3 phongFactors(vec3 n, vec3 e) {
   vec3 l = uLightDir;
-  vec3 e = normalize(uCameraPos - worldPos);
   float diffuse = max(-dot(n, l), 0.0);
 #if BLINN
   vec3 h = normalize(-l + e);
@@ -43,7 +43,7 @@ vec3 phongFactors(vec3 n, vec3 worldPos) {
 
 // albedo: the surface colour (vertex colour, or white); it tints the ambient and diffuse terms,
 // while the highlight keeps the light's colour, as on a plastic surface.
-vec3 phongIllumination(vec3 n, vec3 worldPos, vec3 albedo) {
-  vec3 f = phongFactors(n, worldPos) * uTerms;
+vec3 phongIllumination(vec3 n, vec3 e, vec3 albedo) {
+  vec3 f = phongFactors(n, e) * uTerms;
   return f.x * uKa * uLa * albedo + f.y * uKd * uLd * albedo + f.z * uKs * uLs;
 }

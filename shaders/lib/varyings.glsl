@@ -2,7 +2,7 @@
 // set-up per triangle, which counts on meshes of a million small triangles).
 #define VERTEX_LIGHTING (GOURAUD || FLAT)
 #define FRAGMENT_LIGHTING (!(GOURAUD || FLAT || UNLIT))
-#define NEEDS_WORLD_POS (FRAGMENT_LIGHTING || DEBUG_VIEW)
+#define NEEDS_WORLD_POS (FACET) // its normal from the position's derivatives (e comes from the pixel: lib/eye.glsl)
 #define NEEDS_NORMAL ((FRAGMENT_LIGHTING || DEBUG_NORMAL) && !FACET)
 #define NEEDS_VERTEX_COLOR (FRAGMENT_LIGHTING && VERTEX_COLOR)
 #define NEEDS_COLOR (VERTEX_LIGHTING || (UNLIT && (VERTEX_COLOR || COLOR_NORMAL)))

@@ -75,3 +75,26 @@ export function frameMatrices(
   const lightDir = vec3.fromValues(-toLight[0], -toLight[1], -toLight[2]);
   return { model, view, proj, viewProj, normalMatrix, cameraPos, lightDir };
 }
+
+/**
+ * e per fragment without a varying: the matrix E with E·(x, y, 1) pointing from the surface seen
+ * at window pixel (x, y) (gl_FragCoord.xy, the viewport at vx, vy, vw, vh) towards the eye, not
+ * normalised. That point lies on the pixel's ray, so the direction to the eye is the ray's, reversed:
+ * the eye minus the ray's point on the far plane. Under a perspective projection that point is an
+ * affine function of (x, y) (its w depends on depth alone), so three pixels fix E exactly.
+ */
+export function eyeRayMatrix(m: Pick<FrameMatrices, 'viewProj' | 'cameraPos'>, vx: number, vy: number, vw: number, vh: number): mat3 {
+  // in float64: E's first two columns are differences of nearby far-plane points
+  const inv = mat4.invert(new Float64Array(16) as unknown as mat4, m.viewProj);
+  if (!inv) return mat3.create();
+  const toEye = (x: number, y: number): vec3 => {
+    const far = vec3.transformMat4(new Float64Array(3) as unknown as vec3, [((x - vx) / vw) * 2 - 1, ((y - vy) / vh) * 2 - 1, 1], inv);
+    return vec3.subtract(far, m.cameraPos, far);
+  };
+  const o = toEye(0, 0);
+  const dx = toEye(1, 0);
+  const dy = toEye(0, 1);
+  vec3.subtract(dx, dx, o);
+  vec3.subtract(dy, dy, o);
+  return mat3.fromValues(dx[0], dx[1], dx[2], dy[0], dy[1], dy[2], o[0], o[1], o[2]);
+}

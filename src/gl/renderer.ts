@@ -1,4 +1,5 @@
-import { modelBeyondNearPlane, type FrameMatrices } from '../camera/orbit';
+import type { mat3 } from 'gl-matrix';
+import { eyeRayMatrix, modelBeyondNearPlane, type FrameMatrices } from '../camera/orbit';
 import type { MeshData, MeshSizes } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants } from '../shading/variants';
@@ -364,7 +365,7 @@ export class Renderer {
     for (const p of panes) {
       gl.viewport(p.x, p.y, p.w, p.h);
       if (many) gl.scissor(p.x, p.y, p.w, p.h);
-      this.drawView(p.settings, p.matrices, p.w, p.h, time, dpr);
+      this.drawView(p.settings, p.matrices, eyeRayMatrix(p.matrices, p.x, p.y, p.w, p.h), p.w, p.h, time, dpr);
     }
     gl.disable(gl.SCISSOR_TEST);
     gl.bindVertexArray(null);
@@ -387,7 +388,7 @@ export class Renderer {
     return mesh.volumeSign > 0 ? gl.BACK : gl.FRONT;
   }
 
-  private drawView(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): void {
+  private drawView(s: Settings, m: FrameMatrices, eyeRay: mat3, width: number, height: number, time: number, dpr: number): void {
     const gl = this.gl;
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LEQUAL);
@@ -408,11 +409,11 @@ export class Renderer {
       gl.enable(gl.POLYGON_OFFSET_FILL);
       gl.polygonOffset(1, 1);
     }
-    if (wire !== 'only') this.drawSurface(s, m, time, dpr);
+    if (wire !== 'only') this.drawSurface(s, m, eyeRay, time, dpr);
     else if (!s.backedges) {
       // hidden-line removal: the surface in the depth buffer only
       gl.colorMask(false, false, false, false);
-      this.drawSurface({ ...s, wire: 'off' }, m, time, dpr);
+      this.drawSurface({ ...s, wire: 'off' }, m, eyeRay, time, dpr);
       gl.colorMask(true, true, true, true);
     }
     gl.disable(gl.POLYGON_OFFSET_FILL);
@@ -422,12 +423,12 @@ export class Renderer {
     }
   }
 
-  private drawSurface(s: Settings, m: FrameMatrices, time: number, dpr: number): void {
+  private drawSurface(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
     const gl = this.gl;
     const buffers = this.buffers!;
     const p = this.cache.get(VERT, FRAG, surfaceDefines(s, !!this.mesh?.fileColors));
     gl.useProgram(p.program);
-    setUniforms(gl, p, s, m, time, this.mesh?.radius ?? 1);
+    setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1);
     if (s.wire === 'overlay' && buffers.triangleCount > 0) {
       this.pull ??= new PullBuffers(gl, this.mesh!);
       this.pull.bind(s.colors);
@@ -563,7 +564,7 @@ const TERMS: Record<Settings['term'], [number, number, number]> = {
   total: [1, 1, 1], ambient: [1, 0, 0], diffuse: [0, 1, 0], specular: [0, 0, 1],
 };
 
-function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices, time: number, radius: number): void {
+function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, radius: number): void {
   gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
   gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
   gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
@@ -577,6 +578,7 @@ function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: Fra
   gl.uniform1f(p.uniform('uShininess'), s.shininess);
   gl.uniform3fv(p.uniform('uLightDir'), m.lightDir);
   gl.uniform3fv(p.uniform('uCameraPos'), m.cameraPos);
+  gl.uniformMatrix3fv(p.uniform('uEyeRay'), false, eyeRay);
   gl.uniform3fv(p.uniform('uTerms'), TERMS[s.term]);
   gl.uniform1f(p.uniform('uToonLevels'), Math.max(2, s.toon));
   gl.uniform1f(p.uniform('uTime'), time);

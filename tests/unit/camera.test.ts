@@ -1,0 +1,34 @@
+import { describe, expect, it } from 'vitest';
+import { vec3, vec4 } from 'gl-matrix';
+import { defaultSettings } from '../../src/settings';
+import { eyeRayMatrix, frameMatrices } from '../../src/camera/orbit';
+
+describe('eye ray (e per fragment from its pixel)', () => {
+  // world points projected forward with viewProj to window coordinates: E·(x, y, 1) must point
+  // from each point towards the eye, whatever the point's depth
+  const cases = [
+    { cam: [0, 0, 3], viewport: [0, 0, 1024, 768] },
+    { cam: [35, -20, 2.2], viewport: [512, 0, 512, 384] }, // a pane of the compare layout
+    { cam: [-120, 60, 5], viewport: [10, 300, 300, 700] }, // portrait, offset
+  ] as const;
+  for (const { cam, viewport } of cases) {
+    it(`cam ${cam.join(',')}, viewport ${viewport.join(',')}`, () => {
+      const [vx, vy, vw, vh] = viewport;
+      const s = { ...defaultSettings(), cam: [...cam] as [number, number, number], scale: [1.4, 0.7, 1] as [number, number, number] };
+      const m = frameMatrices(s, { center: [0.3, -0.2, 0.1], radius: 2 }, vw / vh);
+      const E = eyeRayMatrix(m, vx, vy, vw, vh);
+      let checked = 0;
+      for (const p of [[0, 0, 0], [0.9, 0.1, -0.3], [-0.5, 0.6, 0.7], [0.2, -0.95, 0.1], [1.3, 0.4, -0.6]] as const) {
+        const clip = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], m.viewProj);
+        if (clip[3] <= 0) continue;
+        const x = vx + ((clip[0] / clip[3] + 1) / 2) * vw;
+        const y = vy + ((clip[1] / clip[3] + 1) / 2) * vh;
+        const e = vec3.normalize(vec3.create(), [E[0] * x + E[3] * y + E[6], E[1] * x + E[4] * y + E[7], E[2] * x + E[5] * y + E[8]]);
+        const want = vec3.normalize(vec3.create(), vec3.subtract(vec3.create(), m.cameraPos, p as unknown as vec3));
+        for (let i = 0; i < 3; i++) expect(e[i]).toBeCloseTo(want[i], 5);
+        checked++;
+      }
+      expect(checked).toBeGreaterThanOrEqual(4);
+    });
+  }
+});
