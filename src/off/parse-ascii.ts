@@ -64,21 +64,7 @@ export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSe
 
 /** The ASCII vertex and face records. */
 export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts, warnings: WarningSet): RawMesh {
-  const v = parseAsciiVertices(s, layout, counts, warnings);
-  return { ...v, ...parseAsciiFaces(s, counts.nv, counts.nf, v, warnings) };
-}
-
-/** The vertex records, and what reading them tells about the faces' (see parseAsciiFaces). */
-export type VertexPart = Omit<RawMesh, 'faceStarts' | 'faceIndices' | 'faceColors'> & {
-  /** Records are not one per line: nothing can be read from "the rest of a line". */
-  stream: boolean;
-};
-
-export type FacePart = Pick<RawMesh, 'faceStarts' | 'faceIndices' | 'faceColors'>;
-
-/** The vertex records: `nv` of them from the scanner's position. */
-export function parseAsciiVertices(s: Scanner, layout: VertexLayout, counts: Counts, warnings: WarningSet): VertexPart {
-  const { nv } = counts;
+  const { nv, nf } = counts;
   const dim = layout.dim;
   const need = dim + (layout.normal ? 3 : 0) + (layout.texcoord ? 2 : 0);
   const positions = zeroed(Float32Array, nv * 3);
@@ -173,17 +159,7 @@ export function parseAsciiVertices(s: Scanner, layout: VertexLayout, counts: Cou
     }
   }
 
-  return { positions, base, vertexCount: nv, vertexColors: colors, vertexNormals: normals, badVertex, stream };
-}
-
-/**
- * The face records: `nf` of them from the scanner's position, then anything left (a warning).
- * `v`: what the vertex records said (vertices with nan/inf drop their faces; in stream mode no
- * face colour is read from the rest of a line).
- */
-export function parseAsciiFaces(s: Scanner, nv: number, nf: number, v: Pick<VertexPart, 'badVertex' | 'stream'>, warnings: WarningSet): FacePart {
-  const { badVertex, stream } = v;
-  const line = new Float64Array(32);
+  // faces
   let cap = Math.max(nf * 3, 16);
   let indices = zeroed(Uint32Array, cap);
   let len = 0;
@@ -255,9 +231,15 @@ export function parseAsciiFaces(s: Scanner, nv: number, nf: number, v: Pick<Vert
     warnings.add('trailing', line0, () => `${extra >= 1e6 ? 'over a million' : extra} tokens after the last face ignored`);
   }
   return {
+    positions,
+    base,
+    vertexCount: nv,
     faceStarts: kept === nf ? starts : starts.slice(0, kept + 1),
     faceIndices: len === indices.length ? indices : indices.slice(0, len),
+    vertexColors: colors,
     faceColors: faceColors && kept < nf ? faceColors.slice(0, kept * 4) : faceColors,
+    vertexNormals: normals,
+    badVertex,
   };
 }
 

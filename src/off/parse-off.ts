@@ -2,7 +2,7 @@ import { OffParseError } from './off-error';
 import { type OffMesh, WarningSet } from './off-mesh';
 import { Scanner } from './scanner';
 import { readHeader, type VertexLayout } from './header';
-import { parseAsciiFaces, parseAsciiVertices, readCount, readCounts, type Counts, type FacePart, type RawMesh, type VertexPart } from './parse-ascii';
+import { parseAsciiBody, readCount, readCounts, type RawMesh } from './parse-ascii';
 import { parseBinaryBody } from './parse-binary';
 
 /**
@@ -10,136 +10,25 @@ import { parseBinaryBody } from './parse-binary';
  * Pure: runs in Node and in a worker. Throws OffParseError with a 1-based line.
  */
 export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
-  const bytes: Uint8Array =
+  let bytes: Uint8Array =
     typeof input === 'string' ? new TextEncoder().encode(input) : input instanceof Uint8Array ? input : new Uint8Array(input);
-  return finishOff(parseOffVertices(bytes));
-}
-
-/**
- * The first half of parseOff: the header, the counts and (ASCII) the vertex records; finishOff
- * reads the faces after them, or takes faces parsed elsewhere from the same bytes (parseOffFaces,
- * at the place planFaceSection found), where `splitOk` says that place is right.
- */
-export interface OffHead {
-  bytes: Uint8Array;
-  s: Scanner;
-  keyword: string;
-  warnings: WarningSet;
-  /** A binary file, parsed whole already. */
-  raw?: RawMesh;
-  counts?: Counts;
-  vertices?: VertexPart;
-  splitOk: boolean;
-}
-
-export function parseOffVertices(bytes: Uint8Array, section?: FaceSection): OffHead {
   const warnings = new WarningSet();
   const s = new Scanner(bytes, bomLength(bytes));
   const layout = readHeader(s, warnings);
+  let raw: RawMesh;
   if (layout.binary) {
     // the binary data starts after the first line break that follows BINARY (a comment may sit before it)
     let p = s.pos;
     while (p < bytes.length && bytes[p] !== 10 && bytes[p] !== 13) p++;
     if (p >= bytes.length) throw new OffParseError(s.line, 'BINARY header without data after it');
     p += bytes[p] === 13 && bytes[p + 1] === 10 ? 2 : 1;
-    const raw = parseBinaryBody(bytes, p, layout, s.line, warnings);
-    return { bytes, s, keyword: layout.keyword, warnings, raw, splitOk: false };
+    raw = parseBinaryBody(bytes, p, layout, s.line, warnings);
+  } else {
+    const counts = readCounts(s, layout, warnings);
+    raw = parseAsciiBody(s, layout, counts, warnings);
   }
-  const counts = readCounts(s, layout, warnings);
-  const vertices = parseAsciiVertices(s, layout, counts, warnings);
-  // faces parsed apart are the ones read here next only when they start where the vertex records end
-  // and need nothing these said (no vertex dropped its faces, records one per line)
-  const splitOk = !!section && counts.nv === section.nv && counts.nf === section.nf && !vertices.stream && !vertices.badVertex &&
-    s.skip() && s.lineStart === section.start && s.line === section.line;
-  return { bytes, s, keyword: layout.keyword, warnings, counts, vertices, splitOk };
-}
-
-/** The faces parsed apart (parseOffFaces), or none: they are read from the head's scanner. */
-export function finishOff(head: OffHead, faces?: ParsedFaces): OffMesh {
-  let raw = head.raw;
-  let warnings = head.warnings.list();
-  if (!raw) {
-    const { counts, vertices } = head as Required<OffHead>;
-    if (faces && !head.splitOk) throw new Error('faces parsed apart from a place that is not where the vertex records end');
-    raw = { ...vertices, ...(faces ? faces.faces : parseAsciiFaces(head.s, counts.nv, counts.nf, vertices, head.warnings)) };
-    warnings = faces ? [...warnings, ...faces.warnings] : head.warnings.list();
-  }
-  const out = finish(raw, head.keyword, !!head.raw, warnings);
-  head.bytes = new Uint8Array(0);
-  return out;
-}
-
-/** Where an ASCII file's face records start: the byte that starts their first line, and its line number. */
-export interface FaceSection {
-  start: number;
-  line: number;
-  nv: number;
-  nf: number;
-}
-
-/**
- * Where the face records start if each vertex record is one line, found by counting lines (the
- * system's byte search, not the parse): for a second thread to parse the faces while this one
- * parses the vertices. Trusts nothing: parseOffVertices says whether the faces really start
- * there (a record split over lines, a vertex on the counts line: they do not, and the faces are
- * then read in the ordinary way). Undefined for a binary or broken header, or no face.
- */
-export function planFaceSection(bytes: Uint8Array): FaceSection | undefined {
-  let nv: number, nf: number;
-  let s: Scanner;
-  try {
-    s = new Scanner(bytes, bomLength(bytes));
-    const layout = readHeader(s, new WarningSet());
-    if (layout.binary) return undefined;
-    ({ nv, nf } = readCounts(s, layout, new WarningSet()));
-  } catch {
-    return undefined;
-  }
-  if (nf === 0) return undefined;
-  const n = bytes.length;
-  // the vertex records start on the line after the counts
-  let p = bytes.indexOf(10, s.pos);
-  if (p < 0) return undefined;
-  p++;
-  let line = s.line + 1;
-  let found = 0;
-  for (;;) {
-    let q = p;
-    while (q < n && isSpace(bytes[q])) q++;
-    if (q >= n) return undefined;
-    const c = bytes[q];
-    const data = c !== 10 && c !== 13 && c !== 35;
-    if (data && found === nv) return { start: p, line, nv, nf };
-    if (data) found++;
-    const eol = bytes.indexOf(10, q);
-    if (eol < 0) return undefined;
-    p = eol + 1;
-    line++;
-  }
-}
-
-function isSpace(c: number): boolean {
-  return c === 32 || c === 9 || c === 11 || c === 12;
-}
-
-/** Face records parsed apart: the arrays, and their warnings as parseOff words them. */
-export interface ParsedFaces {
-  faces: FacePart;
-  warnings: string[];
-}
-
-/**
- * The face records of an ASCII file alone: `section` is the file from the start of the faces'
- * first line (planFaceSection's `start`), which is line `line`. Errors and warnings carry the
- * file's own line numbers and columns, as parseOff's do.
- */
-export function parseOffFaces(section: Uint8Array, line: number, nv: number, nf: number): ParsedFaces {
-  const s = new Scanner(section, 0);
-  s.line = line;
-  s.tokLine = line;
-  const warnings = new WarningSet();
-  const faces = parseAsciiFaces(s, nv, nf, { badVertex: undefined, stream: false }, warnings);
-  return { faces, warnings: warnings.list() };
+  bytes = new Uint8Array(0);
+  return finish(raw, layout.keyword, layout.binary, warnings);
 }
 
 /** The length of a UTF-8 byte order mark at the start (3), or 0. */
@@ -170,7 +59,7 @@ export function peekCounts(head: Uint8Array): { layout: VertexLayout; nv: number
  * float64), so the shift left to do is within the mesh's own extent and float32 keeps its precision
  * even for a mesh far from the origin.
  */
-function finish(raw: RawMesh, header: string, binary: boolean, warnings: string[]): OffMesh {
+function finish(raw: RawMesh, header: string, binary: boolean, warnings: WarningSet): OffMesh {
   const positions = raw.positions;
   const nv = raw.vertexCount;
   const min = [Infinity, Infinity, Infinity];
@@ -205,7 +94,7 @@ function finish(raw: RawMesh, header: string, binary: boolean, warnings: string[
     vertexNormals: raw.vertexNormals,
     vertexCount: nv,
     faceCount: raw.faceStarts.length - 1,
-    warnings,
+    warnings: warnings.list(),
     header,
     binary,
   };
