@@ -18,7 +18,10 @@ function isSpace(c: number): boolean {
 }
 
 export class Scanner {
-  readonly bytes: Uint8Array;
+  /** The bytes read (so far: see AsciiBody, which reads a file as it comes in). */
+  bytes: Uint8Array;
+  /** The whole file's length, for checks against what is left of it. */
+  total: number;
   pos: number;
   /** 1-based line of `pos`. */
   line = 1;
@@ -34,6 +37,7 @@ export class Scanner {
 
   constructor(bytes: Uint8Array, start = 0) {
     this.bytes = bytes;
+    this.total = bytes.length;
     this.pos = start;
   }
 
