@@ -55,238 +55,172 @@ export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSe
   // Every vertex needs at least "0 0 0\n" (6 bytes) and every face "1 0\n" (4 bytes, though only
   // faces of 3 or more are drawn): refuse impossible counts before allocating anything (a 60-byte
   // file may claim 2^64-1 vertices), so allocations stay within a few times the file size.
-  const left = s.total - s.pos + 1;
+  const left = s.bytes.length - s.pos + 1;
   if (nv * 6 + nf * 4 > left) {
     throw new OffParseError(line, `the counts ${nv} vertices and ${nf} faces cannot fit in the ${left - 1} bytes that follow (a vertex takes at least 6 bytes, a face 4): the file is truncated or the counts are wrong`);
   }
   return { nv, nf, line };
 }
 
-/** The ASCII vertex and face records, all at once. */
+/** The ASCII vertex and face records. */
 export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts, warnings: WarningSet): RawMesh {
-  return new AsciiBody(s, layout, counts, warnings).step(true)!;
-}
-
-/**
- * The ASCII vertex and face records, read as the file's bytes come in: each step reads the records
- * that start within the scanner's bytes so far (which the caller ends just after a line break, so
- * that no number is cut), and the last, `final` one, the rest with the end-of-file checks. Given
- * all the bytes at once (parseAsciiBody), it is the whole parse. A step that throws before the
- * final one may have met a record cut short (one spread over lines): the caller then parses the
- * whole file again once it is here (see parseOffInPieces).
- */
-export class AsciiBody {
-  private readonly nv: number;
-  private readonly nf: number;
-  private readonly dim: number;
-  private readonly need: number;
-  private readonly line = new Float64Array(32);
-  private readonly positions: Float32Array;
-  private readonly base: [number, number, number] = [0, 0, 0];
-  private readonly normals?: Float32Array;
-  private colors?: Float32Array;
-  private badVertex?: Uint8Array;
+  const { nv, nf } = counts;
+  const dim = layout.dim;
+  const need = dim + (layout.normal ? 3 : 0) + (layout.texcoord ? 2 : 0);
+  const positions = zeroed(Float32Array, nv * 3);
+  const base: [number, number, number] = [0, 0, 0];
+  const normals = layout.normal ? zeroed(Float32Array, nv * 3) : undefined;
+  let colors = layout.color ? zeroed(Float32Array, nv * 4) : undefined;
+  let badVertex: Uint8Array | undefined;
+  const line = new Float64Array(32);
   // Stream mode: records are not one per line (e.g. the whole file on one line), so nothing can be
   // read from "the rest of the line"; every record is a fixed number of tokens.
-  private stream = false;
-  private prevLine = -1;
-  private i = 0;
-  // the faces, once the vertices are read
-  private faces?: { cap: number; indices: Uint32Array; len: number; starts: Uint32Array; faceColors?: Float32Array; kept: number };
-  private f = 0;
+  let stream = false;
+  let prevLine = -1;
 
-  constructor(private readonly s: Scanner, private readonly layout: VertexLayout, counts: Counts, private readonly warnings: WarningSet) {
-    this.nv = counts.nv;
-    this.nf = counts.nf;
-    this.dim = layout.dim;
-    this.need = layout.dim + (layout.normal ? 3 : 0) + (layout.texcoord ? 2 : 0);
-    this.positions = zeroed(Float32Array, this.nv * 3);
-    this.normals = layout.normal ? zeroed(Float32Array, this.nv * 3) : undefined;
-    this.colors = layout.color ? zeroed(Float32Array, this.nv * 4) : undefined;
-  }
-
-  /** Reads on; the mesh once every record is read and `final`, else null. */
-  step(final: boolean): RawMesh | null {
-    if (this.i < this.nv && !this.readVertices(final)) return null;
-    if (!this.faces) {
-      const cap = Math.max(this.nf * 3, 16);
-      this.faces = { cap, indices: zeroed(Uint32Array, cap), len: 0, starts: zeroed(Uint32Array, this.nf + 1), kept: 0 };
-    }
-    if (this.f < this.nf && !this.readFaces(final)) return null;
-    if (!final) return null;
-    return this.finish();
-  }
-
-  /** True once all vertex records are read. */
-  private readVertices(final: boolean): boolean {
-    const { s, layout, warnings, nv, dim, need, line, positions, base, normals } = this;
-    let { colors, badVertex, stream, prevLine, i } = this;
-    try {
-      for (; i < nv; i++) {
-        if (!s.skip()) {
-          if (!final) break; // the next record has not come yet
-          throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}`);
-        }
-        let n = -2;
-        if (!stream && s.line !== prevLine) {
-          const save = s.pos;
-          n = s.readLine(line);
-          if (n < 0 || n < need) {
-            // a non-number on the line, or a record split across lines: read it token by token
-            s.pos = save;
-            n = -2;
-          } else if (n > need + 4) {
-            stream = true;
-            s.pos = save;
-            n = -2;
-          }
-        }
-        if (n === -2) {
-          // token stream: exactly `need` numbers, plus 4 colour floats with C (as Geomview reads them)
-          n = need + (layout.color ? 4 : 0);
-          for (let k = 0; k < n; k++) {
-            if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in vertex ${i} (expected ${n} numbers, found ${k})`);
-            const v = s.readNumber();
-            if (Number.isNaN(v) && !s.isNanInfToken()) {
-              throw new OffParseError(s.tokLine, `vertex ${i}: '${s.tokenText()}' is not a number`, s.tokColumn);
-            }
-            if (k < line.length) line[k] = v;
-          }
-          s.lineFloat = true;
-        }
-        prevLine = s.line;
-        // position
-        let x = line[0];
-        let y = line[1];
-        let z = line[2];
-        if (dim === 4) {
-          const w = line[3];
-          if (w === 0) throw new OffParseError(s.tokLine, `vertex ${i}: w = 0 (4OFF positions are divided by w)`);
-          x /= w;
-          y /= w;
-          z /= w;
-        }
-        if (i === 0 && Number.isFinite(x + y + z)) {
-          base[0] = x;
-          base[1] = y;
-          base[2] = z;
-        }
-        positions[i * 3] = x - base[0];
-        positions[i * 3 + 1] = y - base[1];
-        positions[i * 3 + 2] = z - base[2];
-        if (!Number.isFinite(x + y + z)) {
-          badVertex ??= new Uint8Array(nv);
-          badVertex[i] = 1;
-          warnings.add('nan', s.tokLine, (c) => `${c} vertices with nan/inf coordinates: left out of the bounds, their faces dropped`);
-        }
-        // the rest of the record, in data order (the reverse of the header letters)
-        let k = dim;
-        const colorCount = layout.color ? n - need : 0;
-        for (const part of layout.order) {
-          if (part === 'N') {
-            normals![i * 3] = line[k];
-            normals![i * 3 + 1] = line[k + 1];
-            normals![i * 3 + 2] = line[k + 2];
-            k += 3;
-          } else if (part === 'ST') k += 2;
-          else {
-            vertexColor(colors!, i, line.subarray(k), colorCount, s.lineFloat, s.tokLine, warnings);
-            k += colorCount;
-          }
-        }
-        if (!layout.color && n > need) {
-          const extra = n - need;
-          if (extra === 3 || extra === 4) {
-            if (!colors) colors = new Float32Array(nv * 4).fill(1);
-            writeRgba(line.subarray(k), extra, s.lineFloat, colors, i * 4);
-            warnings.add('noC', s.tokLine, (c) => `${c} vertex lines have ${extra} extra numbers but the header has no C: read as vertex colours`);
-          } else {
-            warnings.add('extra', s.tokLine, (c) => `${c} vertex lines have extra numbers: ignored`);
-          }
-        }
+  for (let i = 0; i < nv; i++) {
+    if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}`);
+    let n = -2;
+    if (!stream && s.line !== prevLine) {
+      const save = s.pos;
+      n = s.readLine(line);
+      if (n < 0 || n < need) {
+        // a non-number on the line, or a record split across lines: read it token by token
+        s.pos = save;
+        n = -2;
+      } else if (n > need + 4) {
+        stream = true;
+        s.pos = save;
+        n = -2;
       }
-    } finally {
-      Object.assign(this, { colors, badVertex, stream, prevLine, i });
     }
-    return i >= nv;
-  }
-
-  /** True once all face records are read. */
-  private readFaces(final: boolean): boolean {
-    const { s, warnings, nv, nf, line, badVertex, stream } = this;
-    const fs = this.faces!;
-    const { starts } = fs;
-    let { cap, indices, len, faceColors, kept } = fs;
-    let f = this.f;
-    try {
-      for (; f < nf; f++) {
-        if (!s.skip()) {
-          if (!final) break;
-          throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
+    if (n === -2) {
+      // token stream: exactly `need` numbers, plus 4 colour floats with C (as Geomview reads them)
+      n = need + (layout.color ? 4 : 0);
+      for (let k = 0; k < n; k++) {
+        if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in vertex ${i} (expected ${n} numbers, found ${k})`);
+        const v = s.readNumber();
+        if (Number.isNaN(v) && !s.isNanInfToken()) {
+          throw new OffParseError(s.tokLine, `vertex ${i}: '${s.tokenText()}' is not a number`, s.tokColumn);
         }
-        const nval = s.readNumber();
-        if (s.tokIsFloat || !Number.isInteger(nval)) {
-          throw new OffParseError(s.tokLine, `face ${f}: '${s.tokenText()}' is not a vertex count (expected an integer)`, s.tokColumn);
-        }
-        if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
-        if (nval > s.total - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
-        if (len + nval > cap) {
-          cap = Math.max(cap * 2, len + nval);
-          const grown = new Uint32Array(cap);
-          grown.set(indices.subarray(0, len));
-          indices = grown;
-        }
-        let dropped = false;
-        for (let k = 0; k < nval; k++) {
-          if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
-          const v = s.readNumber();
-          if (s.tokIsFloat || !Number.isInteger(v)) {
-            throw new OffParseError(s.tokLine, `face ${f}: vertex index '${s.tokenText()}' is not an integer`, s.tokColumn);
-          }
-          if (v < 0 || v >= nv) {
-            const why = v < 0 ? ' (negative indices come from an old converter bug, see the Princeton Shape Benchmark notes)' : '';
-            throw new OffParseError(s.tokLine, `face ${f}: vertex index ${v} out of range 0..${nv - 1}${why}`, s.tokColumn);
-          }
-          if (badVertex && badVertex[v]) dropped = true;
-          indices[len + k] = v;
-        }
-        // colour: the numbers after the last index, on that index's line
-        const cn = stream ? 0 : s.readLine(line);
-        if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour '${s.tokenText()}' is not a number`, s.tokColumn);
-        if (nval < 3 || dropped) {
-          if (nval < 3) warnings.add('short', s.tokLine, (c) => `${c} faces with fewer than 3 vertices skipped`);
-          else warnings.add('nanface', s.tokLine, (c) => `${c} faces using nan/inf vertices dropped`);
-          continue;
-        }
-        len += nval;
-        starts[kept + 1] = len;
-        if (cn === 1 || cn === 3 || cn === 4) {
-          if (!faceColors) {
-            faceColors = new Float32Array(nf * 4);
-            for (let g = 0; g < kept; g++) writeGrey(faceColors, g * 4);
-          }
-          if (cn === 1) {
-            if (s.lineFloat || !writeColormap(line[0], faceColors, kept * 4)) {
-              writeGrey(faceColors, kept * 4);
-              warnings.add('cmap', s.tokLine, (c) => `${c} face colour indices outside Geomview's colormap (0..147): grey used`);
-            }
-          } else writeRgba(line, cn, s.lineFloat, faceColors, kept * 4);
-        } else {
-          if (cn !== 0) warnings.add('fcolor', s.tokLine, (c) => `${c} faces have ${cn} colour numbers (expected 1, 3 or 4): ignored`);
-          if (faceColors) writeGrey(faceColors, kept * 4);
-        }
-        kept++;
+        if (k < line.length) line[k] = v;
       }
-    } finally {
-      Object.assign(fs, { cap, indices, len, faceColors, kept });
-      this.f = f;
+      s.lineFloat = true;
     }
-    return f >= nf;
+    prevLine = s.line;
+    // position
+    let x = line[0];
+    let y = line[1];
+    let z = line[2];
+    if (dim === 4) {
+      const w = line[3];
+      if (w === 0) throw new OffParseError(s.tokLine, `vertex ${i}: w = 0 (4OFF positions are divided by w)`);
+      x /= w;
+      y /= w;
+      z /= w;
+    }
+    if (i === 0 && Number.isFinite(x + y + z)) {
+      base[0] = x;
+      base[1] = y;
+      base[2] = z;
+    }
+    positions[i * 3] = x - base[0];
+    positions[i * 3 + 1] = y - base[1];
+    positions[i * 3 + 2] = z - base[2];
+    if (!Number.isFinite(x + y + z)) {
+      badVertex ??= new Uint8Array(nv);
+      badVertex[i] = 1;
+      warnings.add('nan', s.tokLine, (c) => `${c} vertices with nan/inf coordinates: left out of the bounds, their faces dropped`);
+    }
+    // the rest of the record, in data order (the reverse of the header letters)
+    let k = dim;
+    const colorCount = layout.color ? n - need : 0;
+    for (const part of layout.order) {
+      if (part === 'N') {
+        normals![i * 3] = line[k];
+        normals![i * 3 + 1] = line[k + 1];
+        normals![i * 3 + 2] = line[k + 2];
+        k += 3;
+      } else if (part === 'ST') k += 2;
+      else {
+        vertexColor(colors!, i, line.subarray(k), colorCount, s.lineFloat, s.tokLine, warnings);
+        k += colorCount;
+      }
+    }
+    if (!layout.color && n > need) {
+      const extra = n - need;
+      if (extra === 3 || extra === 4) {
+        if (!colors) colors = new Float32Array(nv * 4).fill(1);
+        writeRgba(line.subarray(k), extra, s.lineFloat, colors, i * 4);
+        warnings.add('noC', s.tokLine, (c) => `${c} vertex lines have ${extra} extra numbers but the header has no C: read as vertex colours`);
+      } else {
+        warnings.add('extra', s.tokLine, (c) => `${c} vertex lines have extra numbers: ignored`);
+      }
+    }
   }
 
-  private finish(): RawMesh {
-    const { s, warnings, nf, positions, base, nv, colors, normals, badVertex } = this;
-    const { indices, len, starts, faceColors, kept } = this.faces!;
+  // faces
+  let cap = Math.max(nf * 3, 16);
+  let indices = zeroed(Uint32Array, cap);
+  let len = 0;
+  const starts = zeroed(Uint32Array, nf + 1);
+  let faceColors: Float32Array | undefined;
+  let kept = 0;
+  for (let f = 0; f < nf; f++) {
+    if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
+    const nval = s.readNumber();
+    if (s.tokIsFloat || !Number.isInteger(nval)) {
+      throw new OffParseError(s.tokLine, `face ${f}: '${s.tokenText()}' is not a vertex count (expected an integer)`, s.tokColumn);
+    }
+    if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
+    if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
+    if (len + nval > cap) {
+      cap = Math.max(cap * 2, len + nval);
+      const grown = new Uint32Array(cap);
+      grown.set(indices.subarray(0, len));
+      indices = grown;
+    }
+    let dropped = false;
+    for (let k = 0; k < nval; k++) {
+      if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
+      const v = s.readNumber();
+      if (s.tokIsFloat || !Number.isInteger(v)) {
+        throw new OffParseError(s.tokLine, `face ${f}: vertex index '${s.tokenText()}' is not an integer`, s.tokColumn);
+      }
+      if (v < 0 || v >= nv) {
+        const why = v < 0 ? ' (negative indices come from an old converter bug, see the Princeton Shape Benchmark notes)' : '';
+        throw new OffParseError(s.tokLine, `face ${f}: vertex index ${v} out of range 0..${nv - 1}${why}`, s.tokColumn);
+      }
+      if (badVertex && badVertex[v]) dropped = true;
+      indices[len + k] = v;
+    }
+    // colour: the numbers after the last index, on that index's line
+    const cn = stream ? 0 : s.readLine(line);
+    if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour '${s.tokenText()}' is not a number`, s.tokColumn);
+    if (nval < 3 || dropped) {
+      if (nval < 3) warnings.add('short', s.tokLine, (c) => `${c} faces with fewer than 3 vertices skipped`);
+      else warnings.add('nanface', s.tokLine, (c) => `${c} faces using nan/inf vertices dropped`);
+      continue;
+    }
+    len += nval;
+    starts[kept + 1] = len;
+    if (cn === 1 || cn === 3 || cn === 4) {
+      if (!faceColors) {
+        faceColors = new Float32Array(nf * 4);
+        for (let g = 0; g < kept; g++) writeGrey(faceColors, g * 4);
+      }
+      if (cn === 1) {
+        if (s.lineFloat || !writeColormap(line[0], faceColors, kept * 4)) {
+          writeGrey(faceColors, kept * 4);
+          warnings.add('cmap', s.tokLine, (c) => `${c} face colour indices outside Geomview's colormap (0..147): grey used`);
+        }
+      } else writeRgba(line, cn, s.lineFloat, faceColors, kept * 4);
+    } else {
+      if (cn !== 0) warnings.add('fcolor', s.tokLine, (c) => `${c} faces have ${cn} colour numbers (expected 1, 3 or 4): ignored`);
+      if (faceColors) writeGrey(faceColors, kept * 4);
+    }
+    kept++;
+  }
   if (s.skip()) {
     let extra = 0;
     const line0 = s.line;
@@ -296,18 +230,17 @@ export class AsciiBody {
     }
     warnings.add('trailing', line0, () => `${extra >= 1e6 ? 'over a million' : extra} tokens after the last face ignored`);
   }
-    return {
-      positions,
-      base,
-      vertexCount: nv,
-      faceStarts: kept === nf ? starts : starts.slice(0, kept + 1),
-      faceIndices: len === indices.length ? indices : indices.slice(0, len),
-      vertexColors: colors,
-      faceColors: faceColors && kept < nf ? faceColors.slice(0, kept * 4) : faceColors,
-      vertexNormals: normals,
-      badVertex,
-    };
-  }
+  return {
+    positions,
+    base,
+    vertexCount: nv,
+    faceStarts: kept === nf ? starts : starts.slice(0, kept + 1),
+    faceIndices: len === indices.length ? indices : indices.slice(0, len),
+    vertexColors: colors,
+    faceColors: faceColors && kept < nf ? faceColors.slice(0, kept * 4) : faceColors,
+    vertexNormals: normals,
+    badVertex,
+  };
 }
 
 function vertexColor(out: Float32Array, i: number, v: Float64Array, n: number, anyFloat: boolean, line: number, warnings: WarningSet): void {

@@ -2,7 +2,7 @@ import { OffParseError } from './off-error';
 import { type OffMesh, WarningSet } from './off-mesh';
 import { Scanner } from './scanner';
 import { readHeader, type VertexLayout } from './header';
-import { AsciiBody, parseAsciiBody, readCount, readCounts, type RawMesh } from './parse-ascii';
+import { parseAsciiBody, readCount, readCounts, type RawMesh } from './parse-ascii';
 import { parseBinaryBody } from './parse-binary';
 
 /**
@@ -29,65 +29,6 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   }
   bytes = new Uint8Array(0);
   return finish(raw, layout.keyword, layout.binary, warnings);
-}
-
-/**
- * Parses an OFF file while its bytes come in (on a thread of its own while another downloads it):
- * each `feed` gets the buffer the file is being copied into (its final size) and how many bytes
- * are in it; the records that have come whole are read at once, the rest at the next feed, and the
- * `final` feed returns what parseOff returns for the whole file, or throws what it throws. A binary
- * file, or a record cut short at a feed (one spread over lines), is parsed whole at the final feed.
- */
-export class OffInPieces {
-  private s?: Scanner;
-  private body?: AsciiBody;
-  private keyword = '';
-  private warnings?: WarningSet;
-  /** Parse it whole at the end. */
-  private whole = false;
-
-  /** `headBytes`: how much of the file to wait for before reading its header (the counts may follow comments). */
-  constructor(private readonly headBytes = 1 << 16) {}
-
-  feed(buffer: Uint8Array, received: number, final: boolean): OffMesh | null {
-    // (a file shorter than the size it was announced at is checked against its own size, whole)
-    if (final && (this.whole || !this.body || received !== buffer.length)) return parseOff(buffer.subarray(0, received));
-    if (this.whole) return null;
-    // up to the last line feed only: no number cut in two, and no \r\n split (which would count two lines)
-    let end = received;
-    if (!final) {
-      end = buffer.lastIndexOf(10, received - 1) + 1;
-      if (end <= 0) return null;
-    }
-    const view = buffer.subarray(0, end);
-    if (!this.body) {
-      if (end < this.headBytes) return null;
-      try {
-        const warnings = new WarningSet();
-        const s = new Scanner(view, bomLength(view));
-        s.total = buffer.length;
-        const layout = readHeader(s, warnings);
-        if (layout.binary) {
-          this.whole = true;
-          return null;
-        }
-        const counts = readCounts(s, layout, warnings);
-        this.body = new AsciiBody(s, layout, counts, warnings);
-        Object.assign(this, { s, keyword: layout.keyword, warnings });
-      } catch {
-        return null; // the header is not all here yet (or is broken: the final feed says how)
-      }
-    }
-    this.s!.bytes = view;
-    try {
-      const raw = this.body.step(final);
-      return raw ? finish(raw, this.keyword, false, this.warnings!) : null;
-    } catch (e) {
-      if (final) throw e;
-      this.whole = true;
-      return null;
-    }
-  }
 }
 
 /** The length of a UTF-8 byte order mark at the start (3), or 0. */

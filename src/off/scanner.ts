@@ -18,10 +18,7 @@ function isSpace(c: number): boolean {
 }
 
 export class Scanner {
-  /** The bytes read (so far: see AsciiBody, which reads a file as it comes in). */
-  bytes: Uint8Array;
-  /** The whole file's length, for checks against what is left of it. */
-  total: number;
+  readonly bytes: Uint8Array;
   pos: number;
   /** 1-based line of `pos`. */
   line = 1;
@@ -37,7 +34,6 @@ export class Scanner {
 
   constructor(bytes: Uint8Array, start = 0) {
     this.bytes = bytes;
-    this.total = bytes.length;
     this.pos = start;
   }
 
