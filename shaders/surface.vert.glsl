@@ -7,7 +7,7 @@
 
 uniform mat4 uModel;
 uniform mat4 uViewProj;
-uniform mat3 uNormalMatrix; // inverse-transpose of the model matrix: normals stay normal under non-uniform scale
+uniform mat3 uNormalMatrix; // inverse-transpose of the model matrix: normals stay normal under non-uniform scale (NORMAL_MATRIX)
 uniform float uPointSize;
 uniform float uTime;        // seconds (a setting, so tests can fix it)
 uniform vec3 uWave;         // amplitude (model radii), speed (cycles per second), model radius
@@ -47,7 +47,16 @@ void main() {
   position += normalize(aNormal) * (uWave.x * uWave.z * sin(phase));
 #endif
   vec4 world = uModel * vec4(position, 1.0);
+#if NORMAL_MATRIX
   vec3 n = normalize(uNormalMatrix * aNormal);
+#elif VERTEX_LIGHTING || !NEEDS_NORMAL
+  vec3 n = normalize(aNormal); // a uniform scale turns no normal (src/shading/variants.ts)
+#else
+  // as it is: the fragment stage normalises the interpolated normal, and the mesh's normals are
+  // unit ones (src/mesh/normals.ts) but for the packing's rounding, which turns no interpolated
+  // direction by a visible amount
+  vec3 n = aNormal;
+#endif
 #if VERTEX_LIGHTING
   // the illumination model per vertex; Gouraud interpolates the colour, flat keeps the provoking vertex's
   vColor = phongIllumination(n, normalize(uCameraPos - world.xyz), albedoOf(aColor.rgb, n));

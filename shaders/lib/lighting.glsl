@@ -9,14 +9,12 @@
 
 #include "lib/scene.glsl"
 
-uniform float uKa;        // ρa
-uniform float uKd;        // ρd
-uniform float uKs;        // ρs
-uniform vec3 uLa;         // La
-uniform vec3 uLd;         // Ld
-uniform vec3 uLs;         // Ls
+// The products of each term's constants, formed once a frame (src/gl/renderer.ts) rather than once a
+// fragment; each is zero where the term is hidden (the lab's Figure 2: one term at a time).
+uniform vec3 uAmbient;    // ρa·La
+uniform vec3 uDiffuse;    // ρd·Ld
+uniform vec3 uSpecular;   // ρs·Ls
 uniform float uShininess; // s
-uniform vec3 uTerms;      // which terms to show (the lab's Figure 2): 1 or 0 for ambient, diffuse, specular
 uniform float uToonLevels; // N, the number of diffuse levels of the toon variant
 
 // The scalar factors of the three terms: 1, max(−n·l, 0) and the specular lobe.
@@ -44,6 +42,6 @@ vec3 phongFactors(vec3 n, vec3 e) {
 // albedo: the surface colour (vertex colour, or white); it tints the ambient and diffuse terms,
 // while the highlight keeps the light's colour, as on a plastic surface.
 vec3 phongIllumination(vec3 n, vec3 e, vec3 albedo) {
-  vec3 f = phongFactors(n, e) * uTerms;
-  return f.x * uKa * uLa * albedo + f.y * uKd * uLd * albedo + f.z * uKs * uLs;
+  vec3 f = phongFactors(n, e);
+  return (f.x * uAmbient + f.y * uDiffuse) * albedo + f.z * uSpecular;
 }

@@ -4,9 +4,10 @@ import { variantKey, type Defines } from './assemble';
 /** Every 0/1 flag the surface shaders know, always defined (tested with #if, never #ifdef). */
 export const SURFACE_FLAGS = [
   'GOURAUD', 'FLAT', 'FACET', 'UNLIT', 'BLINN', 'TOON', 'VERTEX_COLOR', 'COLOR_NORMAL', 'ANIMATE', 'DEBUG_NORMAL', 'DEBUG_LIGHT', 'DEBUG_VIEW', 'WIRE',
+  'NORMAL_MATRIX',
 ] as const;
 
-type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'>;
+type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'> & { scale: readonly number[] };
 
 const bit = (b: boolean): 0 | 1 => (b ? 1 : 0);
 
@@ -17,6 +18,9 @@ const bit = (b: boolean): 0 | 1 => (b ? 1 : 0);
  */
 export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
   const unlit = s.shading === 'unlit';
+  // the vertex normal is read by every variant but these two (facet shading takes its normal from
+  // the position's derivatives; unlit shows no normal unless it colours by it)
+  const vertexNormal = s.shading !== 'facet' && !(unlit && s.colors !== 'normal');
   return {
     GOURAUD: bit(s.shading === 'gouraud'),
     FLAT: bit(s.shading === 'flat'),
@@ -33,7 +37,17 @@ export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
     DEBUG_VIEW: bit(s.debug === 'view'),
     // the overlay wireframe is drawn inside the surface pass (edges alone use the edge program)
     WIRE: bit(s.wire === 'overlay'),
+    // Normals through the normal matrix only where the scale is not uniform. The model matrix is a
+    // translation and a scale (src/camera/orbit.ts: the camera orbits, the model never turns), so
+    // under a uniform scale it turns no direction and the file's normals are already the world's:
+    // the vertex stage passes them on as they are, a 3x3 product and a normalisation fewer a vertex.
+    NORMAL_MATRIX: bit(vertexNormal && !isUniformScale(s.scale)),
   };
+}
+
+/** Whether a model scale scales every axis alike (its normal matrix is then a multiple of the identity). */
+export function isUniformScale(scale: readonly number[]): boolean {
+  return scale[0] === scale[1] && scale[1] === scale[2];
 }
 
 /** Every define combination the UI can reach (for the "every variant links" test). */
@@ -45,9 +59,10 @@ export function allSurfaceVariants(): Defines[] {
         for (const colors of ['none', 'file', 'normal'] as const)
           for (const anim of [false, true])
             for (const debug of ['none', 'normal', 'light', 'view'] as const)
-              for (const wire of ['off', 'overlay'] as const) {
-                const d = surfaceDefines({ shading, specular, toon, colors, anim, debug, wire });
-                out.set(variantKey(d), d);
-              }
+              for (const wire of ['off', 'overlay'] as const)
+                for (const scale of [[1, 1, 1], [1, 2, 1]]) {
+                  const d = surfaceDefines({ shading, specular, toon, colors, anim, debug, wire, scale });
+                  out.set(variantKey(d), d);
+                }
   return [...out.values()];
 }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { assemble, formatShaderError, parseCompileLog, variantKey } from '../../src/shading/assemble';
-import { allSurfaceVariants, SURFACE_FLAGS, surfaceDefines } from '../../src/shading/variants';
+import { allSurfaceVariants, isUniformScale, SURFACE_FLAGS, surfaceDefines } from '../../src/shading/variants';
 import { SHADER_SOURCES } from '../../src/shading/sources';
 
 describe('shader assembly', () => {
@@ -37,8 +37,23 @@ describe('shader assembly', () => {
   });
   it('variant keys are canonical', () => {
     expect(variantKey({ B: 1, A: 0 })).toBe(variantKey({ A: 0, B: 1 }));
-    const base = { shading: 'phong', specular: 'phong', toon: 0, colors: 'file', anim: false, debug: 'none', wire: 'off' } as const;
+    const base = { shading: 'phong', specular: 'phong', toon: 0, colors: 'file', anim: false, debug: 'none', wire: 'off', scale: [1, 1, 1] } as const;
     expect(variantKey(surfaceDefines({ ...base, shading: 'gouraud' }))).not.toBe(variantKey(surfaceDefines(base)));
+  });
+  it('normals go through the normal matrix only under a non-uniform scale, and only where a variant reads them', () => {
+    const base = { shading: 'phong', specular: 'phong', toon: 0, colors: 'none', anim: false, debug: 'none', wire: 'off', scale: [1, 1, 1] } as const;
+    const nm = (o: object) => surfaceDefines({ ...base, ...o }).NORMAL_MATRIX;
+    expect(nm({})).toBe(0);
+    expect(nm({ scale: [3, 3, 3] })).toBe(0);
+    for (const shading of ['phong', 'gouraud', 'flat'] as const) expect(nm({ shading, scale: [1, 2, 1] })).toBe(1);
+    expect(nm({ scale: [1, 1, 1.5] })).toBe(1);
+    expect(nm({ debug: 'normal', scale: [2, 1, 1] })).toBe(1);
+    // no vertex normal read: one program whatever the scale
+    expect(nm({ shading: 'facet', scale: [1, 2, 1] })).toBe(0);
+    expect(nm({ shading: 'unlit', scale: [1, 2, 1] })).toBe(0);
+    expect(nm({ shading: 'unlit', colors: 'normal', scale: [1, 2, 1] })).toBe(1);
+    expect(isUniformScale([0.5, 0.5, 0.5])).toBe(true);
+    expect(isUniformScale([0.5, 0.5, 0.50001])).toBe(false);
   });
   it('the real shaders assemble for every variant, with every flag defined', () => {
     for (const d of allSurfaceVariants()) {
