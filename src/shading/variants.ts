@@ -38,10 +38,10 @@ export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
     // the overlay wireframe is drawn inside the surface pass (edges alone use the edge program)
     WIRE: bit(s.wire === 'overlay'),
     // Normals through the normal matrix only where the scale is not uniform. The model matrix is a
-    // translation and a scale (src/camera/orbit.ts: the camera orbits, the model never turns; a unit
-    // test in tests/unit/camera.test.ts holds it to that), so
-    // under a uniform scale it turns no direction and the mesh's normals are already the world's:
-    // the vertex stage passes them on as they are, a 3x3 product and a normalisation fewer a vertex.
+    // translation and a scale (src/camera/orbit.ts: the camera orbits, the model never turns; a
+    // unit test in tests/unit/camera.test.ts holds it to that), so under a uniform scale it turns
+    // no direction and the mesh's normals are already the world's: the vertex stage passes them on
+    // as they are, a 3x3 product and a normalisation fewer a vertex.
     NORMAL_MATRIX: bit(vertexNormal && !isUniformScale(s.scale)),
   };
 }
