@@ -36,12 +36,18 @@ describe('eye ray (e per fragment from its pixel)', () => {
 describe('the normal matrix under a uniform scale', () => {
   // the shaders skip it there (NORMAL_MATRIX = 0, src/shading/variants.ts): that is right only while
   // it turns no direction, that is, while it is a positive multiple of the identity
+  // (the camera plays no part in it: the model matrix is made from the scale and the mesh's bounds)
+  const meshes = [
+    { center: [0, 0, 0], radius: 1 },
+    { center: [0.3, -0.2, 0.1], radius: 2 },
+    { center: [-40, 12, 7.5], radius: 0.01 },
+  ];
   for (const normals of ['correct', 'naive'] as const) {
-    for (const cam of [[0, 0, 3], [35, -20, 2.2], [-120, 60, 5]] as [number, number, number][]) {
-      it(`${normals} normals, cam ${cam.join(',')}`, () => {
+    for (const bounds of meshes) {
+      it(`${normals} normals, bounds at ${bounds.center.join(',')} radius ${bounds.radius}`, () => {
         for (const scale of [[1, 1, 1], [2.5, 2.5, 2.5], [0.3, 0.3, 0.3]] as [number, number, number][]) {
-          const s = { ...defaultSettings(), cam, scale, normals };
-          const { normalMatrix: n } = frameMatrices(s, { center: [0.3, -0.2, 0.1], radius: 2 }, 4 / 3);
+          const s = { ...defaultSettings(), scale, normals };
+          const { normalMatrix: n } = frameMatrices(s, bounds, 4 / 3);
           expect(n[0]).toBeGreaterThan(0);
           for (let i = 0; i < 9; i++) expect(n[i]).toBeCloseTo(i % 4 === 0 ? n[0] : 0, 12);
         }
