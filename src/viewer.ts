@@ -179,9 +179,12 @@ export class Viewer extends EventTarget {
       this.progress.show(last[0], last[1], () => abort.abort());
     }, this.progressDelay);
     const onProgress = (stage: 'fetch' | 'parse', loaded: number, total: number) => {
+      // while parsing, the bar stays full (the file is in) rather than animate: the parse is one
+      // call in the worker, with no progress to tell, and an animated bar repaints the page 60
+      // times a second, which under a software compositor takes CPU from the parse
       last = stage === 'fetch'
         ? [`Loading ${label}: ${(loaded / 1048576).toFixed(1)} MB`, total > 0 ? loaded / total : null]
-        : [`Parsing ${label}…`, null];
+        : [`Parsing ${label}…`, 1];
       if (visible && !early && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
     };
     // a worker load hands the mesh over before its edges are found: upload and draw it at once

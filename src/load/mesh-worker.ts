@@ -43,7 +43,9 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
     const r = reserveForFile(new Uint8Array(await req.file.slice(0, HEAD_BYTES).arrayBuffer()), req.file.size);
     if (r) post({ sizes: r.sizes });
     r?.prefault.step(Infinity);
-    return parse(await all);
+    const bytes = await all;
+    post({ progress: 'parse', loaded: bytes.byteLength, total: bytes.byteLength });
+    return parse(bytes);
   }
   let bytes: ArrayBuffer;
   let shown = 0;
