@@ -138,6 +138,33 @@ test('Save PNG downloads a valid PNG of the requested size, named after the mode
   }
 });
 
+test('the progress box follows reports that come fast at most every 200 ms, and ends on the latest', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const r = await page.evaluate(async () => {
+    const box = (window as any).shadingLab.viewer.progress;
+    const label = box.label as HTMLElement;
+    const repaints: number[] = [];
+    new MutationObserver(() => repaints.push(performance.now())).observe(label, { childList: true, characterData: true, subtree: true });
+    const t0 = performance.now();
+    // a download reporting every 1%, 100 times a second
+    for (let i = 1; i <= 100; i++) {
+      box.show(`Loading big.off: ${i} MB`, i / 100, () => {});
+      await new Promise((res) => setTimeout(res, 10));
+    }
+    const reported = performance.now() - t0;
+    await new Promise((res) => setTimeout(res, 400));
+    const out = { repaints: repaints.map((t) => t - t0), reported, text: label.textContent, value: box.bar.value as number };
+    box.hide();
+    return out;
+  });
+  expect(r.text).toBe('Loading big.off: 100 MB');
+  expect(r.value).toBe(1);
+  expect(r.repaints[0]).toBeLessThan(50); // the first at once
+  for (let k = 1; k < r.repaints.length; k++) expect(r.repaints[k] - r.repaints[k - 1]).toBeGreaterThanOrEqual(199);
+  expect(r.repaints.length).toBeLessThanOrEqual(Math.floor(r.reported / 200) + 2);
+  expect(r.repaints.length).toBeGreaterThanOrEqual(4); // and it does move meanwhile
+});
+
 test('a long load shows a progress bar and can be cancelled; the previous mesh stays', async ({ page }) => {
   await openApp(page, 'model=cube');
   await page.route('**/slow.off', async (route) => {
