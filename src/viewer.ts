@@ -180,8 +180,8 @@ export class Viewer extends EventTarget {
     }, this.progressDelay);
     const onProgress = (stage: 'fetch' | 'parse', loaded: number, total: number) => {
       // while parsing, the bar stays full (the file is in) rather than animate: the parse is one
-      // call in the worker, with no progress to tell, and an animated bar repaints the page 60
-      // times a second, which under a software compositor takes CPU from the parse
+      // call in the worker, with no progress to tell, and an animated bar keeps the page
+      // repainting, which under a software compositor takes CPU from the parse (see ProgressBox)
       last = stage === 'fetch'
         ? [`Loading ${label}: ${(loaded / 1048576).toFixed(1)} MB`, total > 0 ? loaded / total : null]
         : [`Parsing ${label}…`, 1];
