@@ -3,6 +3,7 @@ import { OffParseError } from '../off/off-error';
 import { addEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 import { fetchBytes } from './fetch-bytes';
+import { startWorker } from './start-worker';
 
 /** A loaded model: mesh data plus what the panel shows. */
 export interface LoadedMesh {
@@ -28,12 +29,6 @@ export class LoadError extends Error {
 }
 
 export type MeshSource = string | File | ArrayBuffer | Uint8Array;
-
-/**
- * Workers are off in the one-file library build (a worker is a second file to fetch, and a strict
- * CSP may refuse it); the app build has them.
- */
-const WORKERS = typeof __SL_WORKERS__ === 'undefined' || __SL_WORKERS__;
 
 /** Files and buffers above this size are parsed in a worker (URLs always are, where workers exist). */
 const WORKER_BYTES = 1 << 20;
@@ -70,28 +65,28 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   const { signal, onProgress } = opts;
   const t0 = performance.now();
   let bytes: ArrayBuffer;
-  const workers = WORKERS && typeof Worker !== 'undefined';
+  // (none in the one-file library build: see start-worker.ts)
+  const start = typeof Worker !== 'undefined' ? startWorker : null;
   if (typeof source === 'string') {
     // the worker downloads it too: the thread that reads a response is the one that copies it in,
     // and for tens of megabytes that copy alone would be a long task on the page's thread
-    if (workers) return inWorker({ url: new URL(source, document.baseURI).href }, name, t0, opts);
+    if (start) return inWorker(start, { url: new URL(source, document.baseURI).href }, name, t0, opts);
     try {
       bytes = await fetchBytes(source, signal, (loaded, total) => onProgress?.('fetch', loaded, total));
     } catch (e) {
       throw new LoadError(name, (e as Error).message);
     }
-  } else if (source instanceof File && workers && source.size > WORKER_BYTES) {
-    return inWorker({ file: source }, name, t0, opts);
+  } else if (source instanceof File && start && source.size > WORKER_BYTES) {
+    return inWorker(start, { file: source }, name, t0, opts);
   } else if (source instanceof ArrayBuffer) bytes = source.slice(0); // the worker takes its buffer: keep the caller's
   else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
   else bytes = await source.arrayBuffer();
   const size = bytes.byteLength;
   if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
   onProgress?.('parse', size, size);
-  const worker = workers && size > WORKER_BYTES;
-  if (worker) return inWorker({ bytes }, name, t0, opts);
+  if (start && size > WORKER_BYTES) return inWorker(start, { bytes }, name, t0, opts);
   const { mesh, warnings } = onThisThread(bytes, name);
-  return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker };
+  return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker: false };
 }
 
 function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warnings: string[] } {
@@ -111,7 +106,7 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
  * worker-protocol.ts); when they come first, `onMesh` gets the mesh with its edges. Edges that
  * cannot be found fail nothing but the wireframe: the load ends with the mesh and a warning.
  */
-function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOptions): Promise<LoadedMesh> {
+function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: number, opts: LoadOptions): Promise<LoadedMesh> {
   const { signal, onProgress, onMesh, onSealed } = opts;
   return new Promise((resolve, reject) => {
     const workers: Worker[] = [];
@@ -122,8 +117,7 @@ function inWorker(req: WorkerRequest, name: string, t0: number, opts: LoadOption
     // whether the surface is sealed, told before the edges (see worker-protocol.ts)
     let sealed: boolean | null = null;
     const spawn = (onReply: (r: WorkerReply) => void, onFailure: (message: string, line?: number) => void): Worker => {
-      // written out in full where it is used: that is the form the bundler finds workers by
-      const w = new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
+      const w = start();
       workers.push(w);
       w.onmessage = (ev: MessageEvent<WorkerReply>) => {
         const r = ev.data;

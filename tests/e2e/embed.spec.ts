@@ -1,3 +1,4 @@
+import { readdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 
 // dist/ served from a sub-folder, as a course site would (scripts/serve-subfolder.mjs)
@@ -125,6 +126,46 @@ test('settings, stats, load() and toBlob() on the element; events load and chang
   expect(r.events).toContain('load');
   expect(r.type).toBe('image/png');
   expect(r.w).toBe(600);
+});
+
+test('the library starts no worker, also for a file the app would parse in one, and the build leaves no file that nothing refers to', async ({ page }) => {
+  await openEmbed(page);
+  const r = await page.evaluate(async () => {
+    let started = 0;
+    const Real = window.Worker;
+    window.Worker = class extends Real {
+      constructor(...a: ConstructorParameters<typeof Worker>) {
+        super(...a);
+        started++;
+      }
+    };
+    const { createViewer } = await import('./shading-viewer.js' as string);
+    const box = document.createElement('div');
+    box.style.width = '200px';
+    box.style.height = '150px';
+    document.body.prepend(box);
+    const el = createViewer(box, { model: 'models/cube.off' });
+    await el.ready;
+    // above the 1 MB the app hands to a worker: 60 000 vertices and one triangle
+    let text = 'OFF\n60000 1 0\n';
+    for (let i = 0; i < 60000; i++) text += `${(i % 97) / 97} ${(i % 89) / 89} ${(i % 83) / 83}\n`;
+    text += '3 0 1 2\n';
+    const bytes = new TextEncoder().encode(text);
+    await el.load(bytes.buffer, 'big.off');
+    const out = { started, size: bytes.length, worker: el.stats.worker, vertices: el.stats.vertices };
+    el.dispose();
+    window.Worker = Real;
+    return out;
+  });
+  expect(r.size).toBeGreaterThan(1 << 20);
+  expect(r).toMatchObject({ started: 0, worker: false, vertices: 60000 });
+  // every file under dist/assets is named by the page or by another built file
+  const dir = new URL('../../dist/', import.meta.url);
+  const assets = readdirSync(new URL('assets/', dir));
+  const texts = [readFileSync(new URL('index.html', dir), 'utf8'), ...assets.map((a) => readFileSync(new URL(`assets/${a}`, dir), 'utf8'))];
+  const unreferenced = assets.filter((a) => !texts.some((t, i) => i !== assets.indexOf(a) + 1 && t.includes(a)));
+  expect(assets.length).toBeGreaterThan(0);
+  expect(unreferenced).toEqual([]);
 });
 
 test('context loss and restore give the same pixels; 30 add/remove cycles leave the page working', async ({ page }) => {
