@@ -570,9 +570,10 @@ function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: Fra
   gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
   gl.uniform1f(p.uniform('uPointSize'), 3);
   const [a, d, sp] = TERMS[s.term];
-  gl.uniform3fv(p.uniform('uAmbient'), s.la.map((c) => a * s.ka * c));
-  gl.uniform3fv(p.uniform('uDiffuse'), s.ld.map((c) => d * s.kd * c));
-  gl.uniform3fv(p.uniform('uSpecular'), s.ls.map((c) => sp * s.ks * c));
+  // the products ρ·L of each term, zero where the terms setting hides it
+  scaledRgb(gl, p.uniform('uAmbient'), a * s.ka, s.la);
+  scaledRgb(gl, p.uniform('uDiffuse'), d * s.kd, s.ld);
+  scaledRgb(gl, p.uniform('uSpecular'), sp * s.ks, s.ls);
   gl.uniform1f(p.uniform('uShininess'), s.shininess);
   gl.uniform3fv(p.uniform('uLightDir'), m.lightDir);
   gl.uniform3fv(p.uniform('uCameraPos'), m.cameraPos);
@@ -580,4 +581,8 @@ function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: Fra
   gl.uniform1f(p.uniform('uToonLevels'), Math.max(2, s.toon));
   gl.uniform1f(p.uniform('uTime'), time);
   gl.uniform3f(p.uniform('uWave'), s.amp, s.speed, radius);
+}
+
+function scaledRgb(gl: WebGL2RenderingContext, loc: WebGLUniformLocation | null, k: number, c: readonly number[]): void {
+  gl.uniform3f(loc, k * c[0], k * c[1], k * c[2]);
 }
