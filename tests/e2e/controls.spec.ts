@@ -143,8 +143,14 @@ test('the progress box follows reports that come fast at most every 200 ms, and 
   const r = await page.evaluate(async () => {
     const box = (window as any).shadingLab.viewer.progress;
     const label = box.label as HTMLElement;
+    // when each repaint is made (a MutationObserver's callback would come later, by as much as a
+    // garbage collection or a busy moment takes, and two of them closer than the repaints were)
     const repaints: number[] = [];
-    new MutationObserver(() => repaints.push(performance.now())).observe(label, { childList: true, characterData: true, subtree: true });
+    const paint = box.paint.bind(box);
+    box.paint = (...a: unknown[]) => {
+      repaints.push(performance.now());
+      paint(...a);
+    };
     const t0 = performance.now();
     // a download reporting every 1%, 100 times a second
     for (let i = 1; i <= 100; i++) {
@@ -155,6 +161,7 @@ test('the progress box follows reports that come fast at most every 200 ms, and 
     await new Promise((res) => setTimeout(res, 400));
     const out = { repaints: repaints.map((t) => t - t0), reported, text: label.textContent, value: box.bar.value as number };
     box.hide();
+    delete box.paint;
     return out;
   });
   expect(r.text).toBe('Loading big.off: 100 MB');
