@@ -27,11 +27,19 @@ export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?:
   const total = Number(res.headers.get('content-length') ?? 0);
   if (!res.body) return res.arrayBuffer();
   try {
-    return (total > 0 && (await readInto(res.body, total, onProgress))) || (await readChunks(res.body, total, onProgress));
+    return await readBody(res.body, total, onProgress);
   } catch (e) {
     if (signal?.aborted) throw new Error('loading cancelled');
     throw new Error(`download failed (${(e as Error).message})`);
   }
+}
+
+/**
+ * A stream's bytes (a response's body, a dropped file's `stream()`) in one buffer, `total` long
+ * where that is known (0 where it is not), with progress after each piece.
+ */
+export async function readBody(body: ReadableStream<Uint8Array>, total: number, onProgress?: OnProgress): Promise<ArrayBuffer> {
+  return (total > 0 && (await readInto(body, total, onProgress))) || (await readChunks(body, total, onProgress));
 }
 
 /** Chunk by chunk into a buffer that grows as needed. */
@@ -61,8 +69,9 @@ async function readInto(body: ReadableStream<Uint8Array>, total: number, onProgr
   let loaded = 0;
   while (loaded < total) {
     const { done, value } = await reader.read(new Uint8Array(buffer, loaded, total - loaded));
+    // the read moved the buffer: this is it now (also when the stream ended, with nothing in it)
+    if (value) buffer = value.buffer as ArrayBuffer;
     if (done || !value) break;
-    buffer = value.buffer as ArrayBuffer; // the read moved the buffer: this is it now
     loaded += value.byteLength;
     onProgress?.(loaded, total, new Uint8Array(buffer, 0, loaded));
   }

@@ -4,7 +4,7 @@
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
 import { copyFaces, facesOf, findEdges, prepareMeshInStages, type FaceLists } from '../mesh/mesh-data';
-import { fetchBytes } from './fetch-bytes';
+import { fetchBytes, readBody, type OnProgress } from './fetch-bytes';
 import { reserveForFile } from './reserve-mesh';
 import { releaseReserved, type Prefault } from '../mem/zeroed';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
@@ -37,39 +37,41 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
     }
   }
   if ('bytes' in req) return parse(req.bytes);
-  if ('file' in req) {
-    // the arrays the parse will need are reserved and touched while the file is read
-    const all = req.file.arrayBuffer();
-    const r = reserveForFile(new Uint8Array(await req.file.slice(0, HEAD_BYTES).arrayBuffer()), req.file.size);
-    if (r) post({ sizes: r.sizes });
-    r?.prefault.step(Infinity);
-    const bytes = await all;
-    post({ progress: 'parse', loaded: bytes.byteLength, total: bytes.byteLength });
-    return parse(bytes);
-  }
   let bytes: ArrayBuffer;
-  let shown = 0;
-  // undefined: the file's counts not known yet; null: no reservation (see reserveForFile)
-  let prefault: Prefault | null | undefined;
   try {
-    bytes = await fetchBytes(req.url, undefined, (loaded, total, received) => {
-      if (prefault === undefined) {
-        const r = reserveForFile(received, total);
-        if (r || loaded >= HEAD_BYTES) prefault = r?.prefault ?? null;
-        if (r) post({ sizes: r.sizes });
-      }
-      // a few milliseconds a piece: the download goes on meanwhile
-      prefault?.step(PREFAULT_STEP);
-      // a message every 1% or so is plenty for a progress bar
-      if (loaded - shown >= Math.max(1 << 18, total / 100)) post({ progress: 'fetch', loaded: (shown = loaded), total });
-    });
+    // a dropped file is read as a download is: a piece at a time, with progress and the reservation
+    bytes = 'file' in req
+      ? await readBody(req.file.stream(), req.file.size, onPiece())
+      : await fetchBytes(req.url, undefined, onPiece());
   } catch (e) {
     releaseReserved();
-    return fail((e as Error).message);
+    return fail('file' in req ? `could not read the file (${(e as Error).message})` : (e as Error).message);
   }
   post({ progress: 'parse', loaded: bytes.byteLength, total: bytes.byteLength });
   parse(bytes);
 };
+
+/**
+ * What is done with each piece of a download or of a file being read: once the head has the
+ * file's counts, the arrays the parse will need are reserved and their pages brought in a step a
+ * piece, and the page hears of the progress every 1% or so.
+ */
+function onPiece(): OnProgress {
+  let shown = 0;
+  // undefined: the file's counts not known yet; null: no reservation (see reserveForFile)
+  let prefault: Prefault | null | undefined;
+  return (loaded, total, received) => {
+    if (prefault === undefined) {
+      const r = reserveForFile(received, total);
+      if (r || loaded >= HEAD_BYTES) prefault = r?.prefault ?? null;
+      if (r) post({ sizes: r.sizes });
+    }
+    // a few milliseconds a piece: the download goes on meanwhile
+    prefault?.step(PREFAULT_STEP);
+    // a message every 1% or so is plenty for a progress bar
+    if (loaded - shown >= Math.max(1 << 18, total / 100)) post({ progress: 'fetch', loaded: (shown = loaded), total });
+  };
+}
 
 function parse(bytes: ArrayBuffer): void {
   try {

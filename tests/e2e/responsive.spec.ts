@@ -80,11 +80,30 @@ test('a large URL is downloaded and parsed by the worker; a large dropped file i
   for (let i = 0; i < g.data.length; i += 4) if (g.data[i] === 0x14 && g.data[i + 1] === 0x14 && g.data[i + 2] === 0x1a) edgePixels++;
   expect(edgePixels).toBeGreaterThan(5000);
   const dropped = await page.evaluate(async (text) => {
+    // what the workers tell the page while the file is read
+    const told: any[] = [];
+    const Base = window.Worker;
+    window.Worker = class extends Base {
+      set onmessage(h: ((ev: MessageEvent) => void) | null) {
+        super.onmessage = h && ((ev: MessageEvent) => {
+          if ('progress' in ev.data || 'sizes' in ev.data) told.push(ev.data);
+          h(ev);
+        });
+      }
+    } as typeof Worker;
     const v = (window as any).shadingLab.viewer;
-    await v.load(new File([text.replace('0.100000', '0.200000')], 'dropped.off'));
-    return v.stats;
+    const file = new File([text.replace('0.100000', '0.200000')], 'dropped.off');
+    await v.load(file);
+    window.Worker = Base;
+    return { stats: v.stats, told, size: file.size };
   }, body);
-  expect(dropped).toMatchObject({ name: 'dropped.off', faces: 40000, worker: true });
+  expect(dropped.stats).toMatchObject({ name: 'dropped.off', faces: 40000, worker: true });
+  // read as a download is: the sizes from its counts, then progress rising to its size, then the parse
+  const reads = dropped.told.filter((r) => r.progress === 'fetch');
+  expect(dropped.told.find((r) => 'sizes' in r)?.sizes).toMatchObject({ vertices: 40401, triangles: 40000 });
+  expect(reads.length).toBeGreaterThan(0);
+  expect(reads.every((r) => r.total === dropped.size && r.loaded <= r.total)).toBe(true);
+  expect(dropped.told.at(-1)).toEqual({ progress: 'parse', loaded: dropped.size, total: dropped.size });
 });
 
 test('the progress box never comes back once the mesh is shown, while a worker load still finds its edges', async ({ page }) => {

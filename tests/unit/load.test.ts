@@ -26,6 +26,65 @@ describe('ChunkAssembler (a download into one buffer)', () => {
   });
 });
 
+describe('readBody (a download or a dropped file, read into one buffer with progress)', async () => {
+  const { readBody } = await import('../../src/load/fetch-bytes');
+  const data = new Uint8Array(300_000);
+  for (let i = 0; i < data.length; i++) data[i] = (i * 7 + (i >> 8)) & 255;
+  /** A byte stream (BYOB readers allowed) that hands out at most `piece` bytes a pull. */
+  const byteStream = (bytes: Uint8Array, piece: number) => {
+    let at = 0;
+    return new ReadableStream({
+      type: 'bytes',
+      pull(c) {
+        if (at >= bytes.length) {
+          c.close();
+          return c.byobRequest?.respond(0); // (a pending BYOB read is answered: done)
+        }
+        const n = Math.min(piece, bytes.length - at);
+        const req = c.byobRequest;
+        if (req?.view) {
+          const k = Math.min(n, req.view.byteLength);
+          new Uint8Array(req.view.buffer, req.view.byteOffset, k).set(bytes.subarray(at, at + k));
+          at += k;
+          req.respond(k);
+        } else {
+          c.enqueue(bytes.slice(at, at + n));
+          at += n;
+        }
+      },
+    }) as ReadableStream<Uint8Array>;
+  };
+  const read = async (stream: ReadableStream<Uint8Array>, total: number) => {
+    const seen: number[] = [];
+    const out = await readBody(stream, total, (loaded, t, received) => {
+      expect(t).toBe(total);
+      expect(received.length).toBe(loaded);
+      // what a callback is shown is what came so far
+      expect(received[loaded - 1]).toBe(data[loaded - 1]);
+      seen.push(loaded);
+    });
+    return { out: new Uint8Array(out), seen };
+  };
+  it('every byte, in order, with progress rising to the end, whatever the announced size and the stream kind', async () => {
+    const cases: [string, () => ReadableStream<Uint8Array>, number][] = [
+      ['byte stream, size known', () => byteStream(data, 40_000), data.length],
+      ['byte stream, size unknown', () => byteStream(data, 40_000), 0],
+      ['byte stream, announced too small', () => byteStream(data, 40_000), 100_000],
+      ['byte stream, announced too large', () => byteStream(data, 40_000), 400_000],
+      ['a Blob\'s stream', () => new Blob([data]).stream() as ReadableStream<Uint8Array>, data.length],
+    ];
+    for (const [name, stream, total] of cases) {
+      const { out, seen } = await read(stream(), total);
+      expect(out.length, name).toBe(data.length);
+      expect(out.every((b, i) => b === data[i]), name).toBe(true);
+      // (the byte streams come in 40 kB pieces; Node's Blob stream gives what it has at once)
+      if (name.startsWith('byte')) expect(seen.length, name).toBeGreaterThan(1);
+      expect(seen.every((n, i) => i === 0 || n > seen[i - 1]), name).toBe(true);
+      expect(seen.at(-1), name).toBe(data.length);
+    }
+  });
+});
+
 describe('memory reserved from a file\'s counts while it downloads', async () => {
   const { reserveForFile } = await import('../../src/load/reserve-mesh');
   const { releaseReserved, reservedCount, zeroed, reserve, Prefault } = await import('../../src/mem/zeroed');
