@@ -1,5 +1,6 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
+import { interceptWorkers } from './helpers';
 
 // dist/ served from a sub-folder, as a course site would (scripts/serve-subfolder.mjs)
 const SITE = 'http://127.0.0.1:4174/courses/tp4/';
@@ -129,16 +130,9 @@ test('settings, stats, load() and toBlob() on the element; events load and chang
 });
 
 test('the library starts no worker, also for a file the app would parse in one, and the build leaves no file that nothing refers to', async ({ page }) => {
+  await interceptWorkers(page);
   await openEmbed(page);
   const r = await page.evaluate(async () => {
-    let started = 0;
-    const Real = window.Worker;
-    window.Worker = class extends Real {
-      constructor(...a: ConstructorParameters<typeof Worker>) {
-        super(...a);
-        started++;
-      }
-    };
     const { createViewer } = await import('./shading-viewer.js' as string);
     const box = document.createElement('div');
     box.style.width = '200px';
@@ -152,9 +146,8 @@ test('the library starts no worker, also for a file the app would parse in one, 
     text += '3 0 1 2\n';
     const bytes = new TextEncoder().encode(text);
     await el.load(bytes.buffer, 'big.off');
-    const out = { started, size: bytes.length, worker: el.stats.worker, vertices: el.stats.vertices };
+    const out = { started: (window as any).workersMade, size: bytes.length, worker: el.stats.worker, vertices: el.stats.vertices };
     el.dispose();
-    window.Worker = Real;
     return out;
   });
   expect(r.size).toBeGreaterThan(1 << 20);

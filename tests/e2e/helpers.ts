@@ -5,6 +5,32 @@ import { prepareMesh, type MeshData } from '../../src/mesh/mesh-data';
 import { defaultSettings, type Settings } from '../../src/settings';
 import { RayCaster, toByte, type Hit, type Material, type Scene, type V3 } from '../reference/cpu-phong';
 
+/**
+ * From the page's next load on: every reply a worker sends the page goes through
+ * `window.onWorkerReply(data, deliver)` where a test has set one (deliver() hands it on, now, later
+ * or never), and `window.workersMade` counts the workers started. Call before the page opens.
+ */
+export async function interceptWorkers(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const Base = window.Worker;
+    const w = window as any;
+    w.workersMade = 0;
+    window.Worker = class extends Base {
+      constructor(url: string | URL, opts?: WorkerOptions) {
+        super(url, opts);
+        w.workersMade++;
+      }
+      set onmessage(h: ((ev: MessageEvent) => void) | null) {
+        super.onmessage = h && ((ev: MessageEvent) => {
+          const deliver = () => h(ev);
+          if (w.onWorkerReply) w.onWorkerReply(ev.data, deliver);
+          else deliver();
+        });
+      }
+    } as typeof Worker;
+  });
+}
+
 /** Opens the app with a hash and waits until the model is loaded and its frame drawn. */
 export async function openApp(page: Page, hash: string): Promise<void> {
   const errors: string[] = [];

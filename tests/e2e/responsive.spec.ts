@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { BASE, grab, openApp } from './helpers';
+import { BASE, grab, interceptWorkers, openApp } from './helpers';
 
 // Large frames are drawn offscreen and shown once a fence says the GPU is done (the page never
 // waits for a long draw); large files are fetched and parsed in the worker. These tests force the
@@ -69,6 +69,7 @@ test('a large URL is downloaded and parsed by the worker; a large dropped file i
   const body = bigGrid();
   expect(body.length).toBeGreaterThan(1 << 20);
   await page.route('**/big-grid.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await interceptWorkers(page);
   await openApp(page, 'model=cube&wire=overlay&cam=0,-50,1.2');
   await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'big-grid.off' }));
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats?.name === 'big-grid.off', null, { timeout: 30_000 });
@@ -82,19 +83,13 @@ test('a large URL is downloaded and parsed by the worker; a large dropped file i
   const dropped = await page.evaluate(async (text) => {
     // what the workers tell the page while the file is read
     const told: any[] = [];
-    const Base = window.Worker;
-    window.Worker = class extends Base {
-      set onmessage(h: ((ev: MessageEvent) => void) | null) {
-        super.onmessage = h && ((ev: MessageEvent) => {
-          if ('progress' in ev.data || 'sizes' in ev.data) told.push(ev.data);
-          h(ev);
-        });
-      }
-    } as typeof Worker;
+    (window as any).onWorkerReply = (data: any, deliver: () => void) => {
+      if ('progress' in data || 'sizes' in data) told.push(data);
+      deliver();
+    };
     const v = (window as any).shadingLab.viewer;
     const file = new File([text.replace('0.100000', '0.200000')], 'dropped.off');
     await v.load(file);
-    window.Worker = Base;
     return { stats: v.stats, told, size: file.size };
   }, body);
   expect(dropped.stats).toMatchObject({ name: 'dropped.off', faces: 40000, worker: true });
@@ -109,16 +104,13 @@ test('a large URL is downloaded and parsed by the worker; a large dropped file i
 test('the progress box never comes back once the mesh is shown, while a worker load still finds its edges', async ({ page }) => {
   // the worker's second message (its edges) is held back 2.5 s, and the box is due 1 s into the
   // load: it falls due while the mesh is already drawn, and must stay hidden
+  await interceptWorkers(page);
   await page.addInitScript(() => {
-    const Base = window.Worker;
-    window.Worker = class extends Base {
-      set onmessage(h: ((ev: MessageEvent) => void) | null) {
-        super.onmessage = h && ((ev: MessageEvent) => {
-          if ('mesh' in ev.data) (window as any).meshAt = performance.now();
-          return 'edges' in ev.data ? setTimeout(() => h(ev), 2500) : h(ev);
-        });
-      }
-    } as typeof Worker;
+    (window as any).onWorkerReply = (data: any, deliver: () => void) => {
+      if ('mesh' in data) (window as any).meshAt = performance.now();
+      if ('edges' in data) setTimeout(deliver, 2500);
+      else deliver();
+    };
   });
   await openApp(page, 'model=cube');
   const box = page.locator('.sl-progress');
@@ -233,8 +225,8 @@ test('a large file\'s GPU buffers are made while it downloads, from its counts; 
  * delivered since hold() (`sealed true` with its verdict), and `window.workersMade` the workers made.
  */
 async function holdReplies(page: Page, holds: Record<string, string>): Promise<void> {
+  await interceptWorkers(page);
   await page.addInitScript((holds: Record<string, string>) => {
-    const Base = window.Worker;
     const w = window as any;
     let gates = new Map<string, { open: Promise<void>; release: () => void }>();
     const gate = (name: string) => {
@@ -256,26 +248,18 @@ async function holdReplies(page: Page, holds: Record<string, string>): Promise<v
       armed = true;
     };
     w.signal = (name: string) => gate(name).release();
-    window.Worker = class extends Base {
-      constructor(url: string | URL, opts?: WorkerOptions) {
-        super(url, opts);
-        w.workersMade++;
-      }
-      set onmessage(h: ((ev: MessageEvent) => void) | null) {
-        super.onmessage = h && ((ev: MessageEvent) => {
-          const kind = ['sealed', 'edges', 'mesh'].find((k) => k in ev.data);
-          const deliver = () => {
-            if (kind && armed) {
-              w.order.push(kind === 'sealed' ? `sealed ${ev.data.sealed}` : kind);
-              w.signal(kind);
-            }
-            h(ev);
-          };
-          if (armed && kind && holds[kind]) void gate(holds[kind]).open.then(deliver);
-          else deliver();
-        });
-      }
-    } as typeof Worker;
+    w.onWorkerReply = (data: any, hand: () => void) => {
+      const kind = ['sealed', 'edges', 'mesh'].find((k) => k in data);
+      const deliver = () => {
+        if (kind && armed) {
+          w.order.push(kind === 'sealed' ? `sealed ${data.sealed}` : kind);
+          w.signal(kind);
+        }
+        hand();
+      };
+      if (armed && kind && holds[kind]) void gate(holds[kind]).open.then(deliver);
+      else deliver();
+    };
   }, holds);
 }
 
@@ -373,6 +357,7 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
 test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
   // the second worker gets face lists it cannot read, so it fails: before the mesh comes (the mesh
   // is held until then, once armed), or after it where its failure is held back (delayFailures)
+  await interceptWorkers(page);
   await page.addInitScript(() => {
     const post = Worker.prototype.postMessage;
     Worker.prototype.postMessage = function (this: Worker, msg: any, transfer?: any) {
@@ -384,22 +369,17 @@ test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a w
     let failureSeen = () => {};
     let failure = Promise.resolve();
     w.arm = () => void (failure = new Promise<void>((r) => (failureSeen = r)));
-    const Base = window.Worker;
-    window.Worker = class extends Base {
-      set onmessage(h: ((ev: MessageEvent) => void) | null) {
-        super.onmessage = h && ((ev: MessageEvent) => {
-          const what = ev.data.ok === false ? 'failure' : 'mesh' in ev.data ? 'mesh' : null;
-          const deliver = () => {
-            if (what) w.order.push(what);
-            h(ev);
-            if (what === 'failure') failureSeen();
-          };
-          if (what === 'failure' && w.delayFailures) setTimeout(deliver, 1500);
-          else if (what === 'mesh' && !w.delayFailures) void failure.then(deliver);
-          else deliver();
-        });
-      }
-    } as typeof Worker;
+    w.onWorkerReply = (data: any, hand: () => void) => {
+      const what = data.ok === false ? 'failure' : 'mesh' in data ? 'mesh' : null;
+      const deliver = () => {
+        if (what) w.order.push(what);
+        hand();
+        if (what === 'failure') failureSeen();
+      };
+      if (what === 'failure' && w.delayFailures) setTimeout(deliver, 1500);
+      else if (what === 'mesh' && !w.delayFailures) void failure.then(deliver);
+      else deliver();
+    };
   });
   const body = bigGrid();
   await page.route('**/big-grid.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
