@@ -156,7 +156,7 @@ test('the library starts no worker, also for a file the app would parse in one, 
   const dir = new URL('../../dist/', import.meta.url);
   const assets = readdirSync(new URL('assets/', dir));
   const texts = [readFileSync(new URL('index.html', dir), 'utf8'), ...assets.map((a) => readFileSync(new URL(`assets/${a}`, dir), 'utf8'))];
-  const unreferenced = assets.filter((a) => !texts.some((t, i) => i !== assets.indexOf(a) + 1 && t.includes(a)));
+  const unreferenced = assets.filter((a, k) => !texts.some((t, i) => i !== k + 1 && t.includes(a))); // (texts[k + 1] is a itself)
   expect(assets.length).toBeGreaterThan(0);
   expect(unreferenced).toEqual([]);
 });
