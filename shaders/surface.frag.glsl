@@ -33,8 +33,12 @@ out vec4 fragColor;
 // the normal this fragment is shaded with
 vec3 fragmentNormal() {
 #if FACET
-  // the true face normal from screen-space derivatives of the position: no duplicated vertices needed
-  return normalize(cross(dFdx(vWorldPos), dFdy(vWorldPos)));
+  // the true face normal from screen-space derivatives of the position: no duplicated vertices needed.
+  // Screen x cross screen y points at the eye whichever way the face is wound, so for a face wound
+  // clockwise on the screen (seen from behind) it is turned round: the normal of the face's winding,
+  // the one its vertex normals have, so that the back of a face is lit as in the other shadings
+  vec3 n = normalize(cross(dFdx(vWorldPos), dFdy(vWorldPos)));
+  return gl_FrontFacing ? n : -n;
 #else
   // interpolation shortens the normal between vertices, so normalise it again here
   return normalize(vNormal);

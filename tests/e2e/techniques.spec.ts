@@ -1,10 +1,12 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
-import { meshNoise } from '../../src/mesh/mesh-data';
+import { meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import {
-  corners, faceNormal, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, toByte, type V3,
+  corners, faceNormal, gouraudShadingAt, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
+  toByte, twoSided, type V3,
 } from '../reference/cpu-phong';
+import { parseOff } from '../../src/off/parse-off';
 
 const set = (page: Page, partial: object) => page.evaluate((p) => (window as any).shadingLab.viewer.set(p), partial);
 
@@ -100,6 +102,54 @@ test('flat qualifier: every triangle is uniform, lit with its LAST vertex normal
   await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
   await expect(page.locator('.sl-note')).toBeVisible();
   await expect(page.locator('.sl-note')).toContainText('provoking vertex');
+});
+
+// A square wound counter-clockwise seen from +z (its normals +z), seen from behind with the light on
+// the eye's side, and nothing culled: the side in view is the one its normals point away from.
+const SQUARE = 'OFF\n4 1 0\n-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n4 0 1 2 3\n';
+const BEHIND = `model=cube&${BASE}&cam=160,20,3&light=150,30&cull=0`;
+
+/** The square from behind under each of the four lit shadings: the GPU's worst difference from `shade` at each. */
+async function squareFromBehind(page: Page, twoside: boolean) {
+  await openApp(page, `${BEHIND}&twoside=${twoside ? 1 : 0}`);
+  await page.evaluate(async (text) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new TextEncoder().encode(text).buffer, 'square.off');
+    await v.ready();
+  }, SQUARE);
+  const mesh = prepareMesh(parseOff(new TextEncoder().encode(SQUARE)));
+  const out: Record<string, { max: number; at: string; behind: number; mean: number }> = {};
+  for (const shading of ['phong', 'gouraud', 'flat', 'facet'] as const) {
+    await set(page, { shading });
+    const g = await grab(page);
+    const { scene, rc, mat } = setup(g, mesh);
+    const list = samples(rc, g, 8);
+    // the normal each shading lights a point with, turned round for a face seen from behind when two-sided
+    const n = (s: Sample, normal: V3) => twoSided(normal, twoside && seenFromBehind(rc, scene, s.hit));
+    const shade = {
+      phong: (s: Sample) => phong(mat, n(s, interpolatedNormal(rc, scene, s.hit)), scene.lightDir, s.hit.worldPos, scene.cameraPos),
+      gouraud: (s: Sample) => gouraudShadingAt(rc, scene, mat, s.hit, twoside),
+      flat: (s: Sample) => {
+        const v = corners(scene, s.hit)[2];
+        return phong(mat, n(s, rc.vertexNormal(v)), scene.lightDir, rc.worldVertex(v), scene.cameraPos);
+      },
+      facet: (s: Sample) => phong(mat, n(s, faceNormal(rc, scene, s.hit)), scene.lightDir, s.hit.worldPos, scene.cameraPos),
+    }[shading];
+    const w = worst(g, list, shade);
+    const mean = list.reduce((a, s) => a + pixel(g, s.x, s.y)[0], 0) / list.length;
+    out[shading] = { ...w, behind: list.filter((s) => seenFromBehind(rc, scene, s.hit)).length / list.length, mean };
+  }
+  return out;
+}
+
+test('one-sided lighting: a face seen from behind is lit by its own normal, which points away (every lit shading, facet too)', async ({ page }) => {
+  const out = await squareFromBehind(page, false);
+  for (const [shading, r] of Object.entries(out)) {
+    expect(r.behind, shading).toBe(1); // every sample is on the back of the square
+    expect(r.max, `${shading} ${r.at}`).toBeLessThanOrEqual(2);
+    // the light is on the eye's side, the normal points the other way: ambient alone, ρa·La = 0.1
+    expect(r.mean, shading).toBeCloseTo(toByte(0.1), 0);
+  }
 });
 
 test('Blinn-Phong matches the CPU reference, and its highlight covers more pixels than Phong at equal s', async ({ page }) => {

@@ -178,11 +178,25 @@ export function faceNormal(rc: RayCaster, s: Scene, hit: Hit): V3 {
   return normalize(cross(sub(b, a), sub(c, a)));
 }
 
+/**
+ * Whether the hit triangle is seen from behind: its winding's normal points away from the eye. That
+ * is the triangle wound clockwise on the screen, the one gl_FrontFacing calls a back face.
+ */
+export function seenFromBehind(rc: RayCaster, s: Scene, hit: Hit): boolean {
+  return dot(faceNormal(rc, s, hit), sub(s.cameraPos, hit.worldPos)) < 0;
+}
+
+/** Two-sided lighting: a face seen from behind is lit with its normal turned round, towards the eye's side. */
+export function twoSided(n: V3, behind: boolean): V3 {
+  return behind ? scale(n, -1) : n;
+}
+
 /** Gouraud shading: evaluate at the three corners, interpolate the colours. */
-export function gouraudShadingAt(rc: RayCaster, s: Scene, m: Material, hit: Hit): V3 {
+export function gouraudShadingAt(rc: RayCaster, s: Scene, m: Material, hit: Hit, twoSidedLighting = false): V3 {
+  const behind = twoSidedLighting && seenFromBehind(rc, s, hit);
   const out: V3 = [0, 0, 0];
   corners(s, hit).forEach((v, k) => {
-    const col = phong(m, rc.vertexNormal(v), s.lightDir, rc.worldVertex(v), s.cameraPos);
+    const col = phong(m, twoSided(rc.vertexNormal(v), behind), s.lightDir, rc.worldVertex(v), s.cameraPos);
     for (let i = 0; i < 3; i++) out[i] += col[i] * hit.bary[k];
   });
   return out;
