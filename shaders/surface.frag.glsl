@@ -12,6 +12,9 @@ in vec3 vVertexColor;
 #if NEEDS_COLOR
 SHADED_COLOR in vec3 vColor;
 #endif
+#if NEEDS_BACK_COLOR
+SHADED_COLOR in vec3 vBackColor;
+#endif
 #if WIRE
 in vec3 vBary;
 flat in uint vSides;
@@ -37,11 +40,17 @@ vec3 fragmentNormal() {
   // Screen x cross screen y points at the eye whichever way the face is wound, so for a face wound
   // clockwise on the screen (seen from behind) it is turned round: the normal of the face's winding,
   // the one its vertex normals have, so that the back of a face is lit as in the other shadings
+  // (two-sided lighting turns it round again: it is left facing the eye)
   vec3 n = normalize(cross(dFdx(vWorldPos), dFdy(vWorldPos)));
-  return gl_FrontFacing ? n : -n;
+  return TWO_SIDED == 1 || gl_FrontFacing ? n : -n;
 #else
   // interpolation shortens the normal between vertices, so normalise it again here
-  return normalize(vNormal);
+  vec3 n = normalize(vNormal);
+#if TWO_SIDED
+  // two-sided lighting: a face seen from behind is lit with its normal turned towards the eye's side
+  n = gl_FrontFacing ? n : -n;
+#endif
+  return n;
 #endif
 }
 #endif
@@ -53,6 +62,8 @@ void main() {
   fragColor = vec4(-uLightDir * 0.5 + 0.5, 1.0); // l towards the light, as a colour
 #elif DEBUG_VIEW
   fragColor = vec4(eyeDirection() * 0.5 + 0.5, 1.0); // e, the one Phong shading uses
+#elif NEEDS_BACK_COLOR
+  fragColor = vec4(gl_FrontFacing ? vColor : vBackColor, 1.0); // lit per vertex, on both sides
 #elif NEEDS_COLOR
   fragColor = vec4(vColor, 1.0); // lit per vertex, or not lit at all
 #elif UNLIT

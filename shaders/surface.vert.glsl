@@ -24,6 +24,9 @@ out vec3 vVertexColor;
 #if NEEDS_COLOR
 SHADED_COLOR out vec3 vColor;
 #endif
+#if NEEDS_BACK_COLOR
+SHADED_COLOR out vec3 vBackColor;
+#endif
 #if WIRE
 out vec3 vBary;
 flat out uint vSides;
@@ -59,7 +62,11 @@ void main() {
 #endif
 #if VERTEX_LIGHTING
   // the illumination model per vertex; Gouraud interpolates the colour, flat keeps the provoking vertex's
-  vColor = phongIllumination(n, normalize(uCameraPos - world.xyz), albedoOf(aColor.rgb, n));
+  vec3 e = normalize(uCameraPos - world.xyz);
+  vColor = phongIllumination(n, e, albedoOf(aColor.rgb, n));
+#if NEEDS_BACK_COLOR
+  vBackColor = phongIllumination(-n, e, albedoOf(aColor.rgb, -n)); // the back, lit with the normal turned round
+#endif
 #elif NEEDS_COLOR
   vColor = albedoOf(aColor.rgb, n); // unlit: the surface colour, no light at all
 #endif

@@ -26,6 +26,12 @@ export interface Settings {
   toon: number;
   /** The light direction fixed in view space (a headlight) instead of world space. */
   headlight: boolean;
+  /**
+   * Two-sided lighting: a face seen from behind is lit with its normal turned round (towards the
+   * eye's side), as OpenGL's GL_LIGHT_MODEL_TWO_SIDE does; off, the back of a face is lit by the
+   * normal it has, which points away from the eye (a file wound inside out then looks dark).
+   */
+  twoside: boolean;
   /** One term of the model on its own, or the total (the lab's Figure 2). */
   term: Term;
   /** ρa, ρd, ρs: the coefficients of the ambient, diffuse and specular terms. */
@@ -146,6 +152,7 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   specular: oneOf('phong', 'blinn'),
   toon: toonLevels,
   headlight: bool,
+  twoside: bool,
   term: oneOf('total', 'ambient', 'diffuse', 'specular'),
   ka: num(0, 1),
   kd: num(0, 1),
@@ -184,6 +191,7 @@ export function defaultSettings(): Settings {
     specular: 'phong',
     toon: 0,
     headlight: false,
+    twoside: false,
     term: 'total',
     ka: 0.15,
     kd: 0.7,

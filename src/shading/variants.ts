@@ -4,10 +4,10 @@ import { variantKey, type Defines } from './assemble';
 /** Every 0/1 flag the surface shaders know, always defined (tested with #if, never #ifdef). */
 export const SURFACE_FLAGS = [
   'GOURAUD', 'FLAT', 'FACET', 'UNLIT', 'BLINN', 'TOON', 'VERTEX_COLOR', 'COLOR_NORMAL', 'ANIMATE', 'DEBUG_NORMAL', 'DEBUG_LIGHT', 'DEBUG_VIEW', 'WIRE',
-  'NORMAL_MATRIX',
+  'NORMAL_MATRIX', 'TWO_SIDED',
 ] as const;
 
-type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'> & { scale: readonly number[] };
+type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'> & { scale: readonly number[]; twoside?: boolean };
 
 const bit = (b: boolean): 0 | 1 => (b ? 1 : 0);
 
@@ -29,6 +29,8 @@ export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
     // no lighting, no lobe and no bands: one unlit program whatever these say
     BLINN: bit(s.specular === 'blinn' && !unlit),
     TOON: bit(s.toon > 0 && !unlit),
+    // a face seen from behind lit with its normal turned round (nothing to turn where nothing is lit)
+    TWO_SIDED: bit(!!s.twoside && !unlit),
     VERTEX_COLOR: bit((s.colors === 'file' && fileColors) || s.colors === 'noise'),
     COLOR_NORMAL: bit(s.colors === 'normal'),
     ANIMATE: bit(s.anim),
@@ -61,9 +63,10 @@ export function allSurfaceVariants(): Defines[] {
           for (const anim of [false, true])
             for (const debug of ['none', 'normal', 'light', 'view'] as const)
               for (const wire of ['off', 'overlay'] as const)
-                for (const scale of [[1, 1, 1], [1, 2, 1]]) {
-                  const d = surfaceDefines({ shading, specular, toon, colors, anim, debug, wire, scale });
-                  out.set(variantKey(d), d);
-                }
+                for (const scale of [[1, 1, 1], [1, 2, 1]])
+                  for (const twoside of [false, true]) {
+                    const d = surfaceDefines({ shading, specular, toon, colors, anim, debug, wire, scale, twoside });
+                    out.set(variantKey(d), d);
+                  }
   return [...out.values()];
 }

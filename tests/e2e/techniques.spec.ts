@@ -152,6 +152,25 @@ test('one-sided lighting: a face seen from behind is lit by its own normal, whic
   }
 });
 
+test('two-sided lighting (twoside=1): a face seen from behind is lit with its normal turned towards the eye\'s side', async ({ page }) => {
+  const out = await squareFromBehind(page, true);
+  for (const [shading, r] of Object.entries(out)) {
+    expect(r.behind, shading).toBe(1);
+    expect(r.max, `${shading} ${r.at}`).toBeLessThanOrEqual(2);
+    expect(r.mean, shading).toBeGreaterThan(toByte(0.1) + 60); // lit: the diffuse term shows
+  }
+  // a face seen from the front is lit as without it: the sphere, against the one-sided reference
+  for (const shading of ['phong', 'gouraud'] as const) {
+    await openApp(page, `model=sphere&shading=${shading}&twoside=1&${BASE}`);
+    const g = await grab(page);
+    const { scene, rc, mat } = setup(g, bundledMesh('sphere'));
+    const list = samples(rc, g, 12);
+    expect(list.every((s) => !seenFromBehind(rc, scene, s.hit))).toBe(true);
+    const w = worst(g, list, (s) => (shading === 'phong' ? phongShadingAt(rc, scene, mat, s.hit) : gouraudShadingAt(rc, scene, mat, s.hit)));
+    expect(w.max, `${shading} ${w.at}`).toBeLessThanOrEqual(2);
+  }
+});
+
 test('Blinn-Phong matches the CPU reference, and its highlight covers more pixels than Phong at equal s', async ({ page }) => {
   await openApp(page, `model=sphere&shading=phong&specular=blinn&${BASE}`);
   const g = await grab(page);
