@@ -18,6 +18,7 @@ export const SHORTCUTS: Shortcut[] = [
   { keys: ['b'], label: 'Phong / Blinn-Phong specular', apply: (s) => ({ specular: s.specular === 'phong' ? 'blinn' : 'phong' }) },
   { keys: ['w'], label: 'wireframe: off, overlay, edges only', apply: (s) => ({ wire: next(WIRES, s.wire) }) },
   { keys: ['h'], label: 'headlight on/off', apply: (s) => ({ headlight: !s.headlight }) },
+  { keys: ['t'], label: 'two-sided lighting on/off', apply: (s) => ({ twoside: !s.twoside }) },
   { keys: ['r'], label: 'reset camera and light', apply: () => ({ cam: defaultSettings().cam, light: defaultSettings().light }) },
   { keys: ['?'], label: 'this help' },
 ];

@@ -99,6 +99,8 @@ test('keys change the shininess (the highlight shrinks) and act only while the v
   expect((await viewer(page)).shading).toBe('flat');
   await page.keyboard.press('w');
   expect((await viewer(page)).wire).toBe('overlay');
+  await page.keyboard.press('t');
+  expect((await viewer(page)).twoside).toBe(true);
   await page.keyboard.press('?');
   await expect(page.locator('.sl-help')).toBeVisible();
   await expect(page.locator('.sl-help')).toContainText('orbit the camera');
