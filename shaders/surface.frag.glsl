@@ -40,18 +40,17 @@ vec3 fragmentNormal() {
   // Screen x cross screen y points at the eye whichever way the face is wound, so for a face wound
   // clockwise on the screen (seen from behind) it is turned round: the normal of the face's winding,
   // the one its vertex normals have, so that the back of a face is lit as in the other shadings
-  // (two-sided lighting turns it round again: it is left facing the eye)
   vec3 n = normalize(cross(dFdx(vWorldPos), dFdy(vWorldPos)));
-  return TWO_SIDED == 1 || gl_FrontFacing ? n : -n;
+  n = gl_FrontFacing ? n : -n;
 #else
   // interpolation shortens the normal between vertices, so normalise it again here
   vec3 n = normalize(vNormal);
+#endif
 #if TWO_SIDED
   // two-sided lighting: a face seen from behind is lit with its normal turned towards the eye's side
   n = gl_FrontFacing ? n : -n;
 #endif
   return n;
-#endif
 }
 #endif
 
