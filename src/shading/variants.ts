@@ -29,8 +29,9 @@ export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
     // no lighting, no lobe and no bands: one unlit program whatever these say
     BLINN: bit(s.specular === 'blinn' && !unlit),
     TOON: bit(s.toon > 0 && !unlit),
-    // a face seen from behind lit with its normal turned round (nothing to turn where nothing is lit)
-    TWO_SIDED: bit(!!s.twoside && !unlit),
+    // a face seen from behind lit with its normal turned round: nothing to turn where nothing is lit,
+    // nor in the views of l and e, which show no normal
+    TWO_SIDED: bit(!!s.twoside && !unlit && s.debug !== 'light' && s.debug !== 'view'),
     VERTEX_COLOR: bit((s.colors === 'file' && fileColors) || s.colors === 'noise'),
     COLOR_NORMAL: bit(s.colors === 'normal'),
     ANIMATE: bit(s.anim),
