@@ -169,6 +169,27 @@ test('two-sided lighting (twoside=1): a face seen from behind is lit with its no
     const w = worst(g, list, (s) => (shading === 'phong' ? phongShadingAt(rc, scene, mat, s.hit) : gouraudShadingAt(rc, scene, mat, s.hit)));
     expect(w.max, `${shading} ${w.at}`).toBeLessThanOrEqual(2);
   }
+  // a closed surface wound inside out (every face of the sphere reversed, so its normals point
+  // inwards) looks dark with one-sided lighting, and with two-sided lighting like the sphere itself
+  const text = readFileSync(new URL('../../public/models/sphere.off', import.meta.url), 'utf8');
+  const reversed = text.split('\n').map((l) => (/^3 \d+ \d+ \d+\s*$/.test(l) ? `3 ${l.split(/\s+/).slice(1, 4).reverse().join(' ')}` : l)).join('\n');
+  expect(reversed).not.toBe(text);
+  for (const shading of ['phong', 'gouraud'] as const) {
+    await openApp(page, `model=sphere&shading=${shading}&twoside=1&${BASE}`);
+    const sphere = await grab(page);
+    await page.evaluate(async (source) => {
+      const v = (window as any).shadingLab.viewer;
+      await v.load(new TextEncoder().encode(source).buffer, 'sphere-reversed.off');
+      await v.ready();
+    }, reversed);
+    const inside = await grab(page);
+    await set(page, { twoside: false });
+    const dark = await grab(page);
+    const d = interiorMaxDiff(sphere, inside);
+    expect(d.count, shading).toBeGreaterThan(50000);
+    expect(d.max, shading).toBeLessThanOrEqual(2);
+    expect(interiorMaxDiff(sphere, dark).max, shading).toBeGreaterThan(100);
+  }
 });
 
 test('Blinn-Phong matches the CPU reference, and its highlight covers more pixels than Phong at equal s', async ({ page }) => {
