@@ -104,6 +104,14 @@ test('flat qualifier: every triangle is uniform, lit with its LAST vertex normal
   await expect(page.locator('.sl-note')).toContainText('provoking vertex');
 });
 
+/** The bundled sphere with every face reversed: one closed surface wound inside out (its normals point inwards). */
+function reversedSphere(): string {
+  const text = readFileSync(new URL('../../public/models/sphere.off', import.meta.url), 'utf8');
+  const reversed = text.split('\n').map((l) => (/^3 \d+ \d+ \d+\s*$/.test(l) ? `3 ${l.split(/\s+/).slice(1, 4).reverse().join(' ')}` : l)).join('\n');
+  expect(reversed).not.toBe(text);
+  return reversed;
+}
+
 // A square wound counter-clockwise seen from +z (its normals +z), seen from behind with the light on
 // the eye's side, and nothing culled: the side in view is the one its normals point away from.
 const SQUARE = 'OFF\n4 1 0\n-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n4 0 1 2 3\n';
@@ -171,9 +179,7 @@ test('two-sided lighting (twoside=1): a face seen from behind is lit with its no
   }
   // a closed surface wound inside out (every face of the sphere reversed, so its normals point
   // inwards) looks dark with one-sided lighting, and with two-sided lighting like the sphere itself
-  const text = readFileSync(new URL('../../public/models/sphere.off', import.meta.url), 'utf8');
-  const reversed = text.split('\n').map((l) => (/^3 \d+ \d+ \d+\s*$/.test(l) ? `3 ${l.split(/\s+/).slice(1, 4).reverse().join(' ')}` : l)).join('\n');
-  expect(reversed).not.toBe(text);
+  const reversed = reversedSphere();
   for (const shading of ['phong', 'gouraud'] as const) {
     await openApp(page, `model=sphere&shading=${shading}&twoside=1&${BASE}`);
     const sphere = await grab(page);
@@ -403,9 +409,7 @@ test('automatic culling: a sealed mesh seen from outside draws only the faces tu
   // the sphere is one closed surface wound counter-clockwise from outside; the second copy is wound
   // the other way round (every face reversed), so the faces to cull are the front-facing ones
   await openApp(page, `model=sphere&shading=phong&${BASE}`);
-  const text = readFileSync(new URL('../../public/models/sphere.off', import.meta.url), 'utf8');
-  const reversed = text.split('\n').map((l) => (/^3 \d+ \d+ \d+\s*$/.test(l) ? `3 ${l.split(/\s+/).slice(1, 4).reverse().join(' ')}` : l)).join('\n');
-  expect(reversed).not.toBe(text);
+  const reversed = reversedSphere();
   for (const [name, source] of [['sphere.off', null], ['sphere-reversed.off', reversed]] as const) {
     const out = await page.evaluate(async ([name, source]) => {
       const v = (window as any).shadingLab.viewer;
