@@ -53,6 +53,11 @@ export interface MeshStats {
   normalsFromFile: boolean;
   /** One closed, consistently wound surface (known with the edges): see MeshData.sealed. */
   sealed: boolean;
+  /**
+   * A sealed surface wound clockwise seen from outside (the volume it encloses is negative): its
+   * computed normals point inwards, so one-sided lighting lights the inside and it looks dark.
+   */
+  insideOut: boolean;
 }
 
 /**
@@ -83,6 +88,7 @@ export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
   Object.assign(mesh, e);
   mesh.stats.edges = e.edges.length / 2;
   mesh.stats.sealed = e.sealed;
+  mesh.stats.insideOut = e.sealed && mesh.volumeSign < 0;
   return mesh;
 }
 
@@ -148,7 +154,7 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     edges: none, boundaryEdges: none, sealed: false, volumeSign: volumeSign(positions, indices), sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
-      degenerateFaces: degenerate, colors, normalsFromFile: fromFile, sealed: false,
+      degenerateFaces: degenerate, colors, normalsFromFile: fromFile, sealed: false, insideOut: false,
     },
   };
   // (a triangle mesh's `indices` are its `off.faceIndices`, which the edges read: that is safe

@@ -63,6 +63,14 @@ const GROUPS: [string, Control[]][] = [
   ]],
 ];
 
+/** What the stats say of a sealed surface: it is culled, and, wound inside out, why it looks dark. */
+function surfaceNote(s: ViewerStats): string {
+  if (!s.sealed) return '';
+  if (!s.insideOut) return '; closed surface: hidden faces culled';
+  // normals from the file may point outwards all the same: then the lighting is right
+  return `; closed surface wound inside out${s.normalsFromFile ? '' : ' (its normals point inwards: two-sided lighting, key t, lights it)'}: hidden faces culled`;
+}
+
 /** Plain HTML form controls, one per setting, grouped; every control writes the viewer's settings. */
 export class Panel {
   readonly el: HTMLElement;
@@ -272,8 +280,7 @@ export class Panel {
     if (!s) return;
     const lines = [
       `${s.name}: ${s.vertices.toLocaleString('en')} vertices, ${s.faces.toLocaleString('en')} faces,`,
-      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` +
-        (s.sealed ? '; closed surface: hidden faces culled' : ''),
+      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s),
       `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}`,
     ];
     this.statsEl.textContent = lines.join('\n');

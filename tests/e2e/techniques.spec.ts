@@ -189,6 +189,9 @@ test('two-sided lighting (twoside=1): a face seen from behind is lit with its no
       await v.ready();
     }, reversed);
     const inside = await grab(page);
+    // the panel says so, and what to do
+    expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.insideOut)).toBe(true);
+    await expect(page.locator('.sl-stats')).toContainText('closed surface wound inside out (its normals point inwards: two-sided lighting, key t, lights it)');
     await set(page, { twoside: false });
     const dark = await grab(page);
     const d = interiorMaxDiff(sphere, inside);

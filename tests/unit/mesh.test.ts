@@ -323,6 +323,14 @@ describe('sealed surfaces (what lets the renderer cull the faces turned away)', 
     expect(edgeSets(reversed.starts, reversed.idx).sealed).toBe(true);
     const tri = triangulate(m.positions, reversed.starts, reversed.idx);
     expect(volumeSign(m.positions, tri.indices)).toBe(-1);
+    // what the stats tell the panel: the reversed cube is wound inside out, the cube and an open box are not
+    const text = readFileSync(join(__dirname, '../../public/models/cube.off'), 'utf8');
+    const reversedText = text.replace(/^4 (\d+) (\d+) (\d+) (\d+)$/gm, '4 $4 $3 $2 $1');
+    expect(reversedText).not.toBe(text);
+    expect(m.stats).toMatchObject({ sealed: true, insideOut: false });
+    expect(prepareMesh(parseOff(new TextEncoder().encode(reversedText))).stats).toMatchObject({ sealed: true, insideOut: true });
+    const openBox = reversedText.replace('8 6 0', '8 5 0').replace('4 3 7 4 0', ''); // its last face left out
+    expect(prepareMesh(parseOff(new TextEncoder().encode(openBox))).stats).toMatchObject({ sealed: false, insideOut: false });
   });
 
   it('not sealed: one face flipped, one face missing, two separate cubes, a lone triangle', async () => {
