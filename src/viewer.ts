@@ -54,7 +54,8 @@ export class Viewer extends EventTarget {
   private warmedUp = false;
   private loading: Promise<void> | null = null;
   private loadToken = 0;
-  private loadedModel = '';
+  /** The `model` setting whose mesh is shown; null while a file or bytes given to load() are. */
+  private loadedModel: string | null = '';
   private bounds: { center: ArrayLike<number>; radius: number } = { center: [0, 0, 0], radius: 1 };
   private readonly base: string;
   private idleWaiters: (() => void)[] = [];
@@ -157,6 +158,20 @@ export class Viewer extends EventTarget {
     this.dispatchEvent(new CustomEvent('change', { detail: this.settings }));
   }
 
+  /** The `model` setting whose mesh is shown, or null while a file or bytes given to load() are shown. */
+  get modelShown(): string | null {
+    return this.loadedModel;
+  }
+
+  /**
+   * Sets `model` and shows it, even where the setting names it already while a file is shown (the
+   * panel's model picker, after a file was opened).
+   */
+  showModel(model: string): void {
+    if (model === this.state.model && this.loadedModel !== model && !this.loading) this.loadModel(model);
+    else this.set({ model });
+  }
+
   /** Loads a URL, a File or bytes; on failure the previous mesh stays and `error` fires. */
   load(source: MeshSource, name?: string): Promise<void> {
     return this.startLoad(source, name);
@@ -216,7 +231,7 @@ export class Viewer extends EventTarget {
         if (edgesCame) this.renderer?.edgesChanged();
         else onMesh(r.mesh);
         this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
-        if (model !== undefined) this.loadedModel = model;
+        this.loadedModel = model ?? null;
         this.message.hide();
         // the edges change the image only where edges are drawn (the culling they may allow changes
         // no pixel): no second draw of a large mesh just after its first

@@ -2,6 +2,9 @@ import { formatSetting, parseSetting, toHash, type Settings } from '../settings'
 import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
 
+/** The model picker's value while a file opened or dropped is shown (no model name can be it). */
+const OPENED_FILE = '\u0000file';
+
 /** The bundled models (public/models/), in the picker's order. */
 export const BUNDLED_MODELS = ['bunny', 'cube', 'sphere-low', 'sphere', 'torus-quads', 'sphere-colors', 'cube-face-colors'];
 
@@ -98,12 +101,20 @@ export class Panel {
     const pick = document.createElement('select');
     pick.id = 'sl-model';
     for (const m of BUNDLED_MODELS) pick.append(new Option(m, m));
-    pick.addEventListener('change', () => viewer.set({ model: pick.value }));
+    // a file opened or dropped is no model setting: the picker names it while it is shown
+    const opened = new Option('', OPENED_FILE);
+    opened.disabled = true;
+    pick.addEventListener('change', () => viewer.showModel(pick.value));
     model.append(this.row('Model', pick));
     this.sync.push(() => {
       const m = viewer.settings.model;
       if (!BUNDLED_MODELS.includes(m) && ![...pick.options].some((o) => o.value === m)) pick.append(new Option(m, m));
-      pick.value = m;
+      const file = viewer.modelShown === null && viewer.stats ? viewer.stats.name : null;
+      if (file) {
+        opened.text = `${file} (opened file)`;
+        pick.prepend(opened);
+      } else opened.remove();
+      pick.value = file ? OPENED_FILE : m;
     });
     const file = document.createElement('input');
     file.type = 'file';
@@ -129,7 +140,10 @@ export class Panel {
       toggle.setAttribute('aria-expanded', 'false');
     }
     viewer.addEventListener('change', () => this.refresh());
-    viewer.addEventListener('load', () => this.showStats(viewer.stats));
+    viewer.addEventListener('load', () => {
+      this.showStats(viewer.stats);
+      this.refresh();
+    });
     this.refresh();
   }
 

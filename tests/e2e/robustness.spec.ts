@@ -100,4 +100,15 @@ test('drag and drop of a local .off file loads it', async ({ page }) => {
   await page.dispatchEvent('#app', 'drop', { dataTransfer: dt });
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'quad.off');
   await expect(page.locator('.sl-stats')).toContainText('quad.off: 4 vertices, 1 faces');
+  // the model picker names the file while it is shown, and picking the model the setting still
+  // names (the cube) shows that model again
+  const pick = page.locator('#sl-model');
+  const shown = () => pick.evaluate((s: HTMLSelectElement) => s.selectedOptions[0]?.text);
+  expect(await shown()).toBe('quad.off (opened file)');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.settings.model)).toBe('cube');
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  await pick.selectOption('cube');
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'cube');
+  expect(await shown()).toBe('cube');
+  expect(await pick.locator('option').allTextContents()).not.toContain('quad.off (opened file)');
 });
