@@ -168,7 +168,7 @@ export class Viewer extends EventTarget {
    * panel's model picker, after a file was opened).
    */
   showModel(model: string): void {
-    if (model === this.state.model && this.loadedModel !== model && !this.loading) this.loadModel(model);
+    if (model === this.state.model && this.loadedModel !== model) this.loadModel(model);
     else this.set({ model });
   }
 

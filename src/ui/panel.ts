@@ -109,12 +109,12 @@ export class Panel {
     this.sync.push(() => {
       const m = viewer.settings.model;
       if (!BUNDLED_MODELS.includes(m) && ![...pick.options].some((o) => o.value === m)) pick.append(new Option(m, m));
-      const file = viewer.modelShown === null && viewer.stats ? viewer.stats.name : null;
-      if (file) {
-        opened.text = `${file} (opened file)`;
+      const openedName = viewer.modelShown === null && viewer.stats ? viewer.stats.name : null;
+      if (openedName) {
+        opened.text = `${openedName} (opened file)`;
         pick.prepend(opened);
       } else opened.remove();
-      pick.value = file ? OPENED_FILE : m;
+      pick.value = openedName ? OPENED_FILE : m;
     });
     const file = document.createElement('input');
     file.type = 'file';
