@@ -53,6 +53,11 @@ export class Program {
 
   private error: ShaderCompileError | null = null;
 
+  /** Whether finish() has checked the program (and read its uniforms), so using it asks the driver nothing. */
+  get checked(): boolean {
+    return this.stages === null;
+  }
+
   /**
    * Checks compile and link (waiting for the driver if it is not done) and reads the uniforms, once;
    * a failure throws, then and on every later call.

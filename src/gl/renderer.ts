@@ -105,6 +105,8 @@ export class Renderer {
   reserveBuffers(sizes: MeshSizes): void {
     this.dropReservedBuffers();
     this.reserved = new ReservedBuffers(this.gl, sizes);
+    // the GPU side clears them (tens of milliseconds): no question to the driver until it is done
+    this.fenceNow('queued');
   }
 
   /** Deletes buffers reserved for a mesh that did not come (or took none of them). */
@@ -128,6 +130,8 @@ export class Renderer {
     const p = this.pending;
     if (!p) return true;
     if (!p.buffers.upload(budget)) return false;
+    // the GPU side is still copying the last slices in: a question to the driver would wait for them
+    this.fenceNow('queued');
     this.pending = null;
     this.buffers?.dispose();
     this.buffers = p.buffers;
@@ -183,9 +187,12 @@ export class Renderer {
       }
     }
     // Asking the driver anything waits for every command before the question. So new compiles get
-    // a fence, and only once the GPU has taken them in is the (then quick) completion status asked.
-    if (this.cache.compiles !== before) this.fenceNow('compiled');
-    if (!this.passed('compiled')) return false;
+    // a fence (as do new buffers and uploads, see reserveBuffers and uploadStep), and only once the
+    // GPU has taken them in is the (then quick) completion status asked; where there is nothing to
+    // ask (every program checked, the renderer's name known), nothing waits for that fence.
+    if (this.cache.compiles !== before) this.fenceNow('queued');
+    if (programs.every((p) => p.checked) && this.softwareGpu !== undefined) return true;
+    if (!this.passed('queued')) return false;
     if (!programs.every((p) => p.complete)) return false;
     // done compiling: check them and read their uniforms now, while the GPU has nothing queued (at
     // the first draw the question would wait behind the mesh's upload); a failure shows at that draw
@@ -196,6 +203,7 @@ export class Renderer {
         // reported by the draw that uses it
       }
     }
+    void this.software; // the renderer's name, asked now for the same reason (the first draw reads it)
     return true;
   }
 
@@ -208,7 +216,8 @@ export class Renderer {
   }
 
   private startup: WebGLSync | null = null;
-  private compiled: WebGLSync | null = null;
+  /** After commands the GPU takes a while over (compiles, buffers it clears): see prepare(). */
+  private queued: WebGLSync | null = null;
   private warm: WebGLSync | null = null;
   /** The deferred frame being drawn. */
   private drawn: WebGLSync | null = null;
@@ -535,7 +544,7 @@ export class Renderer {
 }
 
 /** The fences a renderer waits on without blocking (see passed()). */
-const FENCES = ['startup', 'compiled', 'warm', 'drawn'] as const;
+const FENCES = ['startup', 'queued', 'warm', 'drawn'] as const;
 type Fence = (typeof FENCES)[number];
 
 /** A framebuffer with RGBA8 colour and 24-bit depth renderbuffers, left bound. */

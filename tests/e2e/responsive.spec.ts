@@ -187,6 +187,66 @@ async function openWithTorus(page: Page): Promise<void> {
   await openApp(page, 'model=cube');
 }
 
+test('the page asks the driver nothing while the GPU side still works on what it was sent (new buffers, uploads, compiles)', async ({ page }) => {
+  // Any question to the driver (a program's status, a parameter) waits on the page's thread for
+  // every command before it: behind buffers the GPU side clears, slices it copies in or shaders it
+  // compiles, that is tens of milliseconds. The renderer asks only once a fence set after that
+  // work has passed. Every WebGL call is watched: after such work, a question counts as waiting
+  // unless a fence made after the work was seen signalled first.
+  await page.addInitScript(() => {
+    const w = window as any;
+    w.waited = [];
+    w.heavyCalls = 0;
+    let work = 0; // the last heavy command's number
+    let clear = true; // a fence made after it has been seen signalled
+    const made = new Map<WebGLSync, number>();
+    const P = WebGL2RenderingContext.prototype as any;
+    const wrap = (name: string, before: (args: any[]) => void, after: (r: any, args: any[]) => void = () => {}) => {
+      const f = P[name];
+      P[name] = function (this: WebGL2RenderingContext, ...args: any[]) {
+        before(args);
+        const r = f.apply(this, args);
+        after(r, args);
+        return r;
+      };
+    };
+    const heavy = () => {
+      work++;
+      w.heavyCalls++;
+      clear = false;
+    };
+    // a new buffer's memory is cleared by the GPU side (bufferData with a size), bytes are copied in
+    wrap('bufferData', (a) => typeof a[1] === 'number' && a[1] > 0 && heavy());
+    wrap('bufferSubData', heavy);
+    wrap('compileShader', heavy);
+    wrap('linkProgram', heavy);
+    wrap('fenceSync', () => {}, (sync) => made.set(sync, work));
+    wrap('getSyncParameter', () => {}, (r, [sync, pname]) => {
+      if (pname === 0x9114 /* SYNC_STATUS */ && r === 0x9119 /* SIGNALED */ && (made.get(sync) ?? -1) >= work) clear = true;
+    });
+    for (const q of ['getProgramParameter', 'getShaderParameter', 'getParameter', 'getProgramInfoLog', 'getShaderInfoLog', 'getActiveUniform', 'getUniformLocation', 'getError']) {
+      wrap(q, (a) => !clear && w.waited.push(`${q}(${a[a.length - 1]}) after ${work} heavy commands`));
+    }
+  });
+  const body = torus(200, true); // 80,000 triangles, about 2 MB: buffers reserved from its counts, an upload in slices
+  await page.route('**/torus-tri.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  await openApp(page, 'model=cube');
+  const r = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load('torus-tri.off');
+    await v.ready();
+    const before = v.renderStats.compiles;
+    v.set({ shading: 'gouraud' }); // a new program, compiled while the torus is shown
+    await v.ready();
+    const w = window as any;
+    return { waited: w.waited, heavy: w.heavyCalls, reused: v.renderStats.reusedBuffers, compiled: v.renderStats.compiles - before };
+  });
+  expect(r.reused).toBe(3); // the reserved buffers were made and taken
+  expect(r.heavy).toBeGreaterThan(10); // compiles, buffers, slices: the watch saw them
+  expect(r.compiled).toBe(1);
+  expect(r.waited).toEqual([]);
+});
+
 test('a large file\'s GPU buffers are made while it downloads, from its counts; the image is the one its bytes give', async ({ page }) => {
   const body = torus(200, true); // 80,000 triangles, about 2 MB
   expect(body.length).toBeGreaterThan(1 << 20);
