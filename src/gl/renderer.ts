@@ -216,7 +216,7 @@ export class Renderer {
   }
 
   private startup: WebGLSync | null = null;
-  /** After commands the GPU takes a while over (compiles, buffers it clears): see prepare(). */
+  /** After commands the GPU side takes a while over (compiles, buffers it clears, uploads): see prepare(). */
   private queued: WebGLSync | null = null;
   private warm: WebGLSync | null = null;
   /** The deferred frame being drawn. */
