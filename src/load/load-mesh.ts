@@ -4,6 +4,7 @@ import { addEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } f
 import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 import { fetchBytes } from './fetch-bytes';
 import { startWorker } from './start-worker';
+import { takeEarlyLoad, type EarlyLoad } from './early-load';
 
 /** A loaded model: mesh data plus what the panel shows. */
 export interface LoadedMesh {
@@ -40,11 +41,6 @@ const WORKER_BYTES = 1 << 20;
  */
 const HELPER_BYTES = 4 << 20;
 
-/** Resolves a bundled model name (`bunny`) or a URL relative to the page. */
-export function modelUrl(model: string, base: string): string {
-  return /^[\w-]+$/.test(model) ? new URL(`models/${model}.off`, base).href : new URL(model, base).href;
-}
-
 export interface LoadOptions {
   signal?: AbortSignal;
   /** Called while fetching (bytes so far, total or 0 when unknown) and once parsing starts. */
@@ -67,10 +63,13 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   let bytes: ArrayBuffer;
   // (none in the one-file library build: see start-worker.ts)
   const start = typeof Worker !== 'undefined' ? startWorker : null;
+  const url = start && typeof source === 'string' ? new URL(source, document.baseURI).href : null;
+  // the download the app page's entry started for this URL, if any (any other load stops it)
+  const early = start ? takeEarlyLoad(url) : null;
   if (typeof source === 'string') {
     // the worker downloads it too: the thread that reads a response is the one that copies it in,
     // and for tens of megabytes that copy alone would be a long task on the page's thread
-    if (start) return inWorker(start, { url: new URL(source, document.baseURI).href }, name, t0, opts);
+    if (start && url) return inWorker(start, { url }, name, early?.startedAt ?? t0, opts, early);
     try {
       bytes = await fetchBytes(source, signal, (loaded, total) => onProgress?.('fetch', loaded, total));
     } catch (e) {
@@ -106,7 +105,7 @@ function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warni
  * worker-protocol.ts); when they come first, `onMesh` gets the mesh with its edges. Edges that
  * cannot be found fail nothing but the wireframe: the load ends with the mesh and a warning.
  */
-function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: number, opts: LoadOptions): Promise<LoadedMesh> {
+function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: number, opts: LoadOptions, early: EarlyLoad | null = null): Promise<LoadedMesh> {
   const { signal, onProgress, onMesh, onSealed } = opts;
   return new Promise((resolve, reject) => {
     const workers: Worker[] = [];
@@ -116,15 +115,21 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
     let edges: EdgeData | string | null = null;
     // whether the surface is sealed, told before the edges (see worker-protocol.ts)
     let sealed: boolean | null = null;
-    const spawn = (onReply: (r: WorkerReply) => void, onFailure: (message: string, line?: number) => void): Worker => {
-      const w = start();
+    /** Starts a worker, or takes over the one the page's entry started (whose request is sent). */
+    const spawn = (onReply: (r: WorkerReply) => void, onFailure: (message: string, line?: number) => void, taken: EarlyLoad | null = null): Worker => {
+      const w = taken?.worker ?? start();
       workers.push(w);
-      w.onmessage = (ev: MessageEvent<WorkerReply>) => {
+      const onMessage = (ev: MessageEvent<WorkerReply>) => {
         const r = ev.data;
         if ('ok' in r && !r.ok) onFailure(r.message, r.line);
         else onReply(r);
       };
-      w.onerror = (ev) => onFailure(`the loader worker failed (${ev.message})`);
+      const onError = (ev: ErrorEvent) => onFailure(`the loader worker failed (${ev.message})`);
+      if (taken) taken.listen(onMessage, onError);
+      else {
+        w.onmessage = onMessage;
+        w.onerror = onError;
+      }
       return w;
     };
     /** Resolves once both the mesh and its edges (or their failure) are here. */
@@ -188,7 +193,8 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
       reject(new LoadError(name, 'loading cancelled'));
     }, { once: true });
     const size = 'bytes' in req ? req.bytes.byteLength : 'file' in req ? req.file.size : 0; // a URL's, once it answers
-    spawn(onReply, failed).postMessage(req, 'bytes' in req ? [req.bytes] : []);
+    if (early) spawn(onReply, failed, early);
+    else spawn(onReply, failed).postMessage(req, 'bytes' in req ? [req.bytes] : []);
     expect(size);
   });
 }

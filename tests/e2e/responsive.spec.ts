@@ -101,6 +101,41 @@ test('a large URL is downloaded and parsed by the worker; a large dropped file i
   expect(dropped.told.at(-1)).toEqual({ progress: 'parse', loaded: dropped.size, total: dropped.size });
 });
 
+test('the app page starts its model\'s download before the app\'s own code has come; the viewer takes that download over', async ({ page }) => {
+  const body = bigGrid();
+  const asked: number[] = [];
+  let appServed = 0;
+  await page.route('**/big-grid.off', (route) => {
+    asked.push(Date.now());
+    return route.fulfill({ body, contentType: 'application/octet-stream' });
+  });
+  // the app's code (the viewer, its element and panel) held back for a second and a half
+  await page.route(/\/assets\/app-[\w-]+\.js$/, async (route) => {
+    await new Promise((r) => setTimeout(r, 1500));
+    appServed = Date.now();
+    await route.continue();
+  });
+  const t0 = Date.now();
+  await openApp(page, 'model=big-grid.off');
+  expect(appServed).toBeGreaterThan(0);
+  // asked once, by the page's entry, while the app's code was still on its way
+  expect(asked).toHaveLength(1);
+  expect(asked[0]).toBeLessThan(appServed - 1000);
+  const stats = await page.evaluate(() => (window as any).shadingLab.viewer.stats);
+  expect(stats).toMatchObject({ name: 'big-grid.off', faces: 40000, triangles: 80000, edges: 80400, worker: true, bytes: body.length });
+  // the load's time is counted from the download's start, not from when the viewer asked for it
+  expect(stats.loadMs).toBeGreaterThan(appServed - asked[0] - 50);
+  expect(stats.loadMs).toBeLessThan(Date.now() - t0);
+  // a failed early download is told as any failed load is: the file, the reason, the page working
+  await page.route('**/nowhere.off', (route) => route.fulfill({ status: 404, body: 'not here' }));
+  await page.goto('about:blank');
+  await page.goto('./#model=nowhere.off');
+  await expect(page.locator('.sl-message')).toContainText('nowhere.off');
+  await expect(page.locator('.sl-message')).toContainText('404');
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'cube' }));
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats?.name === 'cube');
+});
+
 test('the progress box never comes back once the mesh is shown, while a worker load still finds its edges', async ({ page }) => {
   // the worker's second message (its edges) is held back 2.5 s, and the box is due 1 s into the
   // load: it falls due while the mesh is already drawn, and must stay hidden

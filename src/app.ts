@@ -1,0 +1,60 @@
+import { defaultSettings, parseHash, toHash } from './settings';
+import { defineShadingViewer, type ShadingViewerElement } from './element';
+
+/**
+ * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless
+ * `?embed`, the URL hash kept in step with its settings, and drag-and-drop of .off files.
+ */
+defineShadingViewer();
+// The viewer (its element, panel and first load) is made in a task of its own, after this
+// module's, so the page's first task is the script's evaluation alone. The viewer makes its WebGL
+// context later still, in a task of its own (Viewer.start).
+setTimeout(start, 0);
+
+function start(): void {
+  const app = document.getElementById('app')!;
+  const el = document.createElement('shading-viewer') as ShadingViewerElement;
+  // `?embed` (or `#embed`): the chrome-free view for iframes and screenshot tests
+  const embed = new URLSearchParams(location.search).has('embed') || /(^#|&)embed(&|=|$)/.test(location.hash);
+  if (!embed) el.setAttribute('controls', '');
+  el.settings = { ...defaultSettings(), ...parseHash(location.hash) };
+  app.append(el);
+  const viewer = el.viewer!;
+
+  let hashTimer = 0;
+  let writing = false;
+  el.addEventListener('change', () => {
+    // debounced: a drag writes dozens of settings per second
+    clearTimeout(hashTimer);
+    hashTimer = window.setTimeout(() => {
+      const hash = toHash(viewer.settings);
+      writing = true;
+      history.replaceState(null, '', hash ? `#${hash}` : location.pathname + location.search);
+      writing = false;
+    }, 150);
+  });
+  window.addEventListener('hashchange', () => {
+    if (!writing) viewer.set({ ...defaultSettings(), ...parseHash(location.hash) });
+  });
+
+  // drop a .off file anywhere on the page
+  app.addEventListener('dragover', (e) => {
+    e.preventDefault();
+    app.classList.add('sl-drop');
+  });
+  app.addEventListener('dragleave', () => app.classList.remove('sl-drop'));
+  app.addEventListener('drop', (e) => {
+    e.preventDefault();
+    app.classList.remove('sl-drop');
+    const f = e.dataTransfer?.files[0];
+    if (f) void viewer.load(f);
+  });
+
+  // the benchmark's "first frame after navigation": the first frame that shows a model
+  viewer.addEventListener('frame', () => {
+    if (viewer.showsMesh && (window as any).firstFrame === undefined) (window as any).firstFrame = performance.now();
+  });
+
+  // tests and the browser console reach the viewer here
+  Object.assign(window, { shadingLab: { viewer, element: el } });
+}
