@@ -230,6 +230,12 @@ export class Panel {
       );
       setTimeout(() => (copy.textContent = 'Copy link'), 1500);
     });
+    // a link opens the model its settings name: one opened from this computer cannot be linked, and
+    // a link to the model shown before it would show something else
+    this.sync.push(() => {
+      copy.disabled = this.viewer.modelShown === null && this.viewer.stats !== null;
+      copy.title = copy.disabled ? 'A file opened from this computer cannot be linked: put it on a web server and open it with #model=its URL' : 'Copy a link that opens this view: the model and every setting';
+    });
     for (const scale of [1, 2, 4]) {
       button(scale === 1 ? 'Save PNG' : `${scale}x`, () => {
         void this.viewer.toBlob(scale).then((blob) => {

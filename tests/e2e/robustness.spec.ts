@@ -106,9 +106,13 @@ test('drag and drop of a local .off file loads it', async ({ page }) => {
   const shown = () => pick.evaluate((s: HTMLSelectElement) => s.selectedOptions[0]?.text);
   expect(await shown()).toBe('quad.off (opened file)');
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.settings.model)).toBe('cube');
+  // a link would open the cube: none is offered while the file is shown
+  const copy = page.locator('.sl-action', { hasText: 'Copy link' });
+  await expect(copy).toBeDisabled();
   await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
   await pick.selectOption('cube');
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'cube');
   expect(await shown()).toBe('cube');
   expect(await pick.locator('option').allTextContents()).not.toContain('quad.off (opened file)');
+  await expect(copy).toBeEnabled();
 });
