@@ -1,23 +1,26 @@
-import { defaultSettings, parseHash, toHash } from './settings';
+import { defaultSettings, parseHash, toHash, type Settings } from './settings';
 import { defineShadingViewer, type ShadingViewerElement } from './element';
 
 /**
  * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless
  * `?embed`, the URL hash kept in step with its settings, and drag-and-drop of .off files.
+ * `fromHash`: the settings the page's hash gave (main.ts read them).
  */
-defineShadingViewer();
-// The viewer (its element, panel and first load) is made in a task of its own, after this
-// module's, so the page's first task is the script's evaluation alone. The viewer makes its WebGL
-// context later still, in a task of its own (Viewer.start).
-setTimeout(start, 0);
+export function startApp(fromHash: Partial<Settings>): void {
+  defineShadingViewer();
+  // The viewer (its element, panel and first load) is made in a task of its own, after this
+  // module's, so that task is the script's evaluation alone. The viewer makes its WebGL context
+  // later still, in a task of its own (Viewer.start).
+  setTimeout(() => start(fromHash), 0);
+}
 
-function start(): void {
+function start(fromHash: Partial<Settings>): void {
   const app = document.getElementById('app')!;
   const el = document.createElement('shading-viewer') as ShadingViewerElement;
   // `?embed` (or `#embed`): the chrome-free view for iframes and screenshot tests
   const embed = new URLSearchParams(location.search).has('embed') || /(^#|&)embed(&|=|$)/.test(location.hash);
   if (!embed) el.setAttribute('controls', '');
-  el.settings = { ...defaultSettings(), ...parseHash(location.hash) };
+  el.settings = { ...defaultSettings(), ...fromHash };
   app.append(el);
   const viewer = el.viewer!;
 

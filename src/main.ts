@@ -6,7 +6,8 @@ import { startEarlyLoad } from './load/early-load';
 /**
  * The app page's entry: small, so that it runs as soon as the page is parsed. It starts the
  * model's download in a worker at once (see early-load.ts), then loads the app itself (app.ts),
- * which takes that download over.
+ * which takes that download over, and hands it the settings the URL's hash gave.
  */
-startEarlyLoad(modelUrl(parseHash(location.hash).model ?? defaultSettings().model, document.baseURI));
-void import('./app');
+const fromHash = parseHash(location.hash);
+startEarlyLoad(modelUrl(fromHash.model ?? defaultSettings().model, document.baseURI));
+void import('./app').then((app) => app.startApp(fromHash));

@@ -249,8 +249,15 @@ export function parseHash(hash: string): Partial<Settings> {
   for (const pair of body.split('&')) {
     if (!pair) continue;
     const eq = pair.indexOf('=');
-    const key = decodeURIComponent(eq < 0 ? pair : pair.slice(0, eq));
-    const value = eq < 0 ? '' : decodeURIComponent(pair.slice(eq + 1));
+    let key: string, value: string;
+    try {
+      key = decodeURIComponent(eq < 0 ? pair : pair.slice(0, eq));
+      value = eq < 0 ? '' : decodeURIComponent(pair.slice(eq + 1));
+    } catch {
+      // a cut or mistyped %-escape (a link pasted in part): that pair alone is lost
+      console.warn(`shading-lab: '${pair}' is not a valid URL-encoded setting: ignored`);
+      continue;
+    }
     if (!isSettingKey(key)) {
       if (key !== 'embed') console.warn(`shading-lab: unknown setting '${key}' ignored`);
       continue;

@@ -73,6 +73,14 @@ test('a missing model URL is an error in the page, and the previous mesh stays',
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
 });
 
+test('a link cut inside a %-escape opens with the rest of its settings', async ({ page }) => {
+  // openApp fails on any error the page throws
+  await openApp(page, 'model=cube&kd=0.25&ld=%E0%A4');
+  const s = await page.evaluate(() => (window as any).shadingLab.viewer.settings);
+  expect(s).toMatchObject({ model: 'cube', kd: 0.25, ld: [1, 1, 1] });
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
+});
+
 test('a large file is parsed in a worker and shows', async ({ page }) => {
   await openApp(page, 'model=cube');
   const stats = await page.evaluate(async () => {

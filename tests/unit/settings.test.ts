@@ -29,6 +29,9 @@ describe('settings ↔ hash', () => {
     const p = parseHash('#shading=toonish&ka=abc&ld=zzz&light=1&cull=maybe&bogus=1&kd=0.25');
     expect(p).toEqual({ kd: 0.25 });
     expect(warn).toHaveBeenCalledTimes(6);
+    // a broken %-escape (a link cut short) loses its pair alone
+    expect(parseHash('#model=a%E0%A4&kd=0.5&%zz=1')).toEqual({ kd: 0.5 });
+    expect(warn).toHaveBeenCalledTimes(8);
     warn.mockRestore();
   });
   it('numbers are clamped to their range', () => {
