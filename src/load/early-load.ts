@@ -22,7 +22,12 @@ let early: Early | null = null;
 /** Starts downloading and parsing `url` in a worker, for the load that will ask for it. */
 export function startEarlyLoad(url: string): void {
   if (!startWorker || early) return;
-  const worker = startWorker();
+  let worker: Worker;
+  try {
+    worker = startWorker();
+  } catch {
+    return; // (a browser without module workers) the viewer's own load will try, and tell
+  }
   const e: Early = { url, worker, events: [], target: null, startedAt: performance.now() };
   worker.onmessage = (ev) => (e.target ? e.target.message(ev) : e.events.push({ message: ev }));
   worker.onerror = (ev) => (e.target ? e.target.error(ev) : e.events.push({ error: ev }));

@@ -3,11 +3,13 @@ import { describe, expect, it, vi } from 'vitest';
 // a stand-in for the mesh worker: it records what it is sent and replies when told
 class FakeWorker {
   static made: FakeWorker[] = [];
+  static refuse = false; // as a browser without module workers does
   sent: unknown[] = [];
   terminated = false;
   onmessage: ((ev: MessageEvent) => void) | null = null;
   onerror: ((ev: ErrorEvent) => void) | null = null;
   constructor() {
+    if (FakeWorker.refuse) throw new TypeError('module workers are not supported');
     FakeWorker.made.push(this);
   }
   postMessage(m: unknown) {
@@ -60,5 +62,12 @@ describe('a download started by the page\'s entry, taken over by the load of its
     startEarlyLoad(url);
     expect(takeEarlyLoad(null)).toBeNull(); // a file
     expect(FakeWorker.made.at(-1)!.terminated).toBe(true);
+  });
+
+  it('where no worker can be started, nothing is started and nothing throws: the load does it as before', () => {
+    FakeWorker.refuse = true;
+    expect(() => startEarlyLoad(url)).not.toThrow();
+    FakeWorker.refuse = false;
+    expect(takeEarlyLoad(url)).toBeNull();
   });
 });
