@@ -361,7 +361,9 @@ export class Viewer extends EventTarget {
     // the first model is still loading (the viewer's box shows the background colour): the
     // programs are compiled meanwhile, and the load draws when it lands
     if (!r.hasMesh && this.loading) return;
-    if (r.frameCost(views) < this.deferAbove) return this.render();
+    // light frames go straight to the canvas, but not one that draws with a program for the first
+    // time in software: that draw compiles its routines, and the page would wait for it
+    if (r.frameCost(views) < this.deferAbove && !(r.firstDraw && r.software)) return this.render();
     if (this.sealedWait && r.software) {
       // a heavy first frame drawn in software: give the sealed verdict its moment (the ticks go on
       // meanwhile, and the first after it comes draws)

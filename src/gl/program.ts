@@ -53,6 +53,12 @@ export class Program {
 
   private error: ShaderCompileError | null = null;
 
+  /**
+   * Whether a draw has used the program yet. A software GPU (SwiftShader) compiles a program's
+   * drawing routines at its first draw, which takes 50–150 ms: see Renderer.firstDraw.
+   */
+  drawn = false;
+
   /** Whether finish() has checked the program (and read its uniforms), so using it asks the driver nothing. */
   get checked(): boolean {
     return this.stages === null;

@@ -191,6 +191,7 @@ export class Renderer {
     // GPU has taken them in is the (then quick) completion status asked; where there is nothing to
     // ask (every program checked, the renderer's name known), nothing waits for that fence.
     if (this.cache.compiles !== before) this.fenceNow('queued');
+    this.firstDraw = programs.some((p) => !p.drawn);
     if (programs.every((p) => p.checked) && this.softwareGpu !== undefined) return true;
     if (!this.passed('queued')) return false;
     if (!programs.every((p) => p.complete)) return false;
@@ -206,6 +207,14 @@ export class Renderer {
     void this.software; // the renderer's name, asked now for the same reason (the first draw reads it)
     return true;
   }
+
+  /**
+   * Whether the frame last prepared (prepare) draws with a program no draw has used yet. A software
+   * GPU then compiles that program's routines as it draws (50–150 ms under SwiftShader), and a
+   * frame drawn straight to a displayed canvas would hold the page's thread that long: the
+   * software compositor reads the canvas back, and that read waits for the draw.
+   */
+  firstDraw = false;
 
   /**
    * False until the GPU has set the new context up: the first resize of the canvas, or any
@@ -437,6 +446,7 @@ export class Renderer {
     const buffers = this.buffers!;
     const p = this.cache.get(VERT, FRAG, surfaceDefines(s, !!this.mesh?.fileColors));
     gl.useProgram(p.program);
+    p.drawn = true;
     setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1);
     if (s.wire === 'overlay' && buffers.triangleCount > 0) {
       this.pull ??= new PullBuffers(gl, this.mesh!);
@@ -461,6 +471,7 @@ export class Renderer {
       : (this.boundary ??= new EdgeBuffers(gl, mesh.positions, mesh.boundaryEdges));
     const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
     gl.useProgram(p.program);
+    p.drawn = true;
     gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
     gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
     gl.uniform2f(p.uniform('uViewport'), width, height);

@@ -35,6 +35,45 @@ test('a deferred frame shows exactly what a direct frame of the same state shows
   expect((await shown(page)).equals(direct)).toBe(true);
 });
 
+test('in software, a frame that draws with a program for the first time is deferred; one whose programs have drawn goes straight to the canvas', async ({ page }) => {
+  // SwiftShader compiles a program's routines at its first draw: drawn straight to a displayed
+  // canvas, the compositor's read back of it would hold the page's thread meanwhile
+  await openApp(page, 'model=bunny');
+  const paths = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const r = v.renderer;
+    const seen: string[] = [];
+    const deferred = r.drawDeferred.bind(r);
+    r.drawDeferred = (...a: unknown[]) => (seen.push('deferred'), deferred(...a));
+    const direct = v.render.bind(v);
+    v.render = () => (seen.push('direct'), direct());
+    const step = async (s: object) => {
+      seen.length = 0;
+      v.set(s);
+      await v.ready();
+      return seen.join(',');
+    };
+    return {
+      software: r.software,
+      light: await step({ light: [20, 25] }), // Phong has drawn: straight to the canvas
+      flat: await step({ shading: 'flat' }), // flat has not
+      flatAgain: await step({ light: [25, 25] }),
+      overlay: await step({ wire: 'overlay' }), // a new variant again
+      phongAgain: await step({ shading: 'phong', wire: 'off' }),
+    };
+  });
+  expect(paths).toEqual({ software: true, light: 'direct', flat: 'deferred', flatAgain: 'direct', overlay: 'deferred', phongAgain: 'direct' });
+  // what the deferred frame showed is what a direct frame of the same state shows
+  const before = await shown(page);
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ shading: 'facet' }));
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  const deferredFacet = await shown(page);
+  await page.evaluate(() => (window as any).shadingLab.viewer.render());
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  expect(deferredFacet.equals(await shown(page))).toBe(true);
+  expect(deferredFacet.equals(before)).toBe(false);
+});
+
 test('a change made while a deferred frame is drawn is shown next, and ready waits for it', async ({ page }) => {
   await openApp(page, `model=sphere&shading=phong&${BASE}&light=30,10`);
   const target = await shown(page);
