@@ -373,7 +373,8 @@ export class Viewer extends EventTarget {
       this.sealedWait = null;
     }
     this.dirty = false;
-    this.drawing(() => r.drawDeferred(views, width, height, this.animationTime(), window.devicePixelRatio || 1));
+    const draw = this.canvas.style.display === 'none' ? r.drawHidden : r.drawDeferred; // (see drawHidden)
+    this.drawing(() => draw.call(r, views, width, height, this.animationTime(), window.devicePixelRatio || 1));
     this.schedule();
   };
 

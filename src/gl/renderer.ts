@@ -327,14 +327,32 @@ export class Renderer {
   /** Forgets a deferred frame not shown yet (a direct draw replaces it). */
   cancelDeferred(): void {
     this.cancelSync('drawn');
+    this.inPlace = false;
   }
 
   /** Copies the deferred image to the canvas if the GPU has finished it; false while it has not. */
   present(): boolean {
     if (!this.drawn) return true;
     if (!this.passed('drawn')) return false;
-    this.blitBack();
+    if (!this.inPlace) this.blitBack();
+    this.inPlace = false;
     return true;
+  }
+
+  /** The frame in flight was drawn into the canvas itself (drawHidden): nothing to copy. */
+  private inPlace = false;
+
+  /**
+   * A deferred frame for a canvas not displayed yet (a viewer's first): drawn straight into it,
+   * since nothing reads a canvas that is not displayed, and shown (displayed) once the GPU has
+   * finished it, as a deferred frame is. So the routines a software GPU compiles for drawing into
+   * the canvas itself are compiled then too, not at the first frame drawn straight to the
+   * displayed canvas, whose read back by the compositor would wait for them (60–110 ms here).
+   */
+  drawHidden(panes: PaneView[], width: number, height: number, time = 0, dpr = 1): void {
+    this.drawPanes(panes, width, height, time, dpr);
+    this.fenceNow('drawn');
+    this.inPlace = true;
   }
 
   private blitBack(): void {

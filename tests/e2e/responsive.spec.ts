@@ -231,6 +231,12 @@ test('a page that opens on a model draws it once: showing the canvas with that f
   await page.waitForTimeout(500);
   const frames = await page.evaluate(() => (window as any).shadingLab.viewer.frame);
   expect(frames).toBe(1);
+  // that frame, drawn into the canvas before it was displayed (Renderer.drawHidden), is what the
+  // page shows: the image a direct frame of the same state shows
+  const first = await shown(page);
+  await page.evaluate(() => (window as any).shadingLab.viewer.render());
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  expect(first.equals(await shown(page))).toBe(true);
   // a real resize of the box still draws
   await page.setViewportSize({ width: 800, height: 600 });
   await page.waitForFunction(() => (window as any).shadingLab.viewer.frame > 1);
