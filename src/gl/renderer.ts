@@ -191,7 +191,7 @@ export class Renderer {
     // GPU has taken them in is the (then quick) completion status asked; where there is nothing to
     // ask (every program checked, the renderer's name known), nothing waits for that fence.
     if (this.cache.compiles !== before) this.fenceNow('queued');
-    this.firstDraw = programs.some((p) => !p.drawn);
+    this.firstDraw = this.hasMesh && programs.some((p) => !p.drawn); // (without a mesh no program draws)
     if (programs.every((p) => p.checked) && this.softwareGpu !== undefined) return true;
     if (!this.passed('queued')) return false;
     if (!programs.every((p) => p.complete)) return false;
