@@ -291,8 +291,9 @@ export class Viewer extends EventTarget {
   deferAbove = 150_000;
 
   /**
-   * How long (ms) a mesh's first frame, when the GPU draws in software (the frame is then deferred:
-   * see deferAbove and Renderer.firstDraw), may wait once the mesh is on the GPU for the edge worker's word on whether the
+   * How long (ms) a mesh's first frame, when it is deferred (a heavy one, see deferAbove, or one
+   * that draws with a program for the first time) and the GPU draws in software, may wait once the
+   * mesh is on the GPU for the edge worker's word on whether the
    * surface is sealed, when that is still to come. A sealed surface is drawn with its faces turned
    * away culled, which under SwiftShader takes about 0.2 s off a million-triangle frame; the word
    * mostly comes while the mesh uploads, and when it does not, within a few tens of milliseconds.
@@ -365,7 +366,7 @@ export class Viewer extends EventTarget {
     // time in software: that draw compiles its routines, and the page would wait for it
     if (r.frameCost(views) < this.deferAbove && !(r.firstDraw && r.software)) return this.render();
     if (this.sealedWait && r.software) {
-      // a first frame drawn in software: give the sealed verdict its moment (the ticks go on
+      // a deferred first frame drawn in software: give the sealed verdict its moment (the ticks go on
       // meanwhile, and the first after it comes draws)
       const now = performance.now();
       this.sealedWait.until ||= now + this.sealedWaitMs;
