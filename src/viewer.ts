@@ -294,8 +294,9 @@ export class Viewer extends EventTarget {
    * How long (ms) a mesh's first frame, when it is deferred (a heavy one, see deferAbove, or one
    * that draws with a program for the first time) and the GPU draws in software, may wait once the
    * mesh is on the GPU for the edge worker's word on whether the surface is sealed, when that is
-   * still to come. A sealed surface is drawn with its faces turned away culled, which under SwiftShader takes about 0.2 s off a million-triangle frame; the word
-   * mostly comes while the mesh uploads, and when it does not, within a few tens of milliseconds.
+   * still to come. A sealed surface is drawn with its faces turned away culled, which under
+   * SwiftShader takes about 0.2 s off a million-triangle frame; the word mostly comes while the mesh
+   * uploads, and when it does not, within a few tens of milliseconds.
    * A hardware GPU draws that frame in milliseconds, culled or not: it does not wait.
    */
   sealedWaitMs = 100;
