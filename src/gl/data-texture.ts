@@ -6,7 +6,8 @@ export type TexData = Float32Array | Uint32Array | Uint8Array;
 /**
  * An array as a texture that shaders read at texel (index mod width, index div width), through
  * dataTexel (shaders/lib/data-texel.glsl: a mask and a shift, width being a power of two): no
- * filtering, rows of DATA_TEX_WIDTH texels, padded to a full last row.
+ * filtering, rows of DATA_TEX_WIDTH texels, padded to a full last row. It is made on the active
+ * texture unit, whose 2D binding it leaves empty: make textures before binding a draw's.
  */
 export function dataTexture(gl: WebGL2RenderingContext, data: TexData, comps: number, internal: number, format: number, type: number): WebGLTexture {
   const n = data.length / comps;

@@ -69,17 +69,18 @@ export class PullBuffers {
   /** Binds the textures, and the colour source's (a single white texel when there is none). */
   bind(source: 'none' | 'file' | 'noise' | 'normal'): void {
     const gl = this.gl;
-    gl.bindVertexArray(this.vao);
-    for (const [unit, t] of this.units) {
-      gl.activeTexture(gl.TEXTURE0 + unit);
-      gl.bindTexture(gl.TEXTURE_2D, t);
-    }
     const which = source === 'file' && this.mesh.fileColors ? 'file' : source === 'noise' ? 'noise' : null;
+    // made before anything is bound: dataTexture binds on the active unit and leaves it empty
     if (which && !this.colors[which]) {
       const rgba = which === 'noise' ? greyToRgba(meshNoise(this.mesh)) : this.mesh.fileColors!;
       const t = dataTexture(gl, rgba, 4, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
       this.textures.push(t);
       this.colors[which] = t;
+    }
+    gl.bindVertexArray(this.vao);
+    for (const [unit, t] of this.units) {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      gl.bindTexture(gl.TEXTURE_2D, t);
     }
     gl.activeTexture(gl.TEXTURE0 + PULL_UNITS.colors);
     gl.bindTexture(gl.TEXTURE_2D, which ? this.colors[which]! : this.white);

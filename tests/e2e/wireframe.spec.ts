@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
-import { bundledMesh, grab, openApp, pixel, type Grab } from './helpers';
+import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab } from './helpers';
+import { interpolatedColor, phongShadingAt } from '../reference/cpu-phong';
 
 const EDGE = [255, 0, 255];
 const BG = [0, 0, 0];
@@ -105,4 +106,25 @@ test('no z-fighting: across a slowly rotating sphere every visible edge pixel st
     }
   }
   expect(checked).toBeGreaterThan(2000);
+});
+
+test("the overlay over a file's colours: the frame shown lights each face as the CPU reference does", async ({ page }) => {
+  // the overlay reads the vertices from textures; a file's colours become one the first time they
+  // are shown, and that must not unbind the normals' texture from the frame that shows them
+  await openApp(page, `model=cube-face-colors&cam=35,25,4&${BASE}&colors=file&wire=overlay&wirecolor=ff00ff`);
+  const shown = () => page.locator('canvas').screenshot();
+  const first = await shown();
+  await page.evaluate(() => (window as any).shadingLab.viewer.render());
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  expect(first.equals(await shown()), 'the first frame shown is the one drawn again').toBe(true);
+
+  const g = await grab(page);
+  const mesh = bundledMesh('cube-face-colors');
+  const { scene, rc, mat } = setup(g, mesh);
+  const all = samples(rc, g, 6);
+  const faces = all.filter((s) => !near(pixel(g, s.x, s.y), EDGE, 0)); // the samples an edge does not cover
+  expect(faces.length).toBeGreaterThan(0.9 * all.length);
+  expect(faces.length).toBeGreaterThan(500);
+  const w = worst(g, faces, (s) => phongShadingAt(rc, scene, mat, s.hit, undefined, interpolatedColor(mesh.fileColors!, scene, s.hit)));
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
 });
