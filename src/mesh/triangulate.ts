@@ -54,6 +54,11 @@ export function triangulate(positions: Float32Array, faceStarts: Uint32Array, fa
       triFace[t++] = f;
       continue;
     }
+    if (n === 4 && convexQuad(positions, faceIndices, s, out, t * 3)) {
+      triFace[t++] = f;
+      triFace[t++] = f;
+      continue;
+    }
     const tris = polygon(positions, faceIndices, s, n);
     for (let k = 0; k < tris.length; k += 3) {
       out[t * 3] = tris[k];
@@ -63,6 +68,38 @@ export function triangulate(positions: Float32Array, faceStarts: Uint32Array, fa
     }
   }
   return { indices: out, triangleFace: triFace };
+}
+
+/**
+ * A convex quad's two triangles written at out[o..o+6): what polygon() gives it (the same
+ * projection, test and diagonal, in the same arithmetic), without its arrays, for a mesh of a
+ * million quads makes millions of them. False, writing nothing, where the quad is concave.
+ */
+function convexQuad(positions: Float32Array, idx: Uint32Array, s: number, out: Uint32Array, o: number): boolean {
+  const i0 = idx[s], i1 = idx[s + 1], i2 = idx[s + 2], i3 = idx[s + 3];
+  const [nx, ny, nz] = newellNormal(positions, idx, s, s + 4);
+  const ax = Math.abs(nx), ay = Math.abs(ny), az = Math.abs(nz);
+  // project()'s choice of the two coordinates kept (u, v) and the sign of v
+  let u = 0, w = 1, sign = nz >= 0 ? 1 : -1;
+  if (!(az >= ax && az >= ay)) {
+    if (ax >= ay) { u = 1; w = 2; sign = nx >= 0 ? 1 : -1; }
+    else { u = 2; w = 0; sign = ny >= 0 ? 1 : -1; }
+  }
+  const x0 = positions[i0 * 3 + u], y0 = sign * positions[i0 * 3 + w];
+  const x1 = positions[i1 * 3 + u], y1 = sign * positions[i1 * 3 + w];
+  const x2 = positions[i2 * 3 + u], y2 = sign * positions[i2 * 3 + w];
+  const x3 = positions[i3 * 3 + u], y3 = sign * positions[i3 * 3 + w];
+  // cross2 at corners 1, 2, 3 and 0 (each of (i, i+1, i+2) in polygon()'s loop)
+  if ((x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0) < 0) return false;
+  if ((x2 - x1) * (y3 - y1) - (y2 - y1) * (x3 - x1) < 0) return false;
+  if ((x3 - x2) * (y0 - y2) - (y3 - y2) * (x0 - x2) < 0) return false;
+  if ((x0 - x3) * (y1 - y3) - (y0 - y3) * (x1 - x3) < 0) return false;
+  if (dist2(positions, i0, i2) <= dist2(positions, i1, i3)) {
+    out[o] = i0; out[o + 1] = i1; out[o + 2] = i2; out[o + 3] = i0; out[o + 4] = i2; out[o + 5] = i3;
+  } else {
+    out[o] = i0; out[o + 1] = i1; out[o + 2] = i3; out[o + 3] = i1; out[o + 4] = i2; out[o + 5] = i3;
+  }
+  return true;
 }
 
 /** Projects the polygon on the plane of its Newell normal: 2D coordinates, counter-clockwise. */

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { earClip, triangulate } from '../../src/mesh/triangulate';
+import { earClip, polygon, triangulate } from '../../src/mesh/triangulate';
 import { vertexNormals } from '../../src/mesh/normals';
 import { polygonEdges } from '../../src/mesh/edges';
 import { Arena } from '../../src/mem/arena';
@@ -93,6 +93,40 @@ describe('triangulation', () => {
     const { indices } = triangulate(p, Uint32Array.of(0, 4), Uint32Array.of(0, 1, 2, 3));
     const diag = [0, 1, 2, 3].filter((v) => indices.slice(0, 3).includes(v) && indices.slice(3).includes(v));
     expect(diag.sort()).toEqual([1, 3]);
+  });
+
+  it('quads take the path without arrays: the triangles polygon() gives each, convex, concave, bent, flat or facing any axis', () => {
+    // a seeded mix: random quads (many concave or self-crossing), squares turned to face each axis
+    // either way, quads bent out of their plane, and degenerate ones (a repeated or collinear corner)
+    let seed = 12345;
+    const rnd = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32) * 2 - 1;
+    const quads: number[][] = [];
+    for (let i = 0; i < 400; i++) quads.push(Array.from({ length: 12 }, rnd));
+    for (const axis of [0, 1, 2]) for (const sgn of [1, -1]) for (let i = 0; i < 20; i++) {
+      const q: number[] = [];
+      for (const [a, b] of [[0, 0], [1, 0], [1, 1], [0, 1]]) {
+        const c = [a + 0.1 * rnd(), sgn * (b + 0.1 * rnd()), 0.05 * rnd()]; // wound counter-clockwise, or not
+        q.push(c[(3 - axis) % 3], c[(4 - axis) % 3], c[(5 - axis) % 3]);
+      }
+      quads.push(q);
+    }
+    quads.push([0, 0, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0], [0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0], [0, 0, 0, 1, 0, 0, 1, 1, 0.8, 0, 1, 0]);
+    const positions = new Float32Array(quads.flat());
+    const idx = Uint32Array.from(quads.flatMap((_, q) => [0, 1, 2, 3].map((k) => q * 4 + k)));
+    const starts = Uint32Array.from({ length: quads.length + 1 }, (_, q) => q * 4);
+    const { indices, triangleFace } = triangulate(positions, starts, idx);
+    const expected = quads.flatMap((_, q) => polygon(positions, idx, q * 4, 4));
+    expect(Array.from(indices)).toEqual(expected);
+    expect(Array.from(triangleFace!)).toEqual(quads.flatMap((_, q) => [q, q]));
+    // both ways are taken: the test can tell the fast path from the fallback
+    let concave = 0;
+    for (let q = 0; q < quads.length; q++) {
+      const t = polygon(positions, idx, q * 4, 4);
+      const fan = [q * 4, q * 4 + 1, q * 4 + 2, q * 4, q * 4 + 2, q * 4 + 3];
+      const other = [q * 4, q * 4 + 1, q * 4 + 3, q * 4 + 1, q * 4 + 2, q * 4 + 3];
+      if (t.join() !== fan.join() && t.join() !== other.join()) concave++;
+    }
+    expect(concave).toBeGreaterThan(50);
   });
 
   it('earClip finishes a degenerate (collinear) polygon without hanging', () => {
