@@ -99,7 +99,9 @@ export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
  * file shows a quarter of a second sooner; the viewer adds the edges when they arrive.
  */
 export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () => EdgeData } {
-  const tri = triangulate(off.positions, off.faceStarts, off.faceIndices);
+  // face colours split the corners (below), and the triangles are made over those instead
+  const split = !off.vertexColors && !!off.faceColors;
+  const tri = split ? null : triangulate(off.positions, off.faceStarts, off.faceIndices);
   const fromFile = !!off.vertexNormals;
   let normals: Float32Array;
   let degenerate = 0;
@@ -110,36 +112,42 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     ({ normals, degenerate } = vertexNormals(off.positions, off.faceStarts, off.faceIndices));
   }
   let positions = off.positions;
-  let indices = tri.indices;
+  let indices: Uint32Array;
   let fileColors: Uint8Array | undefined;
   let colors: MeshStats['colors'] = 'none';
-  let sideFlags = triangleSideFlags(tri.indices, tri.triangleFace, off.faceStarts, off.faceIndices);
-  if (off.vertexColors) {
-    fileColors = toBytes(off.vertexColors);
-    colors = 'vertex';
-  } else if (off.faceColors) {
+  let sideFlags: Uint8Array;
+  if (tri) {
+    indices = tri.indices;
+    sideFlags = triangleSideFlags(tri.indices, tri.triangleFace, off.faceStarts, off.faceIndices);
+    if (off.vertexColors) {
+      fileColors = toBytes(off.vertexColors);
+      colors = 'vertex';
+    }
+  } else {
+    const faceBytes = toBytes(off.faceColors!); // once a face, then copied to its corners
     // split: corner k of the polygon list becomes vertex k
     const corners = off.faceIndices;
     const nc = corners.length;
     const p = new Float32Array(nc * 3);
     const n = new Float32Array(nc * 3);
     const c = new Uint8Array(nc * 4);
-    const faceOfCorner = new Uint32Array(nc);
-    for (let f = 0; f + 1 < off.faceStarts.length; f++) faceOfCorner.fill(f, off.faceStarts[f], off.faceStarts[f + 1]);
     for (let k = 0; k < nc; k++) {
-      const v = corners[k];
-      p.set(positions.subarray(v * 3, v * 3 + 3), k * 3);
-      n.set(normals.subarray(v * 3, v * 3 + 3), k * 3);
-      const f = faceOfCorner[k];
-      for (let i = 0; i < 4; i++) c[k * 4 + i] = Math.round(off.faceColors[f * 4 + i] * 255);
+      const v = corners[k] * 3;
+      for (let i = 0; i < 3; i++) {
+        p[k * 3 + i] = positions[v + i];
+        n[k * 3 + i] = normals[v + i];
+      }
     }
+    const rgba = new Uint32Array(c.buffer); // a corner's 4 bytes at once, in memory order either way
+    const faceRgba = new Uint32Array(faceBytes.buffer);
+    for (let f = 0; f + 1 < off.faceStarts.length; f++) rgba.fill(faceRgba[f], off.faceStarts[f], off.faceStarts[f + 1]);
     // triangles and edges again, now over the corner numbers
     const cornerStarts = off.faceStarts;
     const identity = new Uint32Array(nc);
     for (let k = 0; k < nc; k++) identity[k] = k;
-    const split = triangulate(p, cornerStarts, identity);
-    indices = split.indices;
-    sideFlags = triangleSideFlags(split.indices, split.triangleFace, cornerStarts, identity);
+    const t = triangulate(p, cornerStarts, identity);
+    indices = t.indices;
+    sideFlags = triangleSideFlags(t.indices, t.triangleFace, cornerStarts, identity);
     positions = p;
     normals = n;
     fileColors = c;

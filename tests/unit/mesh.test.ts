@@ -197,6 +197,31 @@ describe('edges and mesh data', () => {
     expect(m.stats.edges).toBe(5);
     expect(m.stats.triangles).toBe(2);
   });
+  it('face colours on polygons: every corner has its vertex\'s position and normal and its face\'s colour, every triangle its own face\'s corners', () => {
+    const text = 'OFF\n6 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0.5\n2 1 0.5\n' +
+      '4 0 1 2 3 0.2 0.4 0.6 0.8\n4 1 4 5 2 1 0.5 0\n3 0 3 2 0.1 0.9 0.3 1\n';
+    const off = parseOff(text);
+    const m = prepareMesh(off);
+    const whole = prepareMesh(parseOff(text.replace(/ (0\.2 0\.4 0\.6 0\.8|1 0\.5 0|0\.1 0\.9 0\.3 1)\n/g, '\n'))); // the same without colours
+    expect(m.stats.colors).toBe('face');
+    const corners = Array.from(off.faceIndices);
+    expect(m.positions.length).toBe(corners.length * 3);
+    for (let k = 0; k < corners.length; k++) {
+      const f = [0, 1, 2].find((g) => off.faceStarts[g] <= k && k < off.faceStarts[g + 1])!;
+      const v = corners[k];
+      expect(Array.from(m.positions.subarray(k * 3, k * 3 + 3))).toEqual(Array.from(off.positions.subarray(v * 3, v * 3 + 3)));
+      expect(Array.from(m.normals.subarray(k * 3, k * 3 + 3))).toEqual(Array.from(whole.normals.subarray(v * 3, v * 3 + 3)));
+      expect(Array.from(m.fileColors!.subarray(k * 4, k * 4 + 4))).toEqual(Array.from(off.faceColors!.subarray(f * 4, f * 4 + 4), (c) => Math.round(c * 255)));
+    }
+    // the triangles: the colourless mesh's, renumbered to the corners of their own face
+    expect(m.indices.length).toBe(whole.indices.length);
+    for (let i = 0; i < m.indices.length; i++) expect(corners[m.indices[i]]).toBe(whole.indices[i]);
+    for (let t = 0; t < m.indices.length; t += 3) {
+      const faces = [0, 1, 2].map((i) => [0, 1, 2].find((g) => off.faceStarts[g] <= m.indices[t + i] && m.indices[t + i] < off.faceStarts[g + 1]));
+      expect(new Set(faces).size).toBe(1);
+    }
+    expect(Array.from(m.sideFlags)).toEqual(Array.from(whole.sideFlags));
+  });
   it('a copy of the faces finds the same edges as the originals; a triangle mesh\'s copy leaves its starts out', () => {
     for (const name of ['sphere-low.off', 'torus-quads.off', 'cube-face-colors.off']) {
       const off = parseOff(readFileSync(join(__dirname, '../../public/models', name)));
