@@ -545,3 +545,40 @@ test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a w
     await expect(page.locator('.sl-stats')).toContainText('polygon edges could not be found');
   }
 });
+
+test('what is made on first use leaves the first frame that shows it as it is drawn again: the overlay\'s vertex textures, a colour source, the edge lists, the panes', async ({ page }) => {
+  // each resource a state makes when it is first shown (src/gl: PullBuffers, its colour textures,
+  // the noise colours, EdgeBuffers; the layouts' panes), in a fresh page and after another state
+  const states = [
+    'model=cube-face-colors&cam=35,25,4&wire=overlay&colors=file',
+    'model=sphere-colors&wire=overlay&colors=noise',
+    'model=sphere-colors&wire=only&colors=noise',
+    'model=sphere-colors&colors=noise&shading=gouraud',
+    'model=cube-face-colors&cam=35,25,4&layout=terms&wire=overlay&colors=file',
+    'model=torus-quads&layout=compare&wire=overlay&colors=normal',
+  ];
+  // the canvas alone: the rounded corners of the pane labels and the panel, over it, can come out
+  // a unit apart from one composite to the next
+  const canvasOnly = () => page.locator('canvas').screenshot({ style: '*:not(canvas) { visibility: hidden !important; } canvas { visibility: visible !important; }' });
+  const drawnAgain = async () => {
+    await page.evaluate(() => (window as any).shadingLab.viewer.render());
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    return canvasOnly();
+  };
+  for (const h of states) {
+    await openApp(page, `bg=000000&${h}`);
+    const first = await canvasOnly();
+    expect(first.equals(await drawnAgain()), `fresh page: ${h}`).toBe(true);
+  }
+  await openApp(page, 'bg=000000&model=cube-face-colors&cam=35,25,4');
+  for (const h of states) {
+    await page.evaluate(async (hash) => {
+      location.hash = hash;
+      await new Promise((r) => window.addEventListener('hashchange', r, { once: true }));
+      await (window as any).shadingLab.viewer.ready();
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    }, `bg=000000&${h}`);
+    const first = await canvasOnly();
+    expect(first.equals(await drawnAgain()), `after the state before: ${h}`).toBe(true);
+  }
+});
