@@ -10,7 +10,7 @@ import { parseFigures } from './parse-bench.mjs';
 
 const root = new URL('..', import.meta.url).pathname;
 const NO_OMNIBOX_WEBUI = '--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup';
-const quick = process.argv.includes('--quick'); // fewer rounds, no 4M browser run
+const quick = process.argv.includes('--quick'); // fewer rounds and navigations
 
 console.log('Generating meshes (once, cached in bench/generated/)…');
 const files = await generateAll();
