@@ -161,6 +161,8 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
 
   // faces
   let cap = Math.max(nf * 3, 16);
+  // where the faces so far say how many corners all of them will need (see below)
+  const PROJECT_AT = Math.min(1024, nf - 1);
   let indices = zeroed(Uint32Array, cap);
   let len = 0;
   const starts = zeroed(Uint32Array, nf + 1);
@@ -174,8 +176,11 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     }
     if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
     if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
-    if (len + nval > cap) {
-      cap = Math.max(cap * 2, len + nval);
+    if (len + nval > cap || (f === PROJECT_AT && len > cap * (f / nf))) {
+      // room for the corners the faces so far project for all of them: a quad mesh outgrows
+      // its room for triangles early on, and gets exactly what it needs then, with no second
+      // copy at the end; at least a quarter more, so mixed sizes do not grow it a little at a time
+      cap = Math.max(len + nval, Math.ceil(((len + nval) / (f + 1)) * nf), Math.ceil(cap * 1.25));
       const grown = new Uint32Array(cap);
       grown.set(indices.subarray(0, len));
       indices = grown;

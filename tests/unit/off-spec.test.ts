@@ -234,3 +234,35 @@ describe('SPEC.md section 3: error rows (OffParseError with line and token)', ()
     expect(error(b.subarray(0, b.length - 3)).message).toMatch(/unrecognised binary OFF layout/);
   });
 });
+
+describe('the corner list of large polygon meshes', () => {
+  /** A grid of n x n quads (and, for `mixed`, every seventh face a triangle or a pentagon). */
+  function grid(n: number, mixed = false): string {
+    const lines: string[] = [];
+    for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) lines.push(`${i} ${j} ${(i * j) % 3}`);
+    const at = (i: number, j: number) => j * (n + 1) + i;
+    const faces: string[] = [];
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+      const q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+      const k = faces.length % 7;
+      faces.push(mixed && k === 3 ? `3 ${q[0]} ${q[1]} ${q[2]}` : mixed && k === 5 ? `5 ${q[0]} ${q[1]} ${q[2]} ${q[3]} ${q[0]}` : `4 ${q.join(' ')}`);
+    }
+    return `OFF\n${lines.length} ${faces.length} 0\n${lines.join('\n')}\n${faces.join('\n')}\n`;
+  }
+  it('a quad mesh (past the 1024 faces its room is projected from): its corners and face starts, in an array of their exact size', () => {
+    const m = parseOff(grid(60)); // 3600 quads
+    expect(m.faceIndices.length).toBe(4 * 3600);
+    expect(m.faceIndices.buffer.byteLength).toBe(4 * 4 * 3600); // not a view into a larger array
+    expect(Array.from(m.faceIndices.subarray(0, 8))).toEqual([0, 1, 62, 61, 1, 2, 63, 62]);
+    expect(Array.from(m.faceIndices.subarray(-4))).toEqual([3658, 3659, 3720, 3719]);
+    for (let f = 0; f <= 3600; f++) expect(m.faceStarts[f]).toBe(4 * f);
+  });
+  it('mixed polygon sizes read the same corners, however the room for them grows', () => {
+    const text = grid(60, true);
+    const m = parseOff(text);
+    // the corners as the text lists them
+    const faceLines = text.trim().split('\n').slice(2 + 61 * 61).map((l) => l.split(' ').map(Number));
+    expect(Array.from(m.faceIndices)).toEqual(faceLines.flatMap((l) => l.slice(1)));
+    expect(Array.from(m.faceStarts)).toEqual(faceLines.reduce((s, l) => [...s, s[s.length - 1] + l[0]], [0]));
+  });
+});
