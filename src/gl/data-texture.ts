@@ -3,11 +3,15 @@ export const DATA_TEX_WIDTH = 2048;
 
 export type TexData = Float32Array | Uint32Array | Uint8Array;
 
+/** The unit textures are made on, which no draw samples (edges use 0 and 1, the overlay 3 to 5). */
+const MAKE_UNIT = 7;
+
 /**
  * An array as a texture that shaders read at texel (index mod width, index div width), through
  * dataTexel (shaders/lib/data-texel.glsl: a mask and a shift, width being a power of two): no
- * filtering, rows of DATA_TEX_WIDTH texels, padded to a full last row. It is made on the active
- * texture unit, whose 2D binding it leaves empty: make textures before binding a draw's.
+ * filtering, rows of DATA_TEX_WIDTH texels, padded to a full last row. It is made on a texture
+ * unit of its own (MAKE_UNIT), so making one between a draw's bindings unbinds none of them; the
+ * active unit is TEXTURE0 afterwards, as every binder in src/gl/ leaves it.
  */
 export function dataTexture(gl: WebGL2RenderingContext, data: TexData, comps: number, internal: number, format: number, type: number): WebGLTexture {
   const n = data.length / comps;
@@ -19,6 +23,7 @@ export function dataTexture(gl: WebGL2RenderingContext, data: TexData, comps: nu
     texels.set(data);
   }
   const t = gl.createTexture()!;
+  gl.activeTexture(gl.TEXTURE0 + MAKE_UNIT);
   gl.bindTexture(gl.TEXTURE_2D, t);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
@@ -27,5 +32,6 @@ export function dataTexture(gl: WebGL2RenderingContext, data: TexData, comps: nu
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
   gl.texImage2D(gl.TEXTURE_2D, 0, internal, w, h, 0, format, type, texels);
   gl.bindTexture(gl.TEXTURE_2D, null);
+  gl.activeTexture(gl.TEXTURE0);
   return t;
 }

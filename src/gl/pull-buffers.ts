@@ -70,7 +70,6 @@ export class PullBuffers {
   bind(source: 'none' | 'file' | 'noise' | 'normal'): void {
     const gl = this.gl;
     const which = source === 'file' && this.mesh.fileColors ? 'file' : source === 'noise' ? 'noise' : null;
-    // made before anything is bound: dataTexture binds on the active unit and leaves it empty
     if (which && !this.colors[which]) {
       const rgba = which === 'noise' ? greyToRgba(meshNoise(this.mesh)) : this.mesh.fileColors!;
       const t = dataTexture(gl, rgba, 4, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
