@@ -30,6 +30,14 @@ export class WarningSet {
     if (w) w.n++;
     else this.counts.set(kind, { n: 1, line, text });
   }
+  /** Adds another set's counts to this one's. */
+  merge(other: WarningSet): void {
+    for (const [kind, w] of other.counts) {
+      const mine = this.counts.get(kind);
+      if (mine) mine.n += w.n;
+      else this.counts.set(kind, { ...w });
+    }
+  }
   list(): string[] {
     return [...this.counts.values()].map((w) => `line ${w.line}: ${w.text(w.n)}`);
   }

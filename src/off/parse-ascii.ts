@@ -2,7 +2,7 @@ import { OffParseError } from './off-error';
 import type { Scanner } from './scanner';
 import type { VertexLayout } from './header';
 import type { WarningSet } from './off-mesh';
-import { writeColormap, writeGrey, writeRgba } from './color';
+import { DEFAULT_FACE_GREY, nanFaceColour, nanVertexColour, writeColormap, writeGrey, writeRgba } from './color';
 import { zeroed } from '../mem/zeroed';
 
 /**
@@ -44,6 +44,22 @@ export function readCount(s: Scanner, what: string): number {
 }
 
 /** NVertices NFaces [NEdges]: NEdges may be missing when the counts line holds exactly two integers. */
+/**
+ * The largest coordinate kept: half of what a 32-bit float holds, so that the difference of any two
+ * (the positions are stored relative to a vertex, then recentred) fits in one too. A vertex beyond
+ * it, or with a nan or inf, is left out of the bounds and its faces are dropped (SPEC.md row 34).
+ */
+export const MAX_COORD = 1.7e38;
+
+/** Whether a position can be kept (see MAX_COORD); false for nan and inf. */
+export function fitsFloat32(x: number, y: number, z: number): boolean {
+  return Math.abs(x) <= MAX_COORD && Math.abs(y) <= MAX_COORD && Math.abs(z) <= MAX_COORD;
+}
+
+export function badVertexWarning(line: number, warnings: WarningSet): void {
+  warnings.add('nan', line, (c) => `${c} vertices with nan/inf coordinates (or beyond ±1.7e38, more than 32-bit floats hold): left out of the bounds, their faces dropped`);
+}
+
 export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSet): Counts {
   const nv = layout.gluedCount >= 0 ? layout.gluedCount : readCount(s, 'vertices');
   const nvLine = layout.gluedCount >= 0 ? s.line : s.tokLine;
@@ -119,7 +135,8 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
       y /= w;
       z /= w;
     }
-    if (i === 0 && Number.isFinite(x + y + z)) {
+    const fits = fitsFloat32(x, y, z);
+    if (i === 0 && fits) {
       base[0] = x;
       base[1] = y;
       base[2] = z;
@@ -127,10 +144,10 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     positions[i * 3] = x - base[0];
     positions[i * 3 + 1] = y - base[1];
     positions[i * 3 + 2] = z - base[2];
-    if (!Number.isFinite(x + y + z)) {
+    if (!fits) {
       badVertex ??= new Uint8Array(nv);
       badVertex[i] = 1;
-      warnings.add('nan', s.tokLine, (c) => `${c} vertices with nan/inf coordinates: left out of the bounds, their faces dropped`);
+      badVertexWarning(s.tokLine, warnings);
     }
     // the rest of the record, in data order (the reverse of the header letters)
     let k = dim;
@@ -151,7 +168,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
       const extra = n - need;
       if (extra === 3 || extra === 4) {
         if (!colors) colors = new Float32Array(nv * 4).fill(1);
-        writeRgba(line.subarray(k), extra, s.lineFloat, colors, i * 4);
+        if (!writeRgba(line.subarray(k), extra, s.lineFloat, colors, i * 4, 1)) nanVertexColour(s.tokLine, warnings);
         warnings.add('noC', s.tokLine, (c) => `${c} vertex lines have ${extra} extra numbers but the header has no C: read as vertex colours`);
       } else {
         warnings.add('extra', s.tokLine, (c) => `${c} vertex lines have extra numbers: ignored`);
@@ -219,7 +236,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
           writeGrey(faceColors, kept * 4);
           warnings.add('cmap', s.tokLine, (c) => `${c} face colour indices outside Geomview's colormap (0..147): grey used`);
         }
-      } else writeRgba(line, cn, s.lineFloat, faceColors, kept * 4);
+      } else if (!writeRgba(line, cn, s.lineFloat, faceColors, kept * 4, DEFAULT_FACE_GREY)) nanFaceColour(s.tokLine, warnings);
     } else {
       if (cn !== 0) warnings.add('fcolor', s.tokLine, (c) => `${c} faces have ${cn} colour numbers (expected 1, 3 or 4): ignored`);
       if (faceColors) writeGrey(faceColors, kept * 4);
@@ -249,8 +266,9 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
 }
 
 function vertexColor(out: Float32Array, i: number, v: Float64Array, n: number, anyFloat: boolean, line: number, warnings: WarningSet): void {
-  if (n === 3 || n === 4) writeRgba(v, n, anyFloat, out, i * 4);
-  else if (n === 1 && writeColormap(v[0], out, i * 4)) return;
+  if (n === 3 || n === 4) {
+    if (!writeRgba(v, n, anyFloat, out, i * 4, 1)) nanVertexColour(line, warnings);
+  } else if (n === 1 && writeColormap(v[0], out, i * 4)) return;
   else {
     out.fill(1, i * 4, i * 4 + 4);
     warnings.add('vcolor', line, (c) => `${c} vertices have ${n} colour numbers (expected 3 or 4): white used`);

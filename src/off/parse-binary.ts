@@ -1,7 +1,8 @@
 import { OffParseError } from './off-error';
 import type { VertexLayout } from './header';
-import type { WarningSet } from './off-mesh';
-import type { RawMesh } from './parse-ascii';
+import { WarningSet } from './off-mesh';
+import { DEFAULT_FACE_GREY, nanFaceColour, nanVertexColour, writeGrey, writeRgba } from './color';
+import { badVertexWarning, fitsFloat32, type RawMesh } from './parse-ascii';
 
 /**
  * `OFF BINARY`: 32-bit ints and floats. The spec says big-endian with a colour count per face;
@@ -18,18 +19,26 @@ export function parseBinaryBody(bytes: Uint8Array, start: number, layout: Vertex
   ];
   let why = '';
   for (const [le, ncolor, warning] of tries) {
-    const r = tryLayout(view, layout, le, ncolor);
+    // a layout's oddities are counted on their own and told only for the layout that wins
+    const odd = new WarningSet();
+    const r = tryLayout(view, layout, le, ncolor, line, odd);
     if (typeof r === 'string') {
       why ||= r;
       continue;
     }
     if (warning) warnings.add('binary', line, () => warning);
+    warnings.merge(odd);
     return r;
   }
   throw new OffParseError(line, `unrecognised binary OFF layout (${why})`);
 }
 
-function tryLayout(view: DataView, layout: VertexLayout, le: boolean, ncolor: boolean): RawMesh | string {
+/**
+ * One layout's reading, or why it does not fit. What the ASCII reader forgives is forgiven here
+ * too, with the same warnings: nan/inf positions (left out of the bounds, their faces dropped),
+ * faces of 1 or 2 vertices (skipped), colours out of 0..1 (clamped) or with a nan (the default).
+ */
+function tryLayout(view: DataView, layout: VertexLayout, le: boolean, ncolor: boolean, line: number, warnings: WarningSet): RawMesh | string {
   const size = view.byteLength;
   if (size < 12) return `only ${size} bytes of binary data, the counts need 12`;
   const nv = view.getInt32(0, le);
@@ -40,44 +49,83 @@ function tryLayout(view: DataView, layout: VertexLayout, le: boolean, ncolor: bo
   const positions = new Float32Array(nv * 3); // binary data is float32 already: no base needed
   const normals = layout.normal ? new Float32Array(nv * 3) : undefined;
   const colors = layout.color ? new Float32Array(nv * 4) : undefined;
+  let badVertex: Uint8Array | undefined;
+  const rgba = [0, 0, 0, 0];
   let p = 12;
   for (let i = 0; i < nv; i++) {
     const w = layout.dim === 4 ? view.getFloat32(p + 12, le) : 1;
     if (w === 0) return `vertex ${i} has w = 0`;
-    for (let c = 0; c < 3; c++) positions[i * 3 + c] = view.getFloat32(p + c * 4, le) / w;
+    const x = view.getFloat32(p, le) / w;
+    const y = view.getFloat32(p + 4, le) / w;
+    const z = view.getFloat32(p + 8, le) / w;
+    positions[i * 3] = x;
+    positions[i * 3 + 1] = y;
+    positions[i * 3 + 2] = z;
+    if (!fitsFloat32(x, y, z)) {
+      badVertex ??= new Uint8Array(nv);
+      badVertex[i] = 1;
+      badVertexWarning(line, warnings);
+    }
     p += layout.dim * 4;
     for (const part of layout.order) {
       if (part === 'N') for (let c = 0; c < 3; c++, p += 4) normals![i * 3 + c] = view.getFloat32(p, le);
-      else if (part === 'C') for (let c = 0; c < 4; c++, p += 4) colors![i * 4 + c] = view.getFloat32(p, le);
-      else p += 8;
+      else if (part === 'C') {
+        for (let c = 0; c < 4; c++, p += 4) rgba[c] = view.getFloat32(p, le);
+        if (!writeRgba(rgba, 4, true, colors!, i * 4, 1)) nanVertexColour(line, warnings);
+      } else p += 8;
     }
   }
   const starts = new Uint32Array(nf + 1);
   const indices: number[] = [];
   let faceColors: Float32Array | undefined;
+  let kept = 0;
   for (let f = 0; f < nf; f++) {
     if (p + 4 > size) return `data ends in face ${f}`;
     const n = view.getInt32(p, le);
     p += 4;
     if (n <= 0 || p + n * 4 > size) return `face ${f} has vertex count ${n}`;
+    let dropped = false;
     for (let k = 0; k < n; k++, p += 4) {
       const v = view.getInt32(p, le);
       if (v < 0 || v >= nv) return `face ${f}: vertex index ${v} out of range 0..${nv - 1}`;
+      if (badVertex && badVertex[v]) dropped = true;
       indices.push(v);
     }
-    starts[f + 1] = indices.length;
+    let nc = 0;
     if (ncolor) {
       if (p + 4 > size) return `data ends in face ${f}`;
-      const nc = view.getInt32(p, le);
+      nc = view.getInt32(p, le);
       p += 4;
       if (nc < 0 || nc > 4 || p + nc * 4 > size) return `face ${f} has ${nc} colour components`;
-      if (nc >= 3) {
-        faceColors ??= new Float32Array(nf * 4).fill(0.666);
-        for (let c = 0; c < 4; c++) faceColors[f * 4 + c] = c < nc ? view.getFloat32(p + c * 4, le) : 1;
-      }
+      for (let c = 0; c < nc; c++) rgba[c] = view.getFloat32(p + c * 4, le);
       p += nc * 4;
     }
+    if (n < 3 || dropped) {
+      indices.length -= n;
+      if (n < 3) warnings.add('short', line, (c) => `${c} faces with fewer than 3 vertices skipped`);
+      else warnings.add('nanface', line, (c) => `${c} faces using nan/inf vertices dropped`);
+      continue;
+    }
+    if (nc >= 3) {
+      if (!faceColors) {
+        faceColors = new Float32Array(nf * 4);
+        for (let g = 0; g < kept; g++) writeGrey(faceColors, g * 4);
+      }
+      if (!writeRgba(rgba, nc, true, faceColors, kept * 4, DEFAULT_FACE_GREY)) nanFaceColour(line, warnings);
+    } else if (faceColors) writeGrey(faceColors, kept * 4);
+    kept++;
+    starts[kept] = indices.length;
   }
   if (p !== size) return `${size - p} bytes left after the last face`;
-  return { positions, base: [0, 0, 0], vertexCount: nv, faceStarts: starts, faceIndices: Uint32Array.from(indices), vertexColors: colors, faceColors, vertexNormals: normals };
+  return {
+    positions,
+    base: [0, 0, 0],
+    vertexCount: nv,
+    faceStarts: kept === nf ? starts : starts.slice(0, kept + 1),
+    faceIndices: Uint32Array.from(indices),
+    vertexColors: colors,
+    faceColors: faceColors && kept < nf ? faceColors.slice(0, kept * 4) : faceColors,
+    vertexNormals: normals,
+    badVertex,
+  };
 }

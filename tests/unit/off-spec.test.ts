@@ -266,3 +266,67 @@ describe('the corner list of large polygon meshes', () => {
     expect(Array.from(m.faceStarts)).toEqual(faceLines.reduce((s, l) => [...s, s[s.length - 1] + l[0]], [0]));
   });
 });
+
+describe('what the fuzz test found: values no reader should pass on', () => {
+  /** Big-endian binary OFF from words: ['i', n] an int, ['f', x] a float. */
+  function binary(words: ['i' | 'f', number][]): Uint8Array {
+    const head = new TextEncoder().encode('OFF BINARY\n');
+    const out = new Uint8Array(head.length + words.length * 4);
+    out.set(head);
+    const dv = new DataView(out.buffer, head.length);
+    words.forEach(([t, v], i) => (t === 'i' ? dv.setInt32(i * 4, v) : dv.setFloat32(i * 4, v)));
+    return out;
+  }
+  const f = (...v: number[]): ['f', number][] => v.map((x) => ['f', x]);
+  const i = (...v: number[]): ['i', number][] => v.map((x) => ['i', x]);
+
+  it('a face colour with a nan is the default grey, with a warning (it was nan, shown black)', () => {
+    const m = parseOff(`OFF\n4 2 0\n${TRI}1 1 0\n3 0 1 2 nan 0 0\n3 1 3 2 0 0 1\n`);
+    expect(rgba(m.faceColors, 0)).toEqual([0.666, 0.666, 0.666, 1]);
+    expect(rgba(m.faceColors, 1)).toEqual([0, 0, 1, 1]);
+    expect(m.warnings.join()).toMatch(/1 face colours with nan components: grey used/);
+  });
+  it('a vertex colour with a nan is white, with a warning; inf is clamped', () => {
+    const m = parseOff(`COFF\n3 1 0\n0 0 0 1 nan 0 1\n1 0 0 inf 0 -inf 1\n0 1 0 0 1 0 1\n3 0 1 2\n`);
+    expect(rgba(m.vertexColors, 0)).toEqual([1, 1, 1, 1]);
+    expect(rgba(m.vertexColors, 1)).toEqual([1, 0, 0, 1]);
+    expect(m.warnings.join()).toMatch(/1 vertex colours with nan components: white used/);
+  });
+  it('a coordinate beyond what float32 holds is treated as inf: out of the bounds, its faces dropped', () => {
+    // 1 - (-1e307) became -Infinity in the float32 positions, and the camera fit got inf
+    const m = parseOff(`OFF\n5 2 0\n-1e307 0 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n`);
+    expect(m.faceCount).toBe(1);
+    expect(Array.from(m.positions).every(Number.isFinite)).toBe(true);
+    expect(m.origin).toEqual([0.5, 0.5, 0]);
+    expect(m.warnings.join()).toMatch(/1 vertices with nan\/inf coordinates \(or beyond ±1.7e38/);
+  });
+  it('binary: a nan position drops its faces, a face of 2 vertices is skipped, colours are clamped', () => {
+    const m = parseOff(binary([
+      ...i(4, 4, 0), ...f(0, 0, 0, 1, 0, 0, 0, 1, 0, NaN, 0, 0),
+      ...i(3, 0, 1, 2, 3), ...f(300, 0.5, -1), // colour clamped
+      ...i(3, 0, 1, 3, 0), // uses the nan vertex: dropped
+      ...i(2, 0, 1, 0), // 2 vertices: skipped
+      ...i(3, 2, 1, 0, 0), // no colour: grey, opaque
+    ]));
+    expect(m.faceCount).toBe(2);
+    expect(Array.from(m.faceIndices)).toEqual([0, 1, 2, 2, 1, 0]);
+    expect(Array.from(m.positions).every(Number.isFinite)).toBe(true);
+    expect(rgba(m.faceColors, 0)).toEqual([1, 0.5, 0, 1]);
+    expect(rgba(m.faceColors, 1)).toEqual([0.666, 0.666, 0.666, 1]);
+    const w = m.warnings.join('\n');
+    expect(w).toMatch(/1 vertices with nan\/inf/);
+    expect(w).toMatch(/1 faces using nan\/inf vertices dropped/);
+    expect(w).toMatch(/1 faces with fewer than 3 vertices skipped/);
+  });
+  it('binary: the oddities of a layout tried and given up are not told', () => {
+    // big-endian without colour counts: read with them first, the vertices (one nan) are read, then
+    // the faces do not fit; the nan is told once, by the layout that fits
+    const m = parseOff(binary([...i(4, 2, 0), ...f(0, 0, 0, 1, 0, 0, 0, 1, 0, NaN, 0, 0), ...i(3, 0, 1, 2), ...i(3, 1, 2, 3)]));
+    expect(m.faceCount).toBe(1);
+    expect(m.warnings).toEqual([
+      'line 1: binary OFF without face colour counts',
+      'line 1: 1 vertices with nan/inf coordinates (or beyond ±1.7e38, more than 32-bit floats hold): left out of the bounds, their faces dropped',
+      'line 1: 1 faces using nan/inf vertices dropped',
+    ]);
+  });
+});
