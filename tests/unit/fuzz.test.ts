@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { parseOff } from '../../src/off/parse-off';
 import { OffParseError } from '../../src/off/off-error';
 import type { OffMesh } from '../../src/off/off-mesh';
-import { prepareMesh } from '../../src/mesh/mesh-data';
+import { copyFaces, facesOf, findEdges, prepareMesh } from '../../src/mesh/mesh-data';
 
 /**
  * Broken files as a student's editor, a truncated download or a bad exporter makes them: the corpus's
@@ -178,12 +178,15 @@ function checkMesh(m: OffMesh): void {
   for (let i = 0; i < d.edges.length; i++) if (d.edges[i] >= n) throw new Error(`edge end ${i} is ${d.edges[i]} of ${n}`);
   expect(d.sideFlags.length).toBe(d.indices.length / 3);
   if (d.fileColors) expect(d.fileColors.length).toBe(n * 4);
+  // the worker's way to the same edges: a copy of the face lists written over a spent buffer
+  const w = findEdges(copyFaces(facesOf(m), new ArrayBuffer(m.faceIndices.length * 8 + 64)));
+  expect([Array.from(w.edges), Array.from(w.boundaryEdges), w.sealed]).toEqual([Array.from(d.edges), Array.from(d.boundaryEdges), d.sealed]);
   expect(Number.isFinite(d.radius) && d.radius >= 0).toBe(true);
   expect(d.center.every(Number.isFinite)).toBe(true);
 }
 
 const files: [string, Uint8Array][] = readdirSync(CORPUS)
-  .filter((f) => f.endsWith('.off') && statSync(join(CORPUS, f)).size < 60_000)
+  .filter((f) => f.endsWith('.off') && statSync(join(CORPUS, f)).size < Number(process.env.FUZZ_MAX_BYTES ?? 60_000))
   .sort()
   .map((f) => [f, new Uint8Array(readFileSync(join(CORPUS, f)))]);
 files.push(['binary big-endian', binaryFile(false, true)], ['binary little-endian', binaryFile(true, false)]);
