@@ -146,29 +146,129 @@ function dist2(p: Float32Array, a: number, b: number): number {
   return dx * dx + dy * dy + dz * dz;
 }
 
-/** Ear clipping of a simple counter-clockwise polygon; returns corner numbers (0..n-1). */
+/**
+ * Ear clipping of a simple counter-clockwise polygon; returns corner numbers (0..n-1).
+ *
+ * The corners left form a ring (linked both ways), walked from the corner after the last ear
+ * clipped, so an ear is found in a few steps, not by a walk from the start. Only a reflex (or flat)
+ * corner can lie in an ear of a simple polygon, so the ear test looks at those alone: a polygon with
+ * r of them takes about n·r steps, where testing every corner made it n² or worse (a 16,000-gon
+ * with one dent took 0.8 s; a spiral strip of 6,000 corners 0.56 s). Clipping an ear only changes
+ * its two neighbours' angles, so only they are looked at again.
+ */
 export function earClip(xy: Float64Array, n: number): number[] {
-  const ring = Array.from({ length: n }, (_, i) => i);
-  const tris: number[] = [];
-  let guard = 0;
-  while (ring.length > 3 && guard++ < n * n) {
-    let clipped = false;
-    for (let i = 0; i < ring.length; i++) {
-      const a = ring[(i + ring.length - 1) % ring.length], b = ring[i], c = ring[(i + 1) % ring.length];
-      if (cross2(xy, a, b, c) <= 0) continue; // reflex (or flat) corner: not an ear
-      let inside = false;
-      for (const p of ring) {
-        if (p === a || p === b || p === c) continue;
-        if (cross2(xy, a, b, p) >= 0 && cross2(xy, b, c, p) >= 0 && cross2(xy, c, a, p) >= 0) { inside = true; break; }
-      }
-      if (inside) continue;
-      tris.push(a, b, c);
-      ring.splice(i, 1);
-      clipped = true;
-      break;
-    }
-    if (!clipped) break; // degenerate or self-intersecting: finish with a fan below
+  const prev = new Int32Array(n), next = new Int32Array(n);
+  for (let i = 0; i < n; i++) {
+    prev[i] = i === 0 ? n - 1 : i - 1;
+    next[i] = i === n - 1 ? 0 : i + 1;
   }
-  for (let i = 1; i < ring.length - 1; i++) tris.push(ring[0], ring[i], ring[i + 1]);
+  // the reflex (or flat) corners: a list, and each one's place in it (-1: not in it)
+  const reflex = new Int32Array(n);
+  const at = new Int32Array(n).fill(-1);
+  let nr = 0;
+  let grid: CornerGrid | null = null;
+  const update = (v: number) => {
+    const r = cross2(xy, prev[v], v, next[v]) <= 0;
+    if (r && at[v] < 0) {
+      at[v] = nr;
+      reflex[nr++] = v;
+      grid?.add(v);
+    } else if (!r && at[v] >= 0) {
+      const last = reflex[--nr];
+      reflex[at[v]] = last;
+      at[last] = at[v];
+      at[v] = -1;
+    }
+  };
+  for (let i = 0; i < n; i++) update(i);
+  // many reflex corners: a grid of them, so that an ear is tested against those near it alone
+  if (nr > 32) grid = new CornerGrid(xy, reflex.subarray(0, nr));
+  const blocks = (a: number, b: number, c: number, p: number) =>
+    p !== a && p !== c && at[p] >= 0 && cross2(xy, a, b, p) >= 0 && cross2(xy, b, c, p) >= 0 && cross2(xy, c, a, p) >= 0;
+  const isEar = (a: number, b: number, c: number) => {
+    if (grid) return !grid.some(a, b, c, blocks);
+    for (let k = 0; k < nr; k++) if (blocks(a, b, c, reflex[k])) return false;
+    return true;
+  };
+  const tris: number[] = [];
+  let left = n, b = 0;
+  // corners looked at since the last ear: a whole round without one means no ear is left
+  // (a degenerate or self-intersecting polygon), and a fan finishes it below
+  for (let tried = 0; left > 3 && tried < left; ) {
+    const a = prev[b], c = next[b];
+    if (at[b] < 0 && isEar(a, b, c)) {
+      tris.push(a, b, c);
+      next[a] = c;
+      prev[c] = a;
+      left--;
+      update(a);
+      update(c);
+      // the corners whose angles changed are where the next ear most likely is: a, then c
+      b = a;
+      tried = 0;
+    } else {
+      b = c;
+      tried++;
+    }
+  }
+  for (let v = next[b]; next[v] !== b; v = next[v]) tris.push(b, v, next[v]);
   return tris;
+}
+
+/**
+ * Corners in a uniform grid over their polygon's bounding box, of about one corner a cell, the
+ * cells about square (a long thin polygon gets a long thin grid): which of them may lie in a
+ * triangle is asked of the cells its bounding box covers. A corner is never taken out (the ear
+ * test skips one that is no longer reflex).
+ */
+class CornerGrid {
+  private readonly cells: number[][];
+  private readonly nx: number;
+  private readonly ny: number;
+  private readonly x0: number;
+  private readonly y0: number;
+  private readonly sx: number;
+  private readonly sy: number;
+  constructor(private readonly xy: Float64Array, corners: Int32Array) {
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let i = 0; i < xy.length; i += 2) {
+      x0 = Math.min(x0, xy[i]); x1 = Math.max(x1, xy[i]);
+      y0 = Math.min(y0, xy[i + 1]); y1 = Math.max(y1, xy[i + 1]);
+    }
+    const w = x1 - x0, h = y1 - y0, n = corners.length;
+    const aspect = w > 0 && h > 0 ? w / h : 1;
+    this.nx = Math.max(1, Math.min(n, Math.ceil(Math.sqrt(n * aspect))));
+    this.ny = Math.max(1, Math.min(n, Math.ceil(n / this.nx)));
+    this.x0 = x0;
+    this.y0 = y0;
+    this.sx = w > 0 ? this.nx / w : 0;
+    this.sy = h > 0 ? this.ny / h : 0;
+    this.cells = Array.from({ length: this.nx * this.ny }, () => []);
+    for (const v of corners) this.add(v);
+  }
+  private col(x: number): number {
+    const c = Math.floor((x - this.x0) * this.sx);
+    return c < 0 ? 0 : c >= this.nx ? this.nx - 1 : c;
+  }
+  private row(y: number): number {
+    const c = Math.floor((y - this.y0) * this.sy);
+    return c < 0 ? 0 : c >= this.ny ? this.ny - 1 : c;
+  }
+  add(v: number): void {
+    this.cells[this.row(this.xy[v * 2 + 1]) * this.nx + this.col(this.xy[v * 2])].push(v);
+  }
+  /** Whether `test` holds for a corner in a cell that the triangle a, b, c's bounding box covers. */
+  some(a: number, b: number, c: number, test: (a: number, b: number, c: number, p: number) => boolean): boolean {
+    const xy = this.xy;
+    const cx0 = this.col(Math.min(xy[a * 2], xy[b * 2], xy[c * 2]));
+    const cx1 = this.col(Math.max(xy[a * 2], xy[b * 2], xy[c * 2]));
+    const cy0 = this.row(Math.min(xy[a * 2 + 1], xy[b * 2 + 1], xy[c * 2 + 1]));
+    const cy1 = this.row(Math.max(xy[a * 2 + 1], xy[b * 2 + 1], xy[c * 2 + 1]));
+    for (let y = cy0; y <= cy1; y++) {
+      for (let x = cx0; x <= cx1; x++) {
+        for (const p of this.cells[y * this.nx + x]) if (test(a, b, c, p)) return true;
+      }
+    }
+    return false;
+  }
 }

@@ -129,6 +129,51 @@ describe('triangulation', () => {
     expect(concave).toBeGreaterThan(50);
   });
 
+  describe('large polygons (earClip\'s grid of reflex corners): n − 2 triangles, each inside, none flipped, the area kept', () => {
+    /** Counter-clockwise test shapes: few reflex corners, half of them, and long thin ones. */
+    const ring = (n: number, r: (i: number) => number) =>
+      Array.from({ length: n }, (_, i) => [r(i) * Math.cos((i / n) * 2 * Math.PI), r(i) * Math.sin((i / n) * 2 * Math.PI)]);
+    const shapes: [string, number[][]][] = [
+      ['a circle of 4000 corners with one dent', ring(4000, (i) => (i === 0 ? 0.5 : 1))],
+      ['a star of 3000 corners, every other one reflex', ring(3000, (i) => (i % 2 ? 1 : 0.5))],
+      ['a wavy circle of 3000 corners (a gear)', ring(3000, (i) => 1 + 0.05 * Math.sin(i / 3))],
+      ['a spiral strip of 2000 corners', (() => {
+        const out: number[][] = [], inn: number[][] = [];
+        for (let k = 0; k < 1000; k++) {
+          const a = k * 0.05;
+          out.push([(1 + a) * Math.cos(a), (1 + a) * Math.sin(a)]);
+          inn.push([(1.5 + a) * Math.cos(a), (1.5 + a) * Math.sin(a)]);
+        }
+        return [...out, ...inn.reverse()].reverse();
+      })()],
+      ['a comb of 300 teeth', (() => {
+        const p: number[][] = [[0, -1], [600, -1]];
+        for (let i = 299; i >= 0; i--) p.push([2 * i + 1, 0], [2 * i + 0.5, 10], [2 * i, 0]);
+        return p;
+      })()],
+    ];
+    for (const [name, shape] of shapes) {
+      it(name, () => {
+        expect(polygonArea(shape)).toBeGreaterThan(0);
+        const xy = Float64Array.from(shape.flat());
+        const tris = earClip(xy, shape.length);
+        expect(tris.length).toBe(3 * (shape.length - 2));
+        let sum = 0;
+        for (let t = 0; t < tris.length; t += 3) {
+          const a = area2(shape, tris[t], tris[t + 1], tris[t + 2]);
+          expect(a).toBeGreaterThan(0);
+          sum += a;
+        }
+        expect(sum).toBeCloseTo(polygonArea(shape), 6);
+        // every 7th triangle's centroid inside the polygon (each check walks every side)
+        for (let t = 0; t < tris.length; t += 21) {
+          const [cx, cy] = centroidInside(shape, [tris[t], tris[t + 1], tris[t + 2]]);
+          expect(pointInPolygon(shape, cx, cy)).toBe(true);
+        }
+      });
+    }
+  });
+
   it('earClip finishes a degenerate (collinear) polygon without hanging', () => {
     const xy = new Float64Array([0, 0, 1, 0, 2, 0, 3, 0]);
     expect(earClip(xy, 4).length).toBe(6);
