@@ -15,6 +15,9 @@ SHADED_COLOR in vec3 vColor;
 #if NEEDS_BACK_COLOR
 SHADED_COLOR in vec3 vBackColor;
 #endif
+#if ALPHA
+SHADED_COLOR in float vAlpha;
+#endif
 #if WIRE
 in vec3 vBary;
 flat in uint vSides;
@@ -75,6 +78,9 @@ void main() {
   vec3 albedo = albedoOf(vec3(1.0), n);
 #endif
   fragColor = vec4(phongIllumination(n, eyeDirection(), albedo), 1.0);
+#endif
+#if ALPHA
+  fragColor.a = vAlpha; // blended by the renderer, far side first (src/gl/renderer.ts)
 #endif
 #if WIRE
   // The wireframe in the surface pass: the distance to each side in pixels is the barycentric

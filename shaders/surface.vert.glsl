@@ -27,6 +27,9 @@ SHADED_COLOR out vec3 vColor;
 #if NEEDS_BACK_COLOR
 SHADED_COLOR out vec3 vBackColor;
 #endif
+#if ALPHA
+SHADED_COLOR out float vAlpha; // the file colour's alpha (flat shading: the provoking vertex's, as its colour)
+#endif
 #if WIRE
 out vec3 vBary;
 flat out uint vSides;
@@ -72,6 +75,9 @@ void main() {
 #endif
 #if NEEDS_VERTEX_COLOR
   vVertexColor = aColor.rgb;
+#endif
+#if ALPHA
+  vAlpha = aColor.a;
 #endif
 #if NEEDS_NORMAL
   vNormal = n;

@@ -54,6 +54,11 @@ export interface Settings {
   /** `naive` uses the model matrix for normals: the artefact the lab warns about. */
   normals: 'correct' | 'naive';
   colors: ColorSource;
+  /**
+   * Transparency: the alpha of the file's colours (OFF's RGBA) blends each face over what lies
+   * behind it. Off (the default, as the OFF spec's readers do), every face is opaque.
+   */
+  alpha: boolean;
   /** Wireframe: faces only, edges over the faces, or edges alone. */
   wire: 'off' | 'overlay' | 'only';
   /** Edge width in CSS pixels, 1..4. */
@@ -167,6 +172,7 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   scale: tuple(3, [0.05, 0.05, 0.05], [20, 20, 20]) as unknown as Field<[number, number, number]>,
   normals: oneOf('correct', 'naive'),
   colors: oneOf('none', 'file', 'noise', 'normal'),
+  alpha: bool,
   wire: oneOf('off', 'overlay', 'only'),
   wirewidth: num(1, 4),
   wirecolor: hex,
@@ -206,6 +212,7 @@ export function defaultSettings(): Settings {
     scale: [1, 1, 1],
     normals: 'correct',
     colors: 'file',
+    alpha: false,
     wire: 'off',
     wirewidth: 1,
     wirecolor: [0.08, 0.08, 0.1],

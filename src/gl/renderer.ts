@@ -2,7 +2,7 @@ import type { mat3 } from 'gl-matrix';
 import { eyeRayMatrix, modelBeyondNearPlane, type FrameMatrices } from '../camera/orbit';
 import type { MeshData, MeshSizes } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
-import { surfaceDefines, allSurfaceVariants } from '../shading/variants';
+import { surfaceDefines, allSurfaceVariants, blendsAlpha } from '../shading/variants';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { EdgeBuffers } from './edge-buffers';
@@ -181,7 +181,7 @@ export class Renderer {
     const programs: Program[] = [];
     for (const p of panes) {
       const colors = this.mesh ? [!!this.mesh.fileColors] : [true, false];
-      for (const c of colors) programs.push(this.cache.prepare(VERT, FRAG, surfaceDefines(p.settings, c)));
+      for (const c of colors) programs.push(this.cache.prepare(VERT, FRAG, surfaceDefines(p.settings, c, this.fileAlpha())));
       if (p.settings.wire === 'only' || (p.settings.wire === 'overlay' && (this.mesh?.boundaryEdges.length ?? 0) > 0)) {
         programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', {}));
       }
@@ -420,7 +420,7 @@ export class Renderer {
    */
   private autoCull(s: Settings, mesh: MeshData): number | null {
     const gl = this.gl;
-    if (!this.autoCulling || s.cull || !mesh.sealed || mesh.volumeSign === 0 || s.anim || !modelBeyondNearPlane(s)) return null;
+    if (!this.autoCulling || s.cull || this.translucent(s) || !mesh.sealed || mesh.volumeSign === 0 || s.anim || !modelBeyondNearPlane(s)) return null;
     return mesh.volumeSign > 0 ? gl.BACK : gl.FRONT;
   }
 
@@ -445,7 +445,7 @@ export class Renderer {
       gl.enable(gl.POLYGON_OFFSET_FILL);
       gl.polygonOffset(1, 1);
     }
-    if (wire !== 'only') this.drawSurface(s, m, eyeRay, time, dpr);
+    if (wire !== 'only') this.drawLayers(s, m, eyeRay, time, dpr);
     else if (!s.backedges) {
       // hidden-line removal: the surface in the depth buffer only
       gl.colorMask(false, false, false, false);
@@ -459,10 +459,58 @@ export class Renderer {
     }
   }
 
+  /** Whether the mesh's colours have an alpha below 1 (once per mesh: a pass over its colours). */
+  private fileAlpha(): boolean {
+    const mesh = this.mesh;
+    if (!mesh?.fileColors) return false;
+    if (this.alphaOf?.mesh !== mesh) {
+      const c = mesh.fileColors;
+      let below = false;
+      for (let i = 3; i < c.length && !below; i += 4) below = c[i] < 255;
+      this.alphaOf = { mesh, below };
+    }
+    return this.alphaOf.below;
+  }
+  private alphaOf: { mesh: MeshData; below: boolean } | null = null;
+
+  /** Whether this view blends the faces by their alpha (see blendsAlpha). */
+  private translucent(s: Settings): boolean {
+    return blendsAlpha(s, !!this.mesh?.fileColors, this.fileAlpha());
+  }
+
+  /**
+   * The surface: opaque, one pass; translucent, its far side first, then its near side, each face
+   * blended over what is behind it (the two passes three.js makes of a transparent double-sided
+   * material). Exact for a convex mesh, and for any mesh where no ray meets more than one face of
+   * each side; elsewhere the nearest face of each side is blended, the others hidden. Which side is
+   * far is the winding's: for a mesh wound counter-clockwise seen from outside (a positive volume)
+   * the faces wound clockwise on the screen. With the lab's back-face culling on, the near side alone.
+   * The destination alpha is kept (1), so a saved PNG stays opaque.
+   */
+  private drawLayers(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
+    const gl = this.gl;
+    if (!this.translucent(s)) {
+      this.drawSurface(s, m, eyeRay, time, dpr);
+      return;
+    }
+    const inward = this.mesh!.volumeSign < 0;
+    gl.enable(gl.BLEND);
+    gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ZERO, gl.ONE);
+    gl.enable(gl.CULL_FACE);
+    // (a point cloud has no sides: one pass)
+    if (!s.cull && this.buffers!.triangleCount > 0) {
+      gl.cullFace(inward ? gl.BACK : gl.FRONT);
+      this.drawSurface(s, m, eyeRay, time, dpr);
+    }
+    gl.cullFace(s.cull || !inward ? gl.BACK : gl.FRONT);
+    this.drawSurface(s, m, eyeRay, time, dpr);
+    gl.disable(gl.BLEND);
+  }
+
   private drawSurface(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
     const gl = this.gl;
     const buffers = this.buffers!;
-    const p = this.cache.get(VERT, FRAG, surfaceDefines(s, !!this.mesh?.fileColors));
+    const p = this.cache.get(VERT, FRAG, surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha()));
     gl.useProgram(p.program);
     p.drawn = true;
     setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1);

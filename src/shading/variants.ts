@@ -4,19 +4,20 @@ import { variantKey, type Defines } from './assemble';
 /** Every 0/1 flag the surface shaders know, always defined (tested with #if, never #ifdef). */
 export const SURFACE_FLAGS = [
   'GOURAUD', 'FLAT', 'FACET', 'UNLIT', 'BLINN', 'TOON', 'VERTEX_COLOR', 'COLOR_NORMAL', 'ANIMATE', 'DEBUG_NORMAL', 'DEBUG_LIGHT', 'DEBUG_VIEW', 'WIRE',
-  'NORMAL_MATRIX', 'TWO_SIDED',
+  'NORMAL_MATRIX', 'TWO_SIDED', 'ALPHA',
 ] as const;
 
-type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'> & { scale: readonly number[]; twoside?: boolean };
+type VariantSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'colors' | 'anim' | 'debug' | 'wire'> & { scale: readonly number[]; twoside?: boolean; alpha?: boolean };
 
 const bit = (b: boolean): 0 | 1 => (b ? 1 : 0);
 
 /**
  * Settings → the surface program's defines. Uniform-only settings (terms, N, headlight) are not here.
  * `fileColors`: whether the mesh has colours of its own; without them (or with `colors=none`) the
- * albedo is white and no colour is passed from vertex to fragment.
+ * albedo is white and no colour is passed from vertex to fragment. `fileAlpha`: whether any of them
+ * is less than opaque (see blendsAlpha).
  */
-export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
+export function surfaceDefines(s: VariantSettings, fileColors = true, fileAlpha = true): Defines {
   const unlit = s.shading === 'unlit';
   // the vertex normal is read by every variant but these two (facet shading takes its normal from
   // the position's derivatives; unlit shows no normal unless it colours by it)
@@ -34,6 +35,7 @@ export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
     TWO_SIDED: bit(!!s.twoside && !unlit && s.debug !== 'light' && s.debug !== 'view'),
     VERTEX_COLOR: bit((s.colors === 'file' && fileColors) || s.colors === 'noise'),
     COLOR_NORMAL: bit(s.colors === 'normal'),
+    ALPHA: bit(blendsAlpha(s, fileColors, fileAlpha)),
     ANIMATE: bit(s.anim),
     DEBUG_NORMAL: bit(s.debug === 'normal'),
     DEBUG_LIGHT: bit(s.debug === 'light'),
@@ -47,6 +49,15 @@ export function surfaceDefines(s: VariantSettings, fileColors = true): Defines {
     // as they are, a 3x3 product and a normalisation fewer a vertex.
     NORMAL_MATRIX: bit(vertexNormal && !isUniformScale(s.scale)),
   };
+}
+
+/**
+ * Whether faces are blended by the alpha of the file's colours: transparency is on, the colours are
+ * the file's, some of them are less than opaque (else blending would change nothing and cost a
+ * second pass), and the view shows a surface (the views of n, l and e show vectors).
+ */
+export function blendsAlpha(s: Pick<VariantSettings, 'colors' | 'debug' | 'alpha'>, fileColors: boolean, fileAlpha: boolean): boolean {
+  return !!s.alpha && s.colors === 'file' && fileColors && fileAlpha && s.debug === 'none';
 }
 
 /** Whether a model scale scales every axis alike (its normal matrix is then a multiple of the identity). */
@@ -65,9 +76,10 @@ export function allSurfaceVariants(): Defines[] {
             for (const debug of ['none', 'normal', 'light', 'view'] as const)
               for (const wire of ['off', 'overlay'] as const)
                 for (const scale of [[1, 1, 1], [1, 2, 1]])
-                  for (const twoside of [false, true]) {
-                    const d = surfaceDefines({ shading, specular, toon, colors, anim, debug, wire, scale, twoside });
-                    out.set(variantKey(d), d);
-                  }
+                  for (const twoside of [false, true])
+                    for (const alpha of [false, true]) {
+                      const d = surfaceDefines({ shading, specular, toon, colors, anim, debug, wire, scale, twoside, alpha });
+                      out.set(variantKey(d), d);
+                    }
   return [...out.values()];
 }

@@ -24,6 +24,7 @@ const GROUPS: [string, Control[]][] = [
     { key: 'term', label: 'Terms', type: 'select', options: [
       ['total', 'total Lf'], ['ambient', 'ambient ρa·La'], ['diffuse', 'diffuse ρd·Ld·max(−n·l,0)'], ['specular', 'specular ρs·Ls·max(r·e,0)^s']] },
     { key: 'colors', label: 'Colours', type: 'select', options: [['file', 'from the file'], ['noise', 'fractal noise'], ['normal', 'normal as colour'], ['none', 'none (white)']] },
+    { key: 'alpha', label: 'Transparency (alpha)', type: 'checkbox' },
     { key: 'debug', label: 'Debug view', type: 'select', options: [['none', 'none'], ['normal', 'normal n'], ['light', 'light vector l'], ['view', 'view vector e']] },
   ]],
   ['Material', [

@@ -460,3 +460,53 @@ test('automatic culling: a sealed mesh seen from outside draws only the faces tu
   });
   expect(open).toEqual({ sealed: false, culled: 0 });
 });
+
+test("transparency (alpha=1): the near faces blended over the far ones over the background, by the file's alpha, as the CPU reference blends them", async ({ page }) => {
+  // Geomview's own facecube: a face colour of alpha 0.75 on each side. Two-sided lighting, so that
+  // the far faces, seen from behind, are lit and show; a background that is not black, so that
+  // what shows through the far faces counts too.
+  const file = readFileSync(new URL('../../../shared/off/corpus/geomview_facecube_rgba_float.off', import.meta.url));
+  const mesh = prepareMesh(parseOff(file));
+  const bg: V3 = [0.2, 0.3, 0.5];
+  const open = async (alpha: 0 | 1) => {
+    await openApp(page, `model=cube&${BASE}&colors=file&twoside=1&bg=334d80&cam=30,25,3.2&alpha=${alpha}`);
+    await page.evaluate(async (bytes) => {
+      const v = (window as any).shadingLab.viewer;
+      await v.load(new Uint8Array(bytes).buffer, 'facecube.off');
+      await v.ready();
+    }, Array.from(file));
+    return grab(page);
+  };
+  const g = await open(1);
+  const { scene, rc, mat } = setup(g, mesh);
+  const colorOf = (hit: ReturnType<typeof rc.cast> & object) => interpolatedColor(mesh.fileColors!, scene, hit);
+  const alphaOf = (hit: ReturnType<typeof rc.cast> & object) => mesh.fileColors![corners(scene, hit)[0] * 4 + 3] / 255;
+  const lit = (hit: ReturnType<typeof rc.cast> & object) => {
+    const behind = seenFromBehind(rc, scene, hit);
+    return phong(mat, twoSided(interpolatedNormal(rc, scene, hit), behind), scene.lightDir, hit.worldPos, scene.cameraPos, colorOf(hit));
+  };
+  const list = samples(rc, g, 6);
+  expect(list.length).toBeGreaterThan(1000);
+  let blended = 0;
+  const w = worst(g, list, (s) => {
+    const hits = rc.castAll(s.x, s.y);
+    const near = hits.find((h) => !seenFromBehind(rc, scene, h))!;
+    const far = hits.find((h) => seenFromBehind(rc, scene, h))!;
+    expect(near && far && alphaOf(near) < 1 && alphaOf(far) < 1).toBe(true);
+    blended++;
+    // the far face over the background, stored as 8-bit values, then the near face over that
+    const a = alphaOf(far), b = alphaOf(near);
+    const under = lit(far).map((c, i) => toByte(a * Math.min(1, c) + (1 - a) * bg[i]) / 255);
+    return lit(near).map((c, i) => b * Math.min(1, c) + (1 - b) * under[i]) as V3;
+  });
+  expect(blended).toBe(list.length);
+  expect(w.max, w.at).toBeLessThanOrEqual(2);
+
+  // off: every face opaque, the near one alone (and the test can tell the two apart)
+  const opaque = await open(0);
+  const o = worst(opaque, list, (s) => lit(s.hit));
+  expect(o.max, o.at).toBeLessThanOrEqual(2);
+  let differ = 0;
+  for (const s of list) if (Math.max(...pixel(g, s.x, s.y).map((c, i) => Math.abs(c - pixel(opaque, s.x, s.y)[i]))) > 20) differ++;
+  expect(differ).toBeGreaterThan(0.3 * list.length);
+});

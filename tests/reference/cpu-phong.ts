@@ -109,14 +109,29 @@ export class RayCaster {
 
   /** The nearest triangle under the centre of pixel (x, y), y counted from the bottom row (readPixels). */
   cast(x: number, y: number): Hit | null {
+    let best: Hit | null = null;
+    let bestT = Infinity;
+    this.hits(x, y, (hit, t) => {
+      if (t < bestT) [best, bestT] = [hit, t];
+    });
+    return best;
+  }
+
+  /** Every triangle under the centre of pixel (x, y), nearest first. */
+  castAll(x: number, y: number): Hit[] {
+    const all: [Hit, number][] = [];
+    this.hits(x, y, (hit, t) => all.push([hit, t]));
+    return all.sort((p, q) => p[1] - q[1]).map((p) => p[0]);
+  }
+
+  /** Calls `on` with each triangle the ray through the centre of pixel (x, y) meets, and its distance. */
+  private hits(x: number, y: number, on: (hit: Hit, t: number) => void): void {
     const ndcX = ((x + 0.5) / this.s.width) * 2 - 1;
     const ndcY = ((y + 0.5) / this.s.height) * 2 - 1;
     const a = mul4(this.invViewProj, [ndcX, ndcY, -1]);
     const b = mul4(this.invViewProj, [ndcX, ndcY, 1]);
     const o: V3 = [a[0] / a[3], a[1] / a[3], a[2] / a[3]];
     const d = normalize(sub([b[0] / b[3], b[1] / b[3], b[2] / b[3]], o));
-    let best: Hit | null = null;
-    let bestT = Infinity;
     const idx = this.s.indices;
     for (let t = 0; t < idx.length; t += 3) {
       // Möller–Trumbore
@@ -132,12 +147,8 @@ export class RayCaster {
       const v = dot(d, qv) / det;
       if (v < 0 || u + v > 1) continue;
       const dist = dot(e2, qv) / det;
-      if (dist > 0 && dist < bestT) {
-        bestT = dist;
-        best = { triangle: t / 3, bary: [1 - u - v, u, v], worldPos: [o[0] + d[0] * dist, o[1] + d[1] * dist, o[2] + d[2] * dist] };
-      }
+      if (dist > 0) on({ triangle: t / 3, bary: [1 - u - v, u, v], worldPos: [o[0] + d[0] * dist, o[1] + d[1] * dist, o[2] + d[2] * dist] }, dist);
     }
-    return best;
   }
 
   /** Unit world normal of vertex i through the given normal matrix. */

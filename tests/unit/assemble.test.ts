@@ -56,18 +56,22 @@ describe('shader assembly', () => {
     expect(isUniformScale([0.5, 0.5, 0.50001])).toBe(false);
   });
   it('the real shaders assemble for every variant, with every flag defined', () => {
+    // (one expect at the end: thousands of variants, each with dozens of names)
+    const wrong: string[] = [];
+    const flags = [...SURFACE_FLAGS].sort().join();
     for (const d of allSurfaceVariants()) {
-      expect(Object.keys(d).sort()).toEqual([...SURFACE_FLAGS].sort());
+      if (Object.keys(d).sort().join() !== flags) wrong.push(`flags ${Object.keys(d).sort().join()}`);
       for (const entry of ['surface.vert.glsl', 'surface.frag.glsl']) {
         const { source } = assemble(entry, SHADER_SOURCES, d);
         // a name in #if is a flag, or a macro the shaders define from flags (a typo would read as 0)
-        const known = [...Object.keys(d), ...[...source.matchAll(/^#define (\w+) \(/gm)].map((m) => m[1])];
+        const known = new Set([...Object.keys(d), ...[...source.matchAll(/^#define (\w+) \(/gm)].map((m) => m[1])]);
         for (const m of source.matchAll(/^#(?:el)?if (.*)$/gm)) {
-          for (const name of m[1].match(/[A-Za-z_]\w*/g) ?? []) expect(known).toContain(name);
+          for (const name of m[1].match(/[A-Za-z_]\w*/g) ?? []) if (!known.has(name)) wrong.push(`${entry}: ${name}`);
         }
-        expect(source).not.toMatch(/#ifdef/);
+        if (/#ifdef/.test(source)) wrong.push(`${entry}: #ifdef`);
       }
     }
+    expect([...new Set(wrong)]).toEqual([]);
   });
 });
 
