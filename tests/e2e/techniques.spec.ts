@@ -501,6 +501,25 @@ test("transparency (alpha=1): the near faces blended over the far ones over the 
   });
   expect(blended).toBe(list.length);
   expect(w.max, w.at).toBeLessThanOrEqual(2);
+  // Save PNG draws it again offscreen: the same blend, and opaque (the blend keeps the target's alpha)
+  const png = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const bmp = await createImageBitmap(await v.toBlob(1));
+    const c = document.createElement('canvas');
+    [c.width, c.height] = [bmp.width, bmp.height];
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(bmp, 0, 0);
+    return { w: c.width, h: c.height, data: Array.from(ctx.getImageData(0, 0, c.width, c.height).data) };
+  });
+  expect([png.w, png.h]).toEqual([g.width, g.height]);
+  let pngMax = 0, translucent = 0;
+  for (const s of list) {
+    const i = ((g.height - 1 - s.y) * g.width + s.x) * 4; // the PNG's rows run top down
+    if (png.data[i + 3] !== 255) translucent++;
+    for (let c = 0; c < 3; c++) pngMax = Math.max(pngMax, Math.abs(png.data[i + c] - pixel(g, s.x, s.y)[c]));
+  }
+  expect(translucent).toBe(0);
+  expect(pngMax).toBeLessThanOrEqual(1);
 
   // off: every face opaque, the near one alone (and the test can tell the two apart)
   const opaque = await open(0);
