@@ -459,19 +459,10 @@ export class Renderer {
     }
   }
 
-  /** Whether the mesh's colours have an alpha below 1 (once per mesh: a pass over its colours). */
+  /** Whether the mesh's colours have an alpha below 1. */
   private fileAlpha(): boolean {
-    const mesh = this.mesh;
-    if (!mesh?.fileColors) return false;
-    if (this.alphaOf?.mesh !== mesh) {
-      const c = mesh.fileColors;
-      let below = false;
-      for (let i = 3; i < c.length && !below; i += 4) below = c[i] < 255;
-      this.alphaOf = { mesh, below };
-    }
-    return this.alphaOf.below;
+    return (this.mesh?.stats.minAlpha ?? 1) < 1;
   }
-  private alphaOf: { mesh: MeshData; below: boolean } | null = null;
 
   /** Whether this view blends the faces by their alpha (see blendsAlpha). */
   private translucent(s: Settings): boolean {

@@ -50,6 +50,8 @@ export interface MeshStats {
   /** Polygons with zero area (left out of the normals). */
   degenerateFaces: number;
   colors: 'vertex' | 'face' | 'none';
+  /** The lowest alpha of the file's colours, 0..1 (1: opaque, or no colours): below 1, transparency (`alpha`) shows. */
+  minAlpha: number;
   normalsFromFile: boolean;
   /** One closed, consistently wound surface (known with the edges): see MeshData.sealed. */
   sealed: boolean;
@@ -115,6 +117,7 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   let indices: Uint32Array;
   let fileColors: Uint8Array | undefined;
   let colors: MeshStats['colors'] = 'none';
+  let minAlpha = 255;
   let sideFlags: Uint8Array;
   if (tri) {
     indices = tri.indices;
@@ -122,9 +125,11 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     if (off.vertexColors) {
       fileColors = toBytes(off.vertexColors);
       colors = 'vertex';
+      minAlpha = lowestAlpha(fileColors);
     }
   } else {
     const faceBytes = toBytes(off.faceColors!); // once a face, then copied to its corners
+    minAlpha = lowestAlpha(faceBytes);
     // split: corner k of the polygon list becomes vertex k
     const corners = off.faceIndices;
     const nc = corners.length;
@@ -162,12 +167,19 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     edges: none, boundaryEdges: none, sealed: false, volumeSign: volumeSign(positions, indices), sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
-      degenerateFaces: degenerate, colors, normalsFromFile: fromFile, sealed: false, insideOut: false,
+      degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, insideOut: false,
     },
   };
   // (a triangle mesh's `indices` are its `off.faceIndices`, which the edges read: that is safe
   // while both stay on this thread; the worker copies the faces first, see copyFaces)
   return { mesh, edges: () => findEdges(facesOf(off)) };
+}
+
+/** The lowest of the alpha bytes of RGBA colours. */
+function lowestAlpha(rgba: Uint8Array): number {
+  let low = 255;
+  for (let i = 3; i < rgba.length; i += 4) if (rgba[i] < low) low = rgba[i];
+  return low;
 }
 
 /**

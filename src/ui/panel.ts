@@ -75,6 +75,12 @@ function surfaceNote(s: ViewerStats): string {
   return `; closed surface wound inside out${s.normalsFromFile ? '' : ' (its normals point inwards: two-sided lighting, key t, lights it)'}: hidden faces culled`;
 }
 
+/** What the stats say of colours that are not all opaque: how transparent, and how to see it. */
+function alphaNote(s: ViewerStats): string {
+  if (s.minAlpha >= 1) return '';
+  return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}; transparency, key a, shows it)`;
+}
+
 /** Plain HTML form controls, one per setting, grouped; every control writes the viewer's settings. */
 export class Panel {
   readonly el: HTMLElement;
@@ -302,7 +308,7 @@ export class Panel {
     const lines = [
       `${s.name}: ${s.vertices.toLocaleString('en')} vertices, ${s.faces.toLocaleString('en')} faces,`,
       `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s),
-      `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}`,
+      `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}${alphaNote(s)}`,
     ];
     this.statsEl.textContent = lines.join('\n');
     if (s.warnings.length) {

@@ -478,6 +478,8 @@ test("transparency (alpha=1): the near faces blended over the far ones over the 
     return grab(page);
   };
   const g = await open(1);
+  // the panel says the colours are translucent, and what shows it
+  await expect(page.locator('.sl-stats')).toContainText('colours: face, translucent (alpha down to 0.75; transparency, key a, shows it)');
   const { scene, rc, mat } = setup(g, mesh);
   const colorOf = (hit: ReturnType<typeof rc.cast> & object) => interpolatedColor(mesh.fileColors!, scene, hit);
   const alphaOf = (hit: ReturnType<typeof rc.cast> & object) => mesh.fileColors![corners(scene, hit)[0] * 4 + 3] / 255;

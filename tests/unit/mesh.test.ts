@@ -180,6 +180,19 @@ describe('triangulation', () => {
   });
 });
 
+describe('the lowest alpha of the colours (what tells the panel that transparency shows)', () => {
+  const corpus = (f: string) => prepareMesh(parseOff(readFileSync(join(__dirname, '../../../shared/off/corpus', f)))).stats.minAlpha;
+  it('face colours: Geomview\'s facecube 0.75, the mctet 0, an RGB cube 1; vertex colours; none', () => {
+    expect(corpus('geomview_facecube_rgba_float.off')).toBeCloseTo(191 / 255, 6);
+    expect(corpus('trimesh-zip_mctet_sci_rgba0.off')).toBe(0);
+    expect(corpus('o3dv_rectangle_face_colors_int.off')).toBe(1);
+    const coff = (a: string) => prepareMesh(parseOff(`COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 ${a}\n0 1 0 0 0 1 1\n3 0 1 2\n`)).stats.minAlpha;
+    expect(coff('0.5')).toBeCloseTo(128 / 255, 6);
+    expect(coff('1')).toBe(1);
+    expect(prepareMesh(parseOff('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n')).stats.minAlpha).toBe(1);
+  });
+});
+
 describe('normals', () => {
   it('area-weighted, unit length, degenerate faces left out', () => {
     // a unit square in z=0 split in two, plus a zero-area triangle that must not tilt the normal
