@@ -1,5 +1,10 @@
 import { expect, test } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import { grab, openApp } from './helpers';
+import { BINARY_HEAD, binaryFile, mutate, rng } from '../reference/mutate';
+import { parseOff } from '../../src/off/parse-off';
+import { OffParseError } from '../../src/off/off-error';
+import { prepareMesh } from '../../src/mesh/mesh-data';
 
 test('every surface shader variant compiles and links, and switching back compiles nothing', async ({ page }) => {
   await openApp(page, 'model=cube');
@@ -123,4 +128,65 @@ test('drag and drop of a local .off file loads it', async ({ page }) => {
   expect(await shown()).toBe('cube');
   expect(await pick.locator('option').allTextContents()).not.toContain('quad.off (opened file)');
   await expect(copy).toBeEnabled();
+});
+
+test('fuzzed files dropped one after another: each shows as Node parses it, or its error with its line; the page never throws', async ({ page }) => {
+  // 60 mutants of five small files (tests/reference/mutate.ts), each loaded into one page in
+  // turn. What Node's parseOff and prepareMesh make of each is the independent expectation: the
+  // page shows the same triangle count, or the same error, and after an error the mesh before it.
+  const pageErrors: string[] = [];
+  page.on('pageerror', (e) => pageErrors.push(e.message));
+  await openApp(page, 'model=cube&wire=overlay');
+  const corpus = (f: string) => new Uint8Array(readFileSync(new URL(`../../../shared/off/corpus/${f}`, import.meta.url)));
+  const sources: [string, Uint8Array, number][] = [
+    ['geomview_dodec2_pentagons.off', corpus('geomview_dodec2_pentagons.off'), -1],
+    ['geomview_vertcube_COFF.off', corpus('geomview_vertcube_COFF.off'), -1],
+    ['geomview_br2_comments_colors.off', corpus('geomview_br2_comments_colors.off'), -1],
+    ['geomview_hypercube_4OFF.off', corpus('geomview_hypercube_4OFF.off'), -1],
+    ['binary', binaryFile(false, true), BINARY_HEAD.length],
+  ];
+  const r = rng(20261215);
+  const cases: { name: string; bytes: number[]; expect: { triangles: number } | { line: number; message: string } }[] = [];
+  for (const [file, bytes, binaryFrom] of sources) {
+    for (let k = 0; k < 12; k++) {
+      const b = mutate(bytes, r, binaryFrom);
+      const name = `${file.replace('.off', '')}-${k}.off`;
+      let expectation: (typeof cases)[number]['expect'];
+      try {
+        expectation = { triangles: prepareMesh(parseOff(b)).stats.triangles };
+      } catch (e) {
+        if (!(e instanceof OffParseError)) throw e;
+        expectation = { line: e.line, message: `${name}: ${e.message}` };
+      }
+      cases.push({ name, bytes: Array.from(b), expect: expectation });
+    }
+  }
+  const loaded = cases.filter((c) => 'triangles' in c.expect).length;
+  expect(loaded).toBeGreaterThan(5);
+  expect(cases.length - loaded).toBeGreaterThan(5);
+
+  const got = await page.evaluate(async (list) => {
+    const v = (window as any).shadingLab.viewer;
+    const out: unknown[] = [];
+    for (const c of list) {
+      let error: any = null;
+      const onError = (e: CustomEvent) => (error = e.detail);
+      v.addEventListener('error', onError);
+      const before = v.stats.name;
+      await v.load(new Uint8Array(c.bytes).buffer, c.name);
+      await v.ready();
+      v.removeEventListener('error', onError);
+      out.push(error ? { line: error.line, message: error.message, shown: v.stats.name === before } : { triangles: v.stats.triangles, shown: v.stats.name === c.name });
+    }
+    return out;
+  }, cases);
+  for (const [i, c] of cases.entries()) expect(got[i], c.name).toEqual({ ...c.expect, shown: true });
+  expect(pageErrors).toEqual([]);
+  // and the page still works: a good file shows, lit
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'sphere-low', wire: 'off' }));
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'sphere-low');
+  const g = await grab(page);
+  let lit = 0;
+  for (let i = 0; i < g.data.length; i += 4) if (g.data[i] > 100) lit++;
+  expect(lit).toBeGreaterThan(1000);
 });
