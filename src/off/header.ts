@@ -22,6 +22,26 @@ const STANDARD = /^(ST)?(C)?(N)?(4)?(n)?$/;
 const LETTERS = /^(ST|C|N|4|n)*$/;
 
 /**
+ * What a file that is not OFF looks like, by its first word (or, for binary STL, its size): a hint
+ * for the error, since a student who drops a PLY, STL or OBJ file should learn what to do with it.
+ */
+function otherFormat(bytes: Uint8Array, word: string): string {
+  const convert = ': Shading Lab reads OFF; convert it (MeshLab: File > Export Mesh As, .off)';
+  if (bytes.length >= 84) {
+    const n = bytes[80] | (bytes[81] << 8) | (bytes[82] << 16) | (bytes[83] << 24);
+    if (n > 0 && 84 + 50 * n === bytes.length) return `; this is a binary STL file (${n} triangles)${convert}`;
+  }
+  const w = word.toLowerCase();
+  if (w === 'ply') return `; this is a PLY file${convert}`;
+  if (w === 'solid') return `; this is an STL file${convert}`;
+  if (['v', 'vn', 'vt', 'f', 'o', 'g', 'mtllib', 'usemtl', 's'].includes(w)) return `; this looks like an OBJ file${convert}`;
+  // (VRML's first line is a comment to an OFF reader)
+  if (String.fromCharCode(...bytes.subarray(0, 5)) === '#VRML') return `; this is a VRML file${convert}`;
+  if (w.startsWith('<?xml') || w.startsWith('<')) return `; this is an XML file (COLLADA or X3D?)${convert}`;
+  return '';
+}
+
+/**
  * Reads the optional `[ST][C][N][4][n]OFF` keyword (and `BINARY`). Leaves the scanner after it, or
  * at the first count for a headerless file.
  */
@@ -45,7 +65,7 @@ export function readHeader(s: Scanner, warnings: WarningSet): VertexLayout {
       warnings.add('headerless', line, () => 'no OFF keyword: the file starts with the counts');
       return layout;
     }
-    throw new OffParseError(line, `not an OFF file (found '${word}', expected the keyword OFF or vertex counts)`, s.tokColumn);
+    throw new OffParseError(line, `not an OFF file (found '${word}', expected the keyword OFF or vertex counts)${otherFormat(s.bytes, word)}`, s.tokColumn);
   }
   const prefix = word.slice(0, at);
   const off = word.slice(at, at + 3);

@@ -13,6 +13,13 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   let bytes: Uint8Array =
     typeof input === 'string' ? new TextEncoder().encode(input) : input instanceof Uint8Array ? input : new Uint8Array(input);
   const warnings = new WarningSet();
+  if (bytes[0] === 0x1f && bytes[1] === 0x8b) throw new OffParseError(1, 'the file is gzip-compressed (.gz): decompress it first (gunzip, or 7-Zip on Windows), then open the .off inside');
+  const utf16 = utf16Order(bytes);
+  if (utf16) {
+    // every character two bytes (Windows' Notepad saves "Unicode" so): the text, in UTF-8
+    bytes = new TextEncoder().encode(new TextDecoder(utf16).decode(bytes));
+    warnings.add('utf16', 1, () => `the file is ${utf16.toUpperCase()} text: read as UTF-8 (saving it as UTF-8 or ASCII halves its size)`);
+  }
   const s = new Scanner(bytes, bomLength(bytes));
   const layout = readHeader(s, warnings);
   let raw: RawMesh;
@@ -29,6 +36,21 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   }
   bytes = new Uint8Array(0);
   return finish(raw, layout.keyword, layout.binary, warnings);
+}
+
+/**
+ * The byte order of a UTF-16 text: from its byte order mark, or, without one, from zero bytes in
+ * every other place of its first characters (an OFF file starts with ASCII: a letter, a digit,
+ * a '#' or a space). Undefined for anything else, a binary OFF file among them (it starts with
+ * 'OFF BINARY' in ASCII).
+ */
+function utf16Order(b: Uint8Array): 'utf-16le' | 'utf-16be' | undefined {
+  if (b.length < 4) return undefined;
+  if (b[0] === 0xff && b[1] === 0xfe) return 'utf-16le';
+  if (b[0] === 0xfe && b[1] === 0xff) return 'utf-16be';
+  if (b[1] === 0 && b[3] === 0 && b[0] !== 0 && b[2] !== 0) return 'utf-16le';
+  if (b[0] === 0 && b[2] === 0 && b[1] !== 0 && b[3] !== 0) return 'utf-16be';
+  return undefined;
 }
 
 /** The length of a UTF-8 byte order mark at the start (3), or 0. */

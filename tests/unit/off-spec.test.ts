@@ -330,3 +330,48 @@ describe('what the fuzz test found: values no reader should pass on', () => {
     ]);
   });
 });
+
+describe('files that are not OFF as it is usually saved: a clear word on what they are', () => {
+  const text = `OFF\n3 1 0\n# a comment, é\n${TRI}3 0 1 2\n`;
+  function utf16(t: string, le: boolean, bom: boolean): Uint8Array {
+    const out = new Uint8Array((bom ? 2 : 0) + t.length * 2);
+    let o = 0;
+    if (bom) out.set(le ? [0xff, 0xfe] : [0xfe, 0xff], (o += 2) - 2);
+    for (let i = 0; i < t.length; i++, o += 2) {
+      out[o + (le ? 0 : 1)] = t.charCodeAt(i) & 0xff;
+      out[o + (le ? 1 : 0)] = t.charCodeAt(i) >> 8;
+    }
+    return out;
+  }
+  for (const [name, le, bom] of [['UTF-16LE with its mark (Notepad\'s "Unicode")', true, true], ['UTF-16BE with its mark', false, true], ['UTF-16LE without a mark', true, false], ['UTF-16BE without a mark', false, false]] as const) {
+    it(`${name} is read, with a warning`, () => {
+      const m = parseOff(utf16(text, le, bom));
+      expect([m.vertexCount, m.faceCount]).toEqual([3, 1]);
+      expect(m.warnings.join()).toMatch(new RegExp(`line 1: the file is UTF-16${le ? 'LE' : 'BE'} text: read as UTF-8`));
+    });
+  }
+  it('gzip: an error that says to decompress it', () => {
+    expect(error(Uint8Array.of(0x1f, 0x8b, 8, 0, 0, 0, 0, 0)).message).toMatch(/^line 1: the file is gzip-compressed/);
+  });
+  it('PLY, STL, OBJ, VRML, XML and binary STL: named, with what to do', () => {
+    const hint = /Shading Lab reads OFF; convert it \(MeshLab: File > Export Mesh As, \.off\)$/;
+    for (const [src, what] of [
+      ['ply\nformat ascii 1.0\n', 'a PLY file'],
+      ['solid cube\n facet normal 0 0 1\n', 'an STL file'],
+      ['# Blender v2.9\nv 0 0 0\nv 1 0 0\n', 'looks like an OBJ file'],
+      ['#VRML V2.0 utf8\nShape {\n', 'a VRML file'],
+      ['<?xml version="1.0"?>\n<COLLADA>\n', 'an XML file'],
+    ]) {
+      const e = error(src);
+      expect(e.message, src).toContain(`not an OFF file (found '`);
+      expect(e.message, src).toContain(`; this ${what.startsWith('looks') ? what : `is ${what}`}`);
+      expect(e.message, src).toMatch(hint);
+    }
+    const stl = new Uint8Array(84 + 50 * 2);
+    stl.set(new TextEncoder().encode('binary STL written by some exporter'));
+    new DataView(stl.buffer).setUint32(80, 2, true);
+    expect(error(stl).message).toMatch(/this is a binary STL file \(2 triangles\)/);
+    // a file that is none of these keeps the plain message
+    expect(error('appearance { shading smooth }\n').message).toBe("line 1: not an OFF file (found 'appearance', expected the keyword OFF or vertex counts)");
+  });
+});
