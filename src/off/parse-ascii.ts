@@ -60,6 +60,13 @@ export function badVertexWarning(line: number, warnings: WarningSet): void {
   warnings.add('nan', line, (c) => `${c} vertices with nan/inf coordinates (or beyond ±1.7e38, more than 32-bit floats hold): left out of the bounds, their faces dropped`);
 }
 
+/** Why a token read where a coordinate goes may not be one: a decimal comma, or separators other than spaces. */
+function notANumberHint(tok: string): string {
+  if (/^[-+]?\d+,\d+$/.test(tok)) return ' (a decimal comma? OFF writes 0.5, with a point)';
+  if (/^[-+\d.eE]+([,;][-+\d.eE]+)+$/.test(tok)) return ' (numbers are separated by spaces in OFF, not commas or semicolons)';
+  return '';
+}
+
 export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSet): Counts {
   const nv = layout.gluedCount >= 0 ? layout.gluedCount : readCount(s, 'vertices');
   const nvLine = layout.gluedCount >= 0 ? s.line : s.tokLine;
@@ -117,7 +124,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
         if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in vertex ${i} (expected ${n} numbers, found ${k})`);
         const v = s.readNumber();
         if (Number.isNaN(v) && !s.isNanInfToken()) {
-          throw new OffParseError(s.tokLine, `vertex ${i}: '${s.tokenText()}' is not a number`, s.tokColumn);
+          throw new OffParseError(s.tokLine, `vertex ${i}: '${s.tokenText()}' is not a number${notANumberHint(s.tokenText())}`, s.tokColumn);
         }
         if (k < line.length) line[k] = v;
       }
@@ -210,7 +217,9 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
         throw new OffParseError(s.tokLine, `face ${f}: vertex index '${s.tokenText()}' is not an integer`, s.tokColumn);
       }
       if (v < 0 || v >= nv) {
-        const why = v < 0 ? ' (negative indices come from an old converter bug, see the Princeton Shape Benchmark notes)' : '';
+        const why = v < 0
+          ? ' (negative indices come from an old converter bug, see the Princeton Shape Benchmark notes)'
+          : v === nv ? ' (OFF counts vertices from 0: a file that counts them from 1, as OBJ does, names the last one so)' : '';
         throw new OffParseError(s.tokLine, `face ${f}: vertex index ${v} out of range 0..${nv - 1}${why}`, s.tokColumn);
       }
       if (badVertex && badVertex[v]) dropped = true;

@@ -375,3 +375,15 @@ describe('files that are not OFF as it is usually saved: a clear word on what th
     expect(error('appearance { shading smooth }\n').message).toBe("line 1: not an OFF file (found 'appearance', expected the keyword OFF or vertex counts)");
   });
 });
+
+describe('the mistakes of a file written by hand: the error says what is likely wrong', () => {
+  it('a decimal comma, and commas or semicolons between numbers', () => {
+    expect(error(`OFF\n3 1 0\n0,5 0 0\n1 0 0\n0 1 0\n3 0 1 2\n`).message).toBe("line 3: vertex 0: '0,5' is not a number (a decimal comma? OFF writes 0.5, with a point)");
+    expect(error(`OFF\n3 1 0\n0;0;0\n1 0 0\n0 1 0\n3 0 1 2\n`).message).toMatch(/'0;0;0' is not a number \(numbers are separated by spaces in OFF, not commas or semicolons\)$/);
+    expect(error(`OFF\n3 1 0\n0 0 x\n1 0 0\n0 1 0\n3 0 1 2\n`).message).toBe("line 3: vertex 0: 'x' is not a number");
+  });
+  it('indices counted from 1', () => {
+    expect(error(`OFF\n3 1 0\n${TRI}3 1 2 3\n`).message).toBe('line 6: face 0: vertex index 3 out of range 0..2 (OFF counts vertices from 0: a file that counts them from 1, as OBJ does, names the last one so)');
+    expect(error(`OFF\n3 1 0\n${TRI}3 0 1 7\n`).message).toBe('line 6: face 0: vertex index 7 out of range 0..2');
+  });
+});
