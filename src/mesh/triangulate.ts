@@ -149,8 +149,8 @@ function dist2(p: Float32Array, a: number, b: number): number {
 /**
  * Ear clipping of a simple counter-clockwise polygon; returns corner numbers (0..n-1).
  *
- * The corners left form a ring (linked both ways), walked from the corner after the last ear
- * clipped, so an ear is found in a few steps, not by a walk from the start. Only a reflex (or flat)
+ * The corners left form a ring (linked both ways), walked on from the last ear's neighbours
+ * (whose angles it changed), so an ear is found in a few steps, not by a walk from the start. Only a reflex (or flat)
  * corner can lie in an ear of a simple polygon, so the ear test looks at those alone: a polygon with
  * r of them takes about n·r steps, where testing every corner made it n² or worse (a 16,000-gon
  * with one dent took 0.8 s; a spiral strip of 6,000 corners 0.56 s). Clipping an ear only changes

@@ -43,7 +43,6 @@ export function readCount(s: Scanner, what: string): number {
   return v;
 }
 
-/** NVertices NFaces [NEdges]: NEdges may be missing when the counts line holds exactly two integers. */
 /**
  * The largest coordinate kept: half of what a 32-bit float holds, so that the difference of any two
  * (the positions are stored relative to a vertex, then recentred) fits in one too. A vertex beyond
@@ -56,6 +55,7 @@ export function fitsFloat32(x: number, y: number, z: number): boolean {
   return Math.abs(x) <= MAX_COORD && Math.abs(y) <= MAX_COORD && Math.abs(z) <= MAX_COORD;
 }
 
+/** The warning for the vertices fitsFloat32 refuses (the binary reader gives the same). */
 export function badVertexWarning(line: number, warnings: WarningSet): void {
   warnings.add('nan', line, (c) => `${c} vertices with nan/inf coordinates (or beyond ±1.7e38, more than 32-bit floats hold): left out of the bounds, their faces dropped`);
 }
@@ -67,6 +67,7 @@ function notANumberHint(tok: string): string {
   return '';
 }
 
+/** NVertices NFaces [NEdges]: NEdges may be missing when the counts line holds exactly two integers. */
 export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSet): Counts {
   const nv = layout.gluedCount >= 0 ? layout.gluedCount : readCount(s, 'vertices');
   const nvLine = layout.gluedCount >= 0 ? s.line : s.tokLine;
