@@ -7,6 +7,7 @@ import { copyFaces, facesOf, findEdges, prepareMeshInStages, type FaceLists } fr
 import { fetchBytes, readBody, type OnProgress } from './fetch-bytes';
 import { reserveForFile } from './reserve-mesh';
 import { releaseReserved, type Prefault } from '../mem/zeroed';
+import { gunzip, isGzip } from './gunzip';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
 /**
@@ -73,8 +74,10 @@ function onPiece(): OnProgress {
   };
 }
 
-function parse(bytes: ArrayBuffer): void {
+async function parse(bytes: ArrayBuffer): Promise<void> {
   try {
+    // a gzip file is decompressed first (its reservation, made from no counts, is none)
+    if (isGzip(new Uint8Array(bytes))) bytes = await gunzip(new Uint8Array(bytes));
     const t0 = performance.now();
     const size = bytes.byteLength; // (the bytes may go to the second worker below)
     const off = parseOff(new Uint8Array(bytes));

@@ -1,5 +1,6 @@
 import { expect, test } from '@playwright/test';
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
 import { grab, openApp } from './helpers';
 import { BINARY_HEAD, binaryFile, mutate, rng } from '../reference/mutate';
 import { parseOff } from '../../src/off/parse-off';
@@ -101,6 +102,33 @@ test('a large file is parsed in a worker and shows', async ({ page }) => {
   });
   expect(stats.size).toBeGreaterThan(1 << 20); // the caller's buffer is not detached
   expect(stats).toMatchObject({ name: 'grid.off', faces: 40000, triangles: 80000, edges: 80400, worker: true });
+});
+
+test('a gzip file (.off.gz) dropped on the page is decompressed and shows: a large one in the worker, a small one on the page', async ({ page }, info) => {
+  await openApp(page, 'model=cube');
+  const plain = readFileSync(new URL('../../../shared/off/corpus/keeganl_armadillo.off', import.meta.url));
+  const expected = prepareMesh(parseOff(plain)).stats;
+  const big = info.outputPath('armadillo.off.gz');
+  writeFileSync(big, gzipSync(plain));
+  expect(statSync(big).size).toBeGreaterThan(1 << 20); // above the worker threshold
+  await page.locator('input[type=file]').setInputFiles(big);
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'armadillo.off.gz');
+  const stats = await page.evaluate(() => (window as any).shadingLab.viewer.stats);
+  expect(stats).toMatchObject({ vertices: expected.vertices, faces: expected.faces, triangles: expected.triangles, worker: true });
+  // a small one, and a broken one (the mesh before it stays)
+  const small = Array.from(gzipSync(readFileSync(new URL('../../public/models/cube-face-colors.off', import.meta.url))));
+  const r = await page.evaluate(async (bytes) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new Uint8Array(bytes).buffer, 'cube.off.gz');
+    const ok = { ...v.stats };
+    let error = '';
+    v.addEventListener('error', (e: CustomEvent) => (error = e.detail.message), { once: true });
+    await v.load(new Uint8Array(bytes.slice(0, 30)).buffer, 'cut.off.gz');
+    return { ok, error, shown: v.stats.name };
+  }, small);
+  expect(r.ok).toMatchObject({ name: 'cube.off.gz', faces: 6, colors: 'face', worker: false });
+  expect(r.error).toMatch(/^cut\.off\.gz: the file is gzip-compressed but could not be decompressed/);
+  expect(r.shown).toBe('cube.off.gz');
 });
 
 test('drag and drop of a local .off file loads it', async ({ page }) => {

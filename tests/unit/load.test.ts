@@ -164,3 +164,28 @@ describe('memory reserved from a file\'s counts while it downloads', async () =>
     releaseReserved();
   });
 });
+
+describe('gzip files (bunny.off.gz): decompressed before the parse', async () => {
+  const { gzipSync } = await import('node:zlib');
+  const { readFileSync } = await import('node:fs');
+  const { loadMesh, LoadError } = await import('../../src/load/load-mesh');
+  const { parseOff } = await import('../../src/off/parse-off');
+  const plain = readFileSync(new URL('../../public/models/cube-face-colors.off', import.meta.url));
+  it('a gzip file loads as the file inside it does (here, without workers: on this thread)', async () => {
+    const gz = gzipSync(plain);
+    expect([gz[0], gz[1]]).toEqual([0x1f, 0x8b]);
+    const a = await loadMesh(new Uint8Array(gz), 'cube.off.gz');
+    const b = await loadMesh(new Uint8Array(plain), 'cube.off');
+    expect(a.mesh.stats).toEqual(b.mesh.stats);
+    expect(Array.from(a.mesh.positions)).toEqual(Array.from(b.mesh.positions));
+    expect(Array.from(a.mesh.fileColors!)).toEqual(Array.from(b.mesh.fileColors!));
+    expect(a.bytes).toBe(plain.length); // the size of what was parsed
+  });
+  it('a broken one is a LoadError that says so; parseOff, handed one, says to decompress it', async () => {
+    const gz = gzipSync(plain).subarray(0, 40);
+    const err = await loadMesh(new Uint8Array(gz), 'cut.off.gz').then(() => null, (e) => e);
+    expect(err).toBeInstanceOf(LoadError);
+    expect(err.message).toMatch(/^cut\.off\.gz: the file is gzip-compressed but could not be decompressed \(.*\): it may be cut short$/);
+    expect(() => parseOff(gzipSync(plain))).toThrow(/gzip-compressed \(\.gz\): decompress it first/);
+  });
+});
