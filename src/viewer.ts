@@ -374,8 +374,9 @@ export class Viewer extends EventTarget {
       this.sealedWait = null;
     }
     this.dirty = false;
-    const draw = this.canvas.style.display === 'none' ? r.drawHidden : r.drawDeferred; // (see drawHidden)
-    this.drawing(() => draw.call(r, views, width, height, this.animationTime(), window.devicePixelRatio || 1));
+    const hidden = this.canvas.style.display === 'none'; // (see drawHidden)
+    const [time, dpr] = [this.animationTime(), window.devicePixelRatio || 1];
+    this.drawing(() => (hidden ? r.drawHidden(views, width, height, time, dpr) : r.drawDeferred(views, width, height, time, dpr)));
     this.schedule();
   };
 

@@ -32,15 +32,21 @@ export function allTriangles(faceStarts: Uint32Array): boolean {
 
 export function triangulate(positions: Float32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): Triangulation {
   const faces = faceStarts.length - 1;
-  if (allTriangles(faceStarts)) {
+  // one walk over the face starts: whether all are triangles, and how many triangles there are
+  let total = 0;
+  let triangles = true;
+  for (let f = 0; f < faces; f++) {
+    const n = faceStarts[f + 1] - faceStarts[f];
+    total += n - 2;
+    if (n !== 3) triangles = false;
+  }
+  if (triangles) {
     // A triangle mesh (most large files): its index list is the file's. The same array, not a
     // copy: fresh memory costs about 3 ms a megabyte to touch on these machines, and the copy of
     // a million triangles' 12 MB was a fifth of the preparation. So the caller owns both as one.
     const s = faceStarts[0] ?? 0, n = faces * 3;
     return { indices: s === 0 && faceIndices.length === n ? faceIndices : faceIndices.slice(s, s + n) };
   }
-  let total = 0;
-  for (let f = 0; f < faces; f++) total += faceStarts[f + 1] - faceStarts[f] - 2;
   const triFace = new Uint32Array(total);
   const out = new Uint32Array(total * 3);
   let t = 0;
