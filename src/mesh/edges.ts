@@ -24,7 +24,7 @@ export function polygonEdges(faceStarts: Uint32Array, faceIndices: Uint32Array):
  * told whether the surface is sealed before the edge lists are built (a fifth of the time at a
  * million triangles), so that a first frame can be culled sooner.
  */
-export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts: EdgeSetOptions = {}): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean } {
+export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts: EdgeSetOptions = {}): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean; flipped: number } {
   const arena = opts.arena ?? new Arena();
   let nv = opts.vertexCount ?? 0;
   if (opts.vertexCount === undefined) for (let i = 0; i < faceIndices.length; i++) if (faceIndices[i] >= nv) nv = faceIndices[i] + 1;
@@ -58,6 +58,8 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
   const firstBack = arena.u8(other.length); // the direction of an edge's first use
   let sealed = faces > 0;
   let count = 0;
+  // edges whose two polygons run along them the same way: neighbours wound opposite ways
+  let flipped = 0;
   for (let v = 0; v < nv; v++) {
     const s = start[v], e = start[v + 1];
     let w = s; // unique entries are compacted to s..w (as plain vertex numbers)
@@ -69,6 +71,7 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
       if (j < w) {
         // sealed: exactly two uses, running opposite ways
         if (uses[j] !== 1 || firstBack[j] === back) sealed = false;
+        if (uses[j] === 1 && firstBack[j] === back) flipped++;
         uses[j] = 2;
       } else {
         other[w] = b;
@@ -97,7 +100,7 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
       }
     }
   }
-  return { edges, boundary, sealed };
+  return { edges, boundary, sealed, flipped };
 }
 
 export interface EdgeSetOptions {

@@ -27,6 +27,11 @@ export interface MeshData {
   /** The edges used by only one polygon (the border of an open mesh). */
   boundaryEdges: Uint32Array;
   /**
+   * Edges whose two polygons run along them the same way: the two are wound opposite ways, so one
+   * of them is lit from behind with one-sided lighting (0 until the edges are known).
+   */
+  flippedEdges: number;
+  /**
    * One closed, consistently wound surface (see edgeSets): false until known (a worker's edge sort
    * says it just before its edge lists, which may be after the mesh is drawn).
    * With `volumeSign`, what lets the renderer cull the faces turned away from an eye outside it.
@@ -60,6 +65,8 @@ export interface MeshStats {
    * computed normals point inwards, so one-sided lighting lights the inside and it looks dark.
    */
   insideOut: boolean;
+  /** See MeshData.flippedEdges (known with the edges). */
+  flippedEdges: number;
 }
 
 /**
@@ -83,7 +90,7 @@ export interface MeshSizes {
 }
 
 /** The polygon edges of a MeshData: not needed to draw the first frame. */
-export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges' | 'sealed'>;
+export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges' | 'sealed' | 'flippedEdges'>;
 
 /** Puts the edges found by prepareMeshInStages into its mesh (and their count into its stats). */
 export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
@@ -91,6 +98,7 @@ export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
   mesh.stats.edges = e.edges.length / 2;
   mesh.stats.sealed = e.sealed;
   mesh.stats.insideOut = e.sealed && mesh.volumeSign < 0;
+  mesh.stats.flippedEdges = e.flippedEdges;
   return mesh;
 }
 
@@ -164,10 +172,10 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   const none = new Uint32Array(0);
   const mesh: MeshData = {
     positions, normals, packedNormals, fileColors, indices,
-    edges: none, boundaryEdges: none, sealed: false, volumeSign: volumeSign(positions, indices), sideFlags, center, radius,
+    edges: none, boundaryEdges: none, sealed: false, flippedEdges: 0, volumeSign: volumeSign(positions, indices), sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
-      degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, insideOut: false,
+      degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, insideOut: false, flippedEdges: 0,
     },
   };
   // (a triangle mesh's `indices` are its `off.faceIndices`, which the edges read: that is safe
@@ -244,10 +252,10 @@ function triangleStarts(corners: number, arena: Arena): Uint32Array {
 export function findEdges(f: FaceLists, onSealed?: (sealed: boolean) => void): EdgeData {
   const arena = new Arena(f.scratchFrom === undefined ? undefined : (f.faceIndices.buffer as ArrayBuffer), f.scratchFrom);
   const starts = f.faceStarts ?? triangleStarts(f.faceIndices.length, arena);
-  const { edges, boundary, sealed } = edgeSets(starts, f.faceIndices, { arena, vertexCount: f.vertexCount, onSealed });
-  if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed };
+  const { edges, boundary, sealed, flipped } = edgeSets(starts, f.faceIndices, { arena, vertexCount: f.vertexCount, onSealed });
+  if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed, flippedEdges: flipped };
   const firstCorner = cornerOfVertex(f.faceIndices, f.vertexCount, arena);
-  return { edges: edges.map((v) => firstCorner[v]), boundaryEdges: boundary.map((v) => firstCorner[v]), sealed };
+  return { edges: edges.map((v) => firstCorner[v]), boundaryEdges: boundary.map((v) => firstCorner[v]), sealed, flippedEdges: flipped };
 }
 
 /**

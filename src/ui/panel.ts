@@ -67,8 +67,14 @@ const GROUPS: [string, Control[]][] = [
   ]],
 ];
 
-/** What the stats say of a sealed surface: it is culled, and, wound inside out, why it looks dark. */
+/**
+ * What the stats say of the surface: faces wound against their neighbours (some look dark), or a
+ * sealed surface: it is culled, and, wound inside out, why it looks dark.
+ */
 function surfaceNote(s: ViewerStats): string {
+  if (s.flippedEdges > 0) {
+    return `; ${s.flippedEdges.toLocaleString('en')} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
+  }
   if (!s.sealed) return '';
   if (!s.insideOut) return '; closed surface: hidden faces culled';
   // normals from the file may point outwards all the same: then the lighting is right

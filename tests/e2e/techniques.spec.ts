@@ -531,3 +531,20 @@ test("transparency (alpha=1): the near faces blended over the far ones over the 
   for (const s of list) if (Math.max(...pixel(g, s.x, s.y).map((c, i) => Math.abs(c - pixel(opaque, s.x, s.y)[i]))) > 20) differ++;
   expect(differ).toBeGreaterThan(0.3 * list.length);
 });
+
+test('a face wound against its neighbours (Geomview\'s unitcube): the panel counts the edges between them and names what lights both', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const file = readFileSync(new URL('../../../shared/off/corpus/geomview_unitcube_trailing_comments.off', import.meta.url));
+  const stats = await page.evaluate(async (bytes) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new Uint8Array(bytes).buffer, 'unitcube.off');
+    await v.ready();
+    return v.stats;
+  }, Array.from(file));
+  expect(stats).toMatchObject({ flippedEdges: 4, sealed: false });
+  await expect(page.locator('.sl-stats')).toContainText('4 edges join faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)');
+  // a bundled model wound consistently: no such words
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'sphere-low' }));
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'sphere-low');
+  await expect(page.locator('.sl-stats')).not.toContainText('wound opposite ways');
+});

@@ -463,6 +463,49 @@ describe('sealed surfaces (what lets the renderer cull the faces turned away)', 
     }
   });
 
+  it('flipped edges (faces wound against their neighbours): as a naive count finds them, on built cases and every corpus mesh', async () => {
+    const { edgeSets } = await import('../../src/mesh/edges');
+    /** Undirected edges whose first two uses, in face order, run the same way. */
+    const naiveFlipped = (starts: Uint32Array, idx: Uint32Array) => {
+      const first = new Map<string, { back: boolean; uses: number }>();
+      let n = 0;
+      for (let f = 0; f + 1 < starts.length; f++) {
+        for (let i = starts[f]; i < starts[f + 1]; i++) {
+          const a = idx[i], b = idx[i + 1 < starts[f + 1] ? i + 1 : starts[f]];
+          if (a === b) continue;
+          const key = a < b ? `${a},${b}` : `${b},${a}`;
+          const e = first.get(key);
+          if (!e) first.set(key, { back: a > b, uses: 1 });
+          else if (e.uses++ === 1 && e.back === a > b) n++;
+        }
+      }
+      return n;
+    };
+    const flipped = cubeFaces();
+    flipped[2].reverse();
+    const two = cubeFaces();
+    two[0].reverse();
+    two[1].reverse(); // faces 0 and 1 are opposite sides: 8 edges
+    for (const [name, lists, want] of [['cube', cubeFaces(), 0], ['inside out', cubeFaces().map((f) => f.reverse()), 0], ['one face flipped', flipped, 4], ['two opposite faces flipped', two, 8]] as const) {
+      const { starts, idx } = faces(lists as number[][]);
+      expect(edgeSets(starts, idx).flipped, name).toBe(want);
+      expect(naiveFlipped(starts, idx), name).toBe(want);
+    }
+    let some = 0;
+    for (const name of readdirSync(join(__dirname, '../../../shared/off/corpus')).filter((n) => n.endsWith('.off'))) {
+      let off;
+      try {
+        off = parseOff(readFileSync(join(__dirname, '../../../shared/off/corpus', name)));
+      } catch {
+        continue;
+      }
+      const n = naiveFlipped(off.faceStarts, off.faceIndices);
+      expect(prepareMesh(off).stats.flippedEdges, name).toBe(n);
+      if (n > 0) some++;
+    }
+    expect(some).toBeGreaterThan(0); // Geomview's unitcube has a face wound the wrong way
+  });
+
   it('every corpus mesh and sample model: the same verdict as the naive rule', async () => {
     const { edgeSets } = await import('../../src/mesh/edges');
     const dirs = [join(__dirname, '../../../shared/off/corpus'), join(__dirname, '../../public/models')];
