@@ -44,14 +44,17 @@ vec3 fragmentNormal() {
   // clockwise on the screen (seen from behind) it is turned round: the normal of the face's winding,
   // the one its vertex normals have, so that the back of a face is lit as in the other shadings
   vec3 n = normalize(cross(dFdx(vWorldPos), dFdy(vWorldPos)));
+#if !TWO_SIDED
+  // (two-sided lighting would turn it round again, towards the eye: it is that already)
   n = gl_FrontFacing ? n : -n;
+#endif
 #else
   // interpolation shortens the normal between vertices, so normalise it again here
   vec3 n = normalize(vNormal);
-#endif
 #if TWO_SIDED
   // two-sided lighting: a face seen from behind is lit with its normal turned towards the eye's side
   n = gl_FrontFacing ? n : -n;
+#endif
 #endif
   return n;
 }
