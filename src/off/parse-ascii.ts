@@ -60,6 +60,19 @@ export function badVertexWarning(line: number, warnings: WarningSet): void {
   warnings.add('nan', line, (c) => `${c} vertices with nan/inf coordinates (or beyond ±1.7e38, more than 32-bit floats hold): left out of the bounds, their faces dropped`);
 }
 
+/** The warning for a face left out: fewer than 3 vertices (`short`), or one of them nan/inf (the binary reader gives the same). */
+export function skippedFaceWarning(short: boolean, line: number, warnings: WarningSet): void {
+  if (short) warnings.add('short', line, (c) => `${c} faces with fewer than 3 vertices skipped`);
+  else warnings.add('nanface', line, (c) => `${c} faces using nan/inf vertices dropped`);
+}
+
+/** Room for the colours of `nf` faces, made when the first coloured face comes: the `kept` faces before it get the spec's grey. */
+export function greyFaces(nf: number, kept: number): Float32Array {
+  const colors = new Float32Array(nf * 4);
+  for (let g = 0; g < kept; g++) writeGrey(colors, g * 4);
+  return colors;
+}
+
 /** Why a token read where a coordinate goes may not be one: a decimal comma, or separators other than spaces. */
 function notANumberHint(tok: string): string {
   if (/^[-+]?\d+,\d+$/.test(tok)) return ' (a decimal comma? OFF writes 0.5, with a point)';
@@ -230,17 +243,13 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     const cn = stream ? 0 : s.readLine(line);
     if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour '${s.tokenText()}' is not a number`, s.tokColumn);
     if (nval < 3 || dropped) {
-      if (nval < 3) warnings.add('short', s.tokLine, (c) => `${c} faces with fewer than 3 vertices skipped`);
-      else warnings.add('nanface', s.tokLine, (c) => `${c} faces using nan/inf vertices dropped`);
+      skippedFaceWarning(nval < 3, s.tokLine, warnings);
       continue;
     }
     len += nval;
     starts[kept + 1] = len;
     if (cn === 1 || cn === 3 || cn === 4) {
-      if (!faceColors) {
-        faceColors = new Float32Array(nf * 4);
-        for (let g = 0; g < kept; g++) writeGrey(faceColors, g * 4);
-      }
+      faceColors ??= greyFaces(nf, kept);
       if (cn === 1) {
         if (s.lineFloat || !writeColormap(line[0], faceColors, kept * 4)) {
           writeGrey(faceColors, kept * 4);

@@ -2,7 +2,7 @@ import { OffParseError } from './off-error';
 import type { VertexLayout } from './header';
 import { WarningSet } from './off-mesh';
 import { DEFAULT_FACE_GREY, nanFaceColour, nanVertexColour, writeGrey, writeRgba } from './color';
-import { badVertexWarning, fitsFloat32, type RawMesh } from './parse-ascii';
+import { badVertexWarning, fitsFloat32, greyFaces, skippedFaceWarning, type RawMesh } from './parse-ascii';
 
 /**
  * `OFF BINARY`: 32-bit ints and floats. The spec says big-endian with a colour count per face;
@@ -102,15 +102,11 @@ function tryLayout(view: DataView, layout: VertexLayout, le: boolean, ncolor: bo
     }
     if (n < 3 || dropped) {
       indices.length -= n;
-      if (n < 3) warnings.add('short', line, (c) => `${c} faces with fewer than 3 vertices skipped`);
-      else warnings.add('nanface', line, (c) => `${c} faces using nan/inf vertices dropped`);
+      skippedFaceWarning(n < 3, line, warnings);
       continue;
     }
     if (nc >= 3) {
-      if (!faceColors) {
-        faceColors = new Float32Array(nf * 4);
-        for (let g = 0; g < kept; g++) writeGrey(faceColors, g * 4);
-      }
+      faceColors ??= greyFaces(nf, kept);
       if (!writeRgba(rgba, nc, true, faceColors, kept * 4, DEFAULT_FACE_GREY)) nanFaceColour(line, warnings);
     } else if (faceColors) writeGrey(faceColors, kept * 4);
     kept++;
