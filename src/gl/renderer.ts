@@ -504,7 +504,7 @@ export class Renderer {
     const p = this.cache.get(VERT, FRAG, surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha()));
     gl.useProgram(p.program);
     p.drawn = true;
-    setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1);
+    setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1, dpr);
     if (s.wire === 'overlay' && buffers.triangleCount > 0) {
       this.pull ??= new PullBuffers(gl, this.mesh!);
       this.pull.bind(s.colors);
@@ -641,11 +641,15 @@ const TERMS: Record<Settings['term'], [number, number, number]> = {
   total: [1, 1, 1], ambient: [1, 0, 0], diffuse: [0, 1, 0], specular: [0, 0, 1],
 };
 
-function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, radius: number): void {
+/** How wide a point cloud's points are drawn, in CSS pixels. */
+const POINT_CSS_PX = 3;
+
+function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, radius: number, dpr: number): void {
   gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
   gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
   gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
-  gl.uniform1f(p.uniform('uPointSize'), 3);
+  // a point cloud's points: 3 CSS pixels across at any devicePixelRatio, as the edges' width is
+  gl.uniform1f(p.uniform('uPointSize'), POINT_CSS_PX * dpr);
   const [a, d, sp] = TERMS[s.term];
   // the products ρ·L of each term, zero where the terms setting hides it
   scaledRgb(gl, p.uniform('uAmbient'), a * s.ka, s.la);

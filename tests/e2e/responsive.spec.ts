@@ -582,3 +582,25 @@ test('what is made on first use leaves the first frame that shows it as it is dr
     expect(first.equals(await drawnAgain()), `after the state before: ${h}`).toBe(true);
   }
 });
+
+for (const dpr of [1, 2]) {
+  test.describe(`devicePixelRatio ${dpr}`, () => {
+    test.use({ deviceScaleFactor: dpr });
+    test(`a point cloud's points are 3 CSS pixels across (${3 * dpr} device pixels)`, async ({ page }) => {
+      await openApp(page, `model=cube&shading=unlit&colors=none&bg=000000`);
+      // three points well apart, none on another's pixels
+      const cloud = 'OFF\n3 0 0\n-0.5 -0.3 0\n0.5 -0.3 0\n0 0.5 0\n';
+      const g = await page.evaluate(async (text) => {
+        const v = (window as any).shadingLab.viewer;
+        await v.load(new TextEncoder().encode(text).buffer, 'cloud.off');
+        await v.ready();
+        const { width, height, data } = v.readPixels();
+        let lit = 0;
+        for (let i = 0; i < data.length; i += 4) if (data[i] > 128) lit++;
+        return { width, height, lit, css: v.canvas.clientWidth };
+      }, cloud);
+      expect(g.width).toBe(g.css * dpr); // the canvas has device pixels
+      expect(g.lit).toBe(3 * (3 * dpr) ** 2);
+    });
+  });
+}
