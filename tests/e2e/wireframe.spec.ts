@@ -69,7 +69,16 @@ test('a cube in overlay hides its back edges; edges-only shows them, unless back
   expect(at(hiddenLines, frontEdge)).toEqual(EDGE);
 });
 
-test('width 1 vs 3: the edge is 1 and 3 pixels thick', async ({ page }) => {
+for (const dpr of [1, 2]) {
+  test.describe(`devicePixelRatio ${dpr}`, () => {
+    test.use({ deviceScaleFactor: dpr });
+    test(`width 1 vs 3: the edge is ${dpr} and ${3 * dpr} device pixels thick (1 and 3 CSS pixels)`, async ({ page }) => {
+      await widths(page, dpr);
+    });
+  });
+}
+
+async function widths(page: Page, dpr: number): Promise<void> {
   await openApp(page, `model=cube&wire=only&${STYLE}`);
   await loadText(page, QUAD, 'quad.off');
   const thickness = async (w: number) => {
@@ -81,9 +90,9 @@ test('width 1 vs 3: the edge is 1 and 3 pixels thick', async ({ page }) => {
     for (let yy = Math.floor(y) - 8; yy <= Math.floor(y) + 8; yy++) if (near(pixel(g, Math.floor(x), yy), EDGE, 2)) n++;
     return n;
   };
-  expect(await thickness(1)).toBe(1);
-  expect(await thickness(3)).toBe(3);
-});
+  expect(await thickness(1)).toBe(dpr);
+  expect(await thickness(3)).toBe(3 * dpr);
+}
 
 test('no z-fighting: across a slowly rotating sphere every visible edge pixel stays edge-coloured', async ({ page }) => {
   await openApp(page, `model=sphere-colors&wire=overlay&wirewidth=2&${STYLE}`);
