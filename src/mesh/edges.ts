@@ -69,9 +69,13 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
       let j = s;
       while (j < w && other[j] !== b) j++;
       if (j < w) {
-        // sealed: exactly two uses, running opposite ways
-        if (uses[j] !== 1 || firstBack[j] === back) sealed = false;
-        if (uses[j] === 1 && firstBack[j] === back) flipped++;
+        // sealed: exactly two uses, running opposite ways; a second use running the first's way
+        // is a flipped edge
+        if (uses[j] !== 1) sealed = false;
+        else if (firstBack[j] === back) {
+          sealed = false;
+          flipped++;
+        }
         uses[j] = 2;
       } else {
         other[w] = b;
