@@ -1,8 +1,9 @@
 import type { mat3 } from 'gl-matrix';
-import { eyeRayMatrix, modelBeyondNearPlane, type FrameMatrices } from '../camera/orbit';
+import { eyeRayMatrix, type FrameMatrices } from '../camera/orbit';
 import type { MeshData, MeshSizes } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants, blendsAlpha } from '../shading/variants';
+import { autoCullSide } from '../shading/auto-cull';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { EdgeBuffers } from './edge-buffers';
@@ -412,16 +413,11 @@ export class Renderer {
   /** Off: never cull automatically (so a test or the benchmark can compare the two). */
   autoCulling = true;
 
-  /**
-   * Culling that changes no pixel, for speed: the mesh is one closed, consistently wound surface,
-   * wholly beyond the near plane (so seen from outside) and not deformed by the animation. Each face
-   * turned away from the eye then lies behind one turned towards it. Its winding seen from outside
-   * (the sign of its volume) says which side is which. Null where it does not apply.
-   */
+  /** The face side culled for speed in this view (see autoCullSide), or null. */
   private autoCull(s: Settings, mesh: MeshData): number | null {
-    const gl = this.gl;
-    if (!this.autoCulling || s.cull || this.translucent(s) || !mesh.sealed || mesh.volumeSign === 0 || s.anim || !modelBeyondNearPlane(s)) return null;
-    return mesh.volumeSign > 0 ? gl.BACK : gl.FRONT;
+    if (!this.autoCulling) return null;
+    const side = autoCullSide(s, mesh, this.translucent(s));
+    return side === null ? null : side === 'back' ? this.gl.BACK : this.gl.FRONT;
   }
 
   private drawView(s: Settings, m: FrameMatrices, eyeRay: mat3, width: number, height: number, time: number, dpr: number): void {

@@ -60,6 +60,8 @@ export interface MeshStats {
   normalsFromFile: boolean;
   /** One closed, consistently wound surface (known with the edges): see MeshData.sealed. */
   sealed: boolean;
+  /** See MeshData.volumeSign. */
+  volumeSign: number;
   /**
    * A sealed surface wound clockwise seen from outside (the volume it encloses is negative): its
    * computed normals point inwards, so one-sided lighting lights the inside and it looks dark.
@@ -170,12 +172,13 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   const packedNormals = packAndQuantizeNormals(normals);
   const { center, radius } = bounds(positions);
   const none = new Uint32Array(0);
+  const sign = volumeSign(positions, indices);
   const mesh: MeshData = {
     positions, normals, packedNormals, fileColors, indices,
-    edges: none, boundaryEdges: none, sealed: false, flippedEdges: 0, volumeSign: volumeSign(positions, indices), sideFlags, center, radius,
+    edges: none, boundaryEdges: none, sealed: false, flippedEdges: 0, volumeSign: sign, sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
-      degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, insideOut: false, flippedEdges: 0,
+      degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, volumeSign: sign, insideOut: false, flippedEdges: 0,
     },
   };
   // (a triangle mesh's `indices` are its `off.faceIndices`, which the edges read: that is safe

@@ -1,6 +1,8 @@
 import { formatSetting, parseSetting, toHash, type Settings } from '../settings';
 import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
+import { blendsAlpha } from '../shading/variants';
+import { whyHiddenFacesDrawn } from '../shading/auto-cull';
 
 /** The model picker's value while a file opened or dropped is shown (no model name can be it). */
 const OPENED_FILE = '\u0000file';
@@ -69,22 +71,32 @@ const GROUPS: [string, Control[]][] = [
 
 /**
  * What the stats say of the surface: faces wound against their neighbours (some look dark), or a
- * sealed surface: it is culled, and, wound inside out, why it looks dark.
+ * sealed surface: whether its hidden faces are culled in the view as set (see autoCullSide), and,
+ * wound inside out, why it looks dark.
  */
-function surfaceNote(s: ViewerStats): string {
+function surfaceNote(s: ViewerStats, v: Settings): string {
   if (s.flippedEdges > 0) {
     return `; ${s.flippedEdges.toLocaleString('en')} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
   }
   if (!s.sealed) return '';
-  if (!s.insideOut) return '; closed surface: hidden faces culled';
+  const drawn = whyHiddenFacesDrawn(v, s, shownTranslucent(s, v));
+  // the lab's culling of the faces wound clockwise on screen takes the near side of one wound inside out
+  const culled = v.cull && s.insideOut ? ': back-face culling takes its near side away' : drawn ? `: hidden faces drawn (${drawn})` : ': hidden faces culled';
+  if (!s.insideOut) return `; closed surface${culled}`;
   // normals from the file may point outwards all the same: then the lighting is right
-  return `; closed surface wound inside out${s.normalsFromFile ? '' : ' (its normals point inwards: two-sided lighting, key t, lights it)'}: hidden faces culled`;
+  return `; closed surface wound inside out${s.normalsFromFile ? '' : ' (its normals point inwards: two-sided lighting, key t, lights it)'}${culled}`;
 }
 
-/** What the stats say of colours that are not all opaque: how transparent, and how to see it. */
-function alphaNote(s: ViewerStats): string {
+/** Whether the view as set blends the faces by their alpha (the renderer's rule, blendsAlpha). */
+function shownTranslucent(s: ViewerStats, v: Settings): boolean {
+  return blendsAlpha(v, s.colors !== 'none', s.minAlpha < 1);
+}
+
+/** What the stats say of colours that are not all opaque: how transparent, and how to see it where it is not shown. */
+function alphaNote(s: ViewerStats, v: Settings): string {
   if (s.minAlpha >= 1) return '';
-  return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}; transparency, key a, shows it)`;
+  const how = shownTranslucent(s, v) ? '' : '; transparency, key a, shows it';
+  return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}${how})`;
 }
 
 /** Plain HTML form controls, one per setting, grouped; every control writes the viewer's settings. */
@@ -92,6 +104,8 @@ export class Panel {
   readonly el: HTMLElement;
   private readonly sync: (() => void)[] = [];
   private readonly statsEl: HTMLElement;
+  private statsShown: ViewerStats | null = null;
+  private statsText = '';
 
   constructor(parent: HTMLElement, private readonly viewer: Viewer, onFile: (f: File) => void) {
     this.el = document.createElement('aside');
@@ -153,10 +167,7 @@ export class Panel {
       toggle.setAttribute('aria-expanded', 'false');
     }
     viewer.addEventListener('change', () => this.refresh());
-    viewer.addEventListener('load', () => {
-      this.showStats(viewer.stats);
-      this.refresh();
-    });
+    viewer.addEventListener('load', () => this.refresh());
     this.refresh();
   }
 
@@ -307,16 +318,23 @@ export class Panel {
 
   refresh(): void {
     for (const s of this.sync) s();
+    this.showStats(this.viewer.stats);
   }
 
+  /** The stats of the mesh shown and its warnings; written again only when their words change (a setting can change the surface note). */
   private showStats(s: ViewerStats | null): void {
     if (!s) return;
+    const v = this.viewer.settings;
     const lines = [
       `${s.name}: ${s.vertices.toLocaleString('en')} vertices, ${s.faces.toLocaleString('en')} faces,`,
-      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s),
-      `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}${alphaNote(s)}`,
+      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s, v),
+      `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
-    this.statsEl.textContent = lines.join('\n');
+    const text = lines.join('\n');
+    if (s === this.statsShown && text === this.statsText) return;
+    this.statsShown = s;
+    this.statsText = text;
+    this.statsEl.textContent = text;
     if (s.warnings.length) {
       const ul = document.createElement('ul');
       ul.className = 'sl-warnings';

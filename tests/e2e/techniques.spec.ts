@@ -461,6 +461,35 @@ test('automatic culling: a sealed mesh seen from outside draws only the faces tu
   expect(open).toEqual({ sealed: false, culled: 0 });
 });
 
+test('the panel says whether a closed surface\'s hidden faces are culled, as the renderer does in the view as set', async ({ page }) => {
+  await openApp(page, `model=sphere&shading=phong&${BASE}`);
+  const facecube = readFileSync(new URL('../../../shared/off/corpus/geomview_facecube_rgba_float.off', import.meta.url)).toString('latin1');
+  const views: [string, Record<string, unknown>, string][] = [
+    ['sphere.off', {}, 'closed surface: hidden faces culled'],
+    ['sphere.off', { anim: true, time: 0.3 }, 'closed surface: hidden faces drawn (animated)'],
+    ['sphere.off', { scale: [1.5, 1.5, 1.5], cam: [0, 0, 1.05] }, 'closed surface: hidden faces drawn (camera inside)'],
+    ['sphere.off', { cull: true }, 'closed surface: hidden faces culled'],
+    ['facecube.off', { alpha: true, colors: 'file' }, 'closed surface: hidden faces drawn (translucent)'],
+    ['facecube.off', { alpha: true, colors: 'none' }, 'closed surface: hidden faces culled'],
+    ['facecube.off', { alpha: false }, 'closed surface: hidden faces culled'],
+  ];
+  for (const [name, settings, words] of views) {
+    const out = await page.evaluate(async ([name, settings, source]) => {
+      const v = (window as any).shadingLab.viewer;
+      if (name === 'facecube.off' && v.stats.name !== name) await v.load(new TextEncoder().encode(source).buffer, name);
+      await v.ready();
+      v.set({ anim: false, time: -1, scale: [1, 1, 1], cam: [0, 0, 3], cull: false, ...settings });
+      v.render();
+      // the lab's own culling counts too: it is on or the renderer culled automatically
+      return { culled: v.renderStats.autoCulled > 0 || v.settings.cull, sealed: v.stats.sealed };
+    }, [name, settings, facecube] as const);
+    const label = `${name} ${JSON.stringify(settings)}`;
+    expect(out.sealed, label).toBe(true);
+    await expect(page.locator('.sl-stats'), label).toContainText(words);
+    expect(out.culled, label).toBe(words.endsWith('hidden faces culled'));
+  }
+});
+
 test("transparency (alpha=1): the near faces blended over the far ones over the background, by the file's alpha, as the CPU reference blends them", async ({ page }) => {
   // Geomview's own facecube: a face colour of alpha 0.75 on each side. Two-sided lighting, so that
   // the far faces, seen from behind, are lit and show; a background that is not black, so that
@@ -478,8 +507,8 @@ test("transparency (alpha=1): the near faces blended over the far ones over the 
     return grab(page);
   };
   const g = await open(1);
-  // the panel says the colours are translucent, and what shows it
-  await expect(page.locator('.sl-stats')).toContainText('colours: face, translucent (alpha down to 0.75; transparency, key a, shows it)');
+  // the panel says the colours are translucent (and, below, with transparency off, what shows it)
+  await expect(page.locator('.sl-stats')).toContainText('colours: face, translucent (alpha down to 0.75)');
   const { scene, rc, mat } = setup(g, mesh);
   const colorOf = (hit: ReturnType<typeof rc.cast> & object) => interpolatedColor(mesh.fileColors!, scene, hit);
   const alphaOf = (hit: ReturnType<typeof rc.cast> & object) => mesh.fileColors![corners(scene, hit)[0] * 4 + 3] / 255;
@@ -525,6 +554,7 @@ test("transparency (alpha=1): the near faces blended over the far ones over the 
 
   // off: every face opaque, the near one alone (and the test can tell the two apart)
   const opaque = await open(0);
+  await expect(page.locator('.sl-stats')).toContainText('colours: face, translucent (alpha down to 0.75; transparency, key a, shows it)');
   const o = worst(opaque, list, (s) => lit(s.hit));
   expect(o.max, o.at).toBeLessThanOrEqual(2);
   let differ = 0;
