@@ -17,6 +17,8 @@ SHADED_COLOR in vec3 vBackColor;
 #endif
 #if ALPHA
 SHADED_COLOR in float vAlpha;
+// depth peeling: the depth of the layer peeled before this one (0 before the first), at this pixel
+uniform highp sampler2D uPeelDepth;
 #endif
 #if WIRE
 in vec3 vBary;
@@ -83,7 +85,7 @@ void main() {
   fragColor = vec4(phongIllumination(n, eyeDirection(), albedo), 1.0);
 #endif
 #if ALPHA
-  fragColor.a = vAlpha; // blended by the renderer, far side first (src/gl/renderer.ts)
+  fragColor.a = vAlpha; // put under the layers in front of it by the renderer (src/gl/renderer.ts)
 #endif
 #if WIRE
   // The wireframe in the surface pass: the distance to each side in pixels is the barycentric
@@ -96,5 +98,10 @@ void main() {
   if ((vSides & 2u) != 0u) d = min(d, px.x); // side 1 → 2
   if ((vSides & 4u) != 0u) d = min(d, px.y); // side 2 → 0
   if (d < uWireHalfWidth) fragColor = vec4(uEdgeColor, 1.0);
+#endif
+#if ALPHA
+  // depth peeling: this pass draws the nearest surface behind the last layer peeled (last, after
+  // every derivative, so that no neighbour of a discarded fragment loses its derivatives)
+  if (gl_FragCoord.z <= texelFetch(uPeelDepth, ivec2(gl_FragCoord.xy), 0).r) discard;
 #endif
 }

@@ -3,8 +3,8 @@ export const DATA_TEX_WIDTH = 2048;
 
 export type TexData = Float32Array | Uint32Array | Uint8Array;
 
-/** The unit textures are made on, which no draw samples (edges use 0 and 1, the overlay 3 to 5). */
-const MAKE_UNIT = 7;
+/** The unit textures are made on, which no draw samples (edges use 0 and 1, the overlay 3 to 5, depth peeling 2 and 6). */
+export const MAKE_UNIT = 7;
 
 /**
  * An array as a texture that shaders read at texel (index mod width, index div width), through

@@ -8,11 +8,15 @@ import type { Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { EdgeBuffers } from './edge-buffers';
 import { PullBuffers, PULL_UNITS } from './pull-buffers';
+import { COMPOSITE_UNIT, PEEL_DEPTH_UNIT, PeelTargets } from './peel-targets';
 import { ProgramCache } from './program-cache';
 import type { Program } from './program';
 
 const VERT = 'surface.vert.glsl';
 const FRAG = 'surface.frag.glsl';
+
+/** Up to how many layers of a translucent surface a pixel blends (depth peeling); any farther are left out. */
+export const PEEL_LAYERS = 8;
 
 /** One view of the mesh: its settings and matrices, and its rectangle in the drawing buffer. */
 export interface PaneView {
@@ -43,6 +47,7 @@ export class Renderer {
   private edges: EdgeBuffers | null = null;
   private boundary: EdgeBuffers | null = null;
   private pull: PullBuffers | null = null;
+  private peel: PeelTargets | null = null;
   private mesh: MeshData | null = null;
   private readonly sources: Record<string, string>;
 
@@ -151,7 +156,8 @@ export class Renderer {
     const all: Defines[] = allSurfaceVariants();
     for (const d of all) this.cache.get(VERT, FRAG, d);
     this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
-    return all.length + 1;
+    this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});
+    return all.length + 2;
   }
 
   /**
@@ -186,6 +192,7 @@ export class Renderer {
       if (p.settings.wire === 'only' || (p.settings.wire === 'overlay' && (this.mesh?.boundaryEdges.length ?? 0) > 0)) {
         programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', {}));
       }
+      if (this.translucent(p.settings)) programs.push(this.cache.prepare('composite.vert.glsl', 'composite.frag.glsl', {}));
     }
     // Asking the driver anything waits for every command before the question. So new compiles get
     // a fence (as do new buffers and uploads, see reserveBuffers and uploadStep), and only once the
@@ -261,7 +268,8 @@ export class Renderer {
     const b = this.buffers;
     if (!b) return 0;
     let cost = 0;
-    for (const p of panes) cost += b.triangleCount + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
+    // (a translucent view draws its surface once for the depth and once a layer, see drawPeeled)
+    for (const p of panes) cost += b.triangleCount * (this.translucent(p.settings) ? PEEL_LAYERS + 1 : 1) + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
     return cost;
   }
 
@@ -283,7 +291,7 @@ export class Renderer {
     const back = this.backBuffer(width, height);
     gl.bindFramebuffer(gl.FRAMEBUFFER, back.fb);
     try {
-      this.drawPanes(panes, width, height, time, dpr);
+      this.drawPanes(panes, width, height, time, dpr, back.fb);
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     }
@@ -386,10 +394,12 @@ export class Renderer {
 
   /**
    * Draws several views of the same mesh into one context (viewport + scissor per pane): the
-   * compare and terms layouts, and the single view as one pane.
+   * compare and terms layouts, and the single view as one pane. `target`: the framebuffer bound
+   * (null: the canvas), which a translucent view's passes bind again after drawing elsewhere.
    */
-  drawPanes(panes: PaneView[], width: number, height: number, time = 0, dpr = 1): void {
+  drawPanes(panes: PaneView[], width: number, height: number, time = 0, dpr = 1, target: WebGLFramebuffer | null = null): void {
     const gl = this.gl;
+    this.target = { fb: target, width, height };
     const bg = panes[0].settings.bg;
     gl.disable(gl.SCISSOR_TEST);
     gl.viewport(0, 0, width, height);
@@ -397,16 +407,19 @@ export class Renderer {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     this.autoCulled = 0;
     if (!this.buffers) return;
-    const many = panes.length > 1;
-    if (many) gl.enable(gl.SCISSOR_TEST);
+    // (the scissor keeps a pane's clears and full-pane passes, see drawPeeled, to its rectangle)
+    gl.enable(gl.SCISSOR_TEST);
     for (const p of panes) {
       gl.viewport(p.x, p.y, p.w, p.h);
-      if (many) gl.scissor(p.x, p.y, p.w, p.h);
+      gl.scissor(p.x, p.y, p.w, p.h);
       this.drawView(p.settings, p.matrices, eyeRayMatrix(p.matrices, p.x, p.y, p.w, p.h), p.w, p.h, time, dpr);
     }
     gl.disable(gl.SCISSOR_TEST);
     gl.bindVertexArray(null);
   }
+
+  /** The framebuffer drawPanes draws into, and its size. */
+  private target: { fb: WebGLFramebuffer | null; width: number; height: number } = { fb: null, width: 1, height: 1 };
 
   /** Panes of the last frame drawn with the faces turned away culled for speed (see autoCull). */
   autoCulled = 0;
@@ -443,9 +456,9 @@ export class Renderer {
     }
     if (wire !== 'only') this.drawLayers(s, m, eyeRay, time, dpr);
     else if (!s.backedges) {
-      // hidden-line removal: the surface in the depth buffer only
+      // hidden-line removal: the surface in the depth buffer only (opaque: no colour shows)
       gl.colorMask(false, false, false, false);
-      this.drawSurface({ ...s, wire: 'off' }, m, eyeRay, time, dpr);
+      this.drawSurface({ ...s, wire: 'off', alpha: false }, m, eyeRay, time, dpr);
       gl.colorMask(true, true, true, true);
     }
     gl.disable(gl.POLYGON_OFFSET_FILL);
@@ -466,31 +479,80 @@ export class Renderer {
   }
 
   /**
-   * The surface: opaque, one pass; translucent, its far side first, then its near side, each face
-   * blended over what is behind it (the two passes three.js makes of a transparent double-sided
-   * material). Exact for a convex mesh, and for any mesh where no ray meets more than one face of
-   * each side; elsewhere the nearest face of each side is blended, the others hidden. Which side is
-   * far is the winding's: for a mesh wound counter-clockwise seen from outside (a positive volume)
-   * the faces wound clockwise on the screen. With the lab's back-face culling on, the near side alone.
-   * The destination alpha is kept (1), so a saved PNG stays opaque.
+   * The surface: opaque, one pass; translucent, by depth peeling (Everitt, "Interactive
+   * Order-Independent Transparency", 2001): PEEL_LAYERS passes, each drawing the nearest surface
+   * behind the last one drawn (the shader discards what is not behind the depth the last pass
+   * stored), each such layer put under the layers in front of it, then all of them over the image.
+   * So every pixel blends its faces in depth order, front and back faces alike, up to PEEL_LAYERS of
+   * them (a convex mesh has two, the bunny up to about eight). The image's alpha is kept (1), so a
+   * saved PNG stays opaque. With the lab's back-face culling on, the faces turned towards the eye alone.
    */
   private drawLayers(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
+    if (this.translucent(s)) this.drawPeeled(s, m, eyeRay, time, dpr);
+    else this.drawSurface(s, m, eyeRay, time, dpr);
+  }
+
+  private drawPeeled(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
     const gl = this.gl;
-    if (!this.translucent(s)) {
-      this.drawSurface(s, m, eyeRay, time, dpr);
-      return;
-    }
-    const inward = this.mesh!.volumeSign < 0;
-    gl.enable(gl.BLEND);
-    gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ZERO, gl.ONE);
-    gl.enable(gl.CULL_FACE);
-    // (a point cloud has no sides: one pass)
-    if (!s.cull && this.buffers!.triangleCount > 0) {
-      gl.cullFace(inward ? gl.BACK : gl.FRONT);
-      this.drawSurface(s, m, eyeRay, time, dpr);
-    }
-    gl.cullFace(s.cull || !inward ? gl.BACK : gl.FRONT);
+    const { fb: target, width, height } = this.target;
+    if (this.peel && (this.peel.width !== width || this.peel.height !== height)) this.disposePeel();
+    const t = (this.peel ??= new PeelTargets(gl, width, height));
+    // "nothing peeled yet": a depth of 0 everywhere, against which every fragment is behind
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.layerFb[1]);
+    gl.clearDepth(0);
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    gl.clearDepth(1);
+    gl.activeTexture(gl.TEXTURE0 + PEEL_DEPTH_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, t.depth[1]);
+    gl.activeTexture(gl.TEXTURE0);
+    // the nearest surface's depth in the image, which the edges drawn after it are tested against
+    // (pushed back as the opaque surface is where the border's edges are drawn over it)
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+    gl.colorMask(false, false, false, false);
     this.drawSurface(s, m, eyeRay, time, dpr);
+    gl.colorMask(true, true, true, true);
+    gl.disable(gl.POLYGON_OFFSET_FILL); // (the layers compare depths they wrote themselves: none pushed)
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.accumFb);
+    gl.clearColor(0, 0, 0, 0);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    for (let i = 0; i < PEEL_LAYERS; i++) {
+      // the layer writes depth[i % 2] and is tested against the other, the last layer's
+      gl.bindFramebuffer(gl.FRAMEBUFFER, t.layerFb[i % 2]);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      gl.activeTexture(gl.TEXTURE0 + PEEL_DEPTH_UNIT);
+      gl.bindTexture(gl.TEXTURE_2D, t.depth[(i + 1) % 2]);
+      gl.activeTexture(gl.TEXTURE0);
+      this.drawSurface(s, m, eyeRay, time, dpr);
+      // under the layers before it: colour += (1 − alpha so far) · its alpha · its colour
+      gl.bindFramebuffer(gl.FRAMEBUFFER, t.accumFb);
+      this.composite(t.layer, true, gl.ONE_MINUS_DST_ALPHA, gl.ONE, gl.ONE_MINUS_DST_ALPHA, gl.ONE);
+    }
+    // all of them over the image: colour = layers + (1 − their alpha) · image; the image's alpha kept
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+    gl.disable(gl.DEPTH_TEST);
+    this.composite(t.accum, false, gl.ONE, gl.ONE_MINUS_SRC_ALPHA, gl.ZERO, gl.ONE);
+    gl.enable(gl.DEPTH_TEST);
+  }
+
+  /**
+   * One full-pane pass of the composite program: `image` (premultiplied by its alpha first, or
+   * already) blended into the framebuffer bound. Its triangle is front-facing, so the lab's
+   * back-face culling keeps it.
+   */
+  private composite(image: WebGLTexture, premultiply: boolean, srcRgb: number, dstRgb: number, srcA: number, dstA: number): void {
+    const gl = this.gl;
+    const p = this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});
+    gl.useProgram(p.program);
+    p.drawn = true;
+    gl.uniform1i(p.uniform('uLayer'), COMPOSITE_UNIT);
+    gl.uniform1i(p.uniform('uPremultiply'), premultiply ? 1 : 0);
+    gl.activeTexture(gl.TEXTURE0 + COMPOSITE_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, image);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindVertexArray(this.peel!.vao);
+    gl.enable(gl.BLEND);
+    gl.blendFuncSeparate(srcRgb, dstRgb, srcA, dstA);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.disable(gl.BLEND);
   }
 
@@ -501,6 +563,7 @@ export class Renderer {
     gl.useProgram(p.program);
     p.drawn = true;
     setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1, dpr);
+    if (this.translucent(s)) gl.uniform1i(p.uniform('uPeelDepth'), PEEL_DEPTH_UNIT);
     if (s.wire === 'overlay' && buffers.triangleCount > 0) {
       this.pull ??= new PullBuffers(gl, this.mesh!);
       this.pull.bind(s.colors);
@@ -544,7 +607,7 @@ export class Renderer {
     if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
     const { fb, color, depth } = colorDepthTarget(gl, width, height);
     try {
-      this.drawPanes(panes, width, height, time, dpr);
+      this.drawPanes(panes, width, height, time, dpr, fb);
       return this.readPixels(width, height);
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -576,7 +639,7 @@ export class Renderer {
   /** After webglcontextrestored: every GPU object is rebuilt from the kept mesh data and sources. */
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
-    this.back = null; // its objects and the fences went with the old context
+    this.back = this.peel = null; // their objects and the fences went with the old context
     for (const f of FENCES) this[f] = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
@@ -585,6 +648,11 @@ export class Renderer {
       this.setMesh(mesh);
       this.uploadStep();
     }
+  }
+
+  private disposePeel(): void {
+    this.peel?.dispose();
+    this.peel = null;
   }
 
   private disposeWire(): void {
@@ -601,6 +669,7 @@ export class Renderer {
     this.dropReservedBuffers();
     this.disposeWire();
     this.disposeBack();
+    this.disposePeel();
     for (const f of FENCES) this.cancelSync(f);
     this.cache.dispose();
     this.mesh = null;

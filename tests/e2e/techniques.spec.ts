@@ -562,6 +562,59 @@ test("transparency (alpha=1): the near faces blended over the far ones over the 
   expect(differ).toBeGreaterThan(0.3 * list.length);
 });
 
+/** A cube of half-size h about the origin, as COFF face lines with one RGBA colour, wound counter-clockwise seen from outside. */
+function cubeFaces(h: number, first: number, rgba: string): { vertices: string[]; faces: string[] } {
+  const vertices: string[] = [];
+  for (let i = 0; i < 8; i++) vertices.push(`${i & 1 ? h : -h} ${i & 2 ? h : -h} ${i & 4 ? h : -h}`);
+  const quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+  return { vertices, faces: quads.map((q) => `4 ${q.map((k) => k + first).join(' ')} ${rgba}`) };
+}
+
+test('transparency with many layers (a translucent cube inside another): every face along a ray blended in depth order, as the CPU reference blends them', async ({ page }) => {
+  // A ray through the middle meets four faces (the outer cube's near face, the inner cube's two, the
+  // outer's far face); through a corner, more. Drawing the near side over the far side gets only
+  // two of them; depth peeling blends them all, nearest last.
+  const outer = cubeFaces(1, 0, '0.9 0.3 0.2 0.45');
+  const inner = cubeFaces(0.45, 8, '0.2 0.5 1 0.6');
+  const text = ['OFF', '16 12 0', ...outer.vertices, ...inner.vertices, ...outer.faces, ...inner.faces].join('\n') + '\n';
+  const mesh = prepareMesh(parseOff(new TextEncoder().encode(text)));
+  const bg: V3 = [0.2, 0.3, 0.5];
+  await openApp(page, `model=cube&${BASE}&colors=file&twoside=1&bg=334d80&cam=35,25,3.4&alpha=1`);
+  await page.evaluate(async (source) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new TextEncoder().encode(source).buffer, 'nested-cubes.off');
+    await v.ready();
+  }, text);
+  const g = await grab(page);
+  const { scene, rc, mat } = setup(g, mesh);
+  type Hit = ReturnType<typeof rc.castAll>[number];
+  const alphaOf = (hit: Hit) => mesh.fileColors![corners(scene, hit)[0] * 4 + 3] / 255;
+  const lit = (hit: Hit) => phong(mat, twoSided(interpolatedNormal(rc, scene, hit), seenFromBehind(rc, scene, hit)), scene.lightDir, hit.worldPos, scene.cameraPos, interpolatedColor(mesh.fileColors!, scene, hit));
+  // pixels whose four neighbours' rays meet as many faces (none on a silhouette of the inner cube)
+  const list = samples(rc, g, 4).filter((s) => {
+    const n = rc.castAll(s.x, s.y).length;
+    return [[1, 0], [-1, 0], [0, 1], [0, -1]].every(([dx, dy]) => rc.castAll(s.x + dx, s.y + dy).length === n);
+  });
+  const layers = new Map<number, number>();
+  const w = worst(g, list, (s) => {
+    const hits = rc.castAll(s.x, s.y);
+    layers.set(hits.length, (layers.get(hits.length) ?? 0) + 1);
+    // farthest first, each face over what lies behind it
+    let c: number[] = bg;
+    for (const h of [...hits].reverse()) {
+      const a = alphaOf(h);
+      c = lit(h).map((v, i) => a * Math.min(1, v) + (1 - a) * c[i]);
+    }
+    return c as V3;
+  });
+  // both kinds of ray are in the sample: through the outer cube alone (2 faces), and through both (4)
+  expect(layers.get(2) ?? 0).toBeGreaterThan(200);
+  expect(layers.get(4) ?? 0).toBeGreaterThan(200);
+  // each layer is kept in 8 bits a channel, then put under those before it in 8 bits (four
+  // roundings where the CPU makes one; with only two layers blended the worst pixel is off by 19)
+  expect(w.max, w.at).toBeLessThanOrEqual(3);
+});
+
 test('a face wound against its neighbours (Geomview\'s unitcube): the panel counts the edges between them and names what lights both', async ({ page }) => {
   await openApp(page, 'model=cube');
   const file = readFileSync(new URL('../../../shared/off/corpus/geomview_unitcube_trailing_comments.off', import.meta.url));
