@@ -1,5 +1,6 @@
 import { defaultSettings, parseHash, toHash, type Settings } from './settings';
 import { defineShadingViewer, type ShadingViewerElement } from './element';
+import { chooseDrop } from './ui/drop';
 
 /**
  * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless
@@ -49,8 +50,15 @@ function start(fromHash: Partial<Settings>): void {
   app.addEventListener('drop', (e) => {
     e.preventDefault();
     app.classList.remove('sl-drop');
-    const f = e.dataTransfer?.files[0];
-    if (f) void viewer.load(f);
+    const d = e.dataTransfer;
+    if (!d) return;
+    const files = [...d.files];
+    const choice = chooseDrop(files.map((f) => f.name), d.getData('text/uri-list'), d.getData('text/plain'));
+    if (choice && 'url' in choice) viewer.set({ model: choice.url });
+    else if (choice) {
+      if (choice.of > 1) console.info(`Shading Lab: ${choice.of} files dropped, showing ${files[choice.file].name}`);
+      void viewer.load(files[choice.file]);
+    }
   });
 
   // the benchmark's "first frame after navigation": the first frame that shows a model

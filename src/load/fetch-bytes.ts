@@ -6,6 +6,19 @@ import { ChunkAssembler } from './worker-protocol';
  */
 export type OnProgress = (loaded: number, total: number, received: Uint8Array) => void;
 
+/** Why a fetch from another site fails where the browser does not say (it tells a page no more than "Failed to fetch"). */
+const CROSS_ORIGIN_HINT =
+  ': the server is unreachable, or it does not let other sites read its files (no Access-Control-Allow-Origin header); save the file and open it here instead';
+
+/** Whether `url` is on another origin than the page (or worker) fetching it. */
+function crossOrigin(url: string): boolean {
+  try {
+    return new URL(url, self.location.href).origin !== self.location.origin;
+  } catch {
+    return false;
+  }
+}
+
 /**
  * A model's bytes from a URL, with progress; used by the worker and, where there is none (the
  * one-file library build), by the page. Failures throw an Error whose message says what went wrong
@@ -17,7 +30,7 @@ export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?:
     res = await fetch(url, { signal });
   } catch (e) {
     if (signal?.aborted) throw new Error('loading cancelled');
-    throw new Error(`could not fetch ${url} (${(e as Error).message})`);
+    throw new Error(`could not fetch ${url} (${(e as Error).message}${crossOrigin(url) ? CROSS_ORIGIN_HINT : ''})`);
   }
   if (!res.ok) throw new Error(`could not fetch ${url} (HTTP ${res.status})`);
   // dev servers and SPA hosts answer a missing file with their index page

@@ -1,7 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { readFileSync, statSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-import { grab, openApp } from './helpers';
+import { bundledMesh, grab, openApp } from './helpers';
 import { BINARY_HEAD, binaryFile, mutate, rng } from '../reference/mutate';
 import { parseOff } from '../../src/off/parse-off';
 import { OffParseError } from '../../src/off/off-error';
@@ -77,6 +77,44 @@ test('a missing model URL is an error in the page, and the previous mesh stays',
   await expect(page.locator('.sl-message')).toContainText('no-such-model: could not fetch');
   await page.waitForFunction(() => (window as any).shadingLab.viewer.settings.model === 'cube');
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
+});
+
+test('a model URL on another site that cannot be read: the error says why that may be and what to do, and the previous mesh stays', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  // nothing answers there: the browser says no more than "Failed to fetch", as it does for a
+  // server that sends no Access-Control-Allow-Origin header
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'http://127.0.0.1:9/model.off' }));
+  await expect(page.locator('.sl-message')).toContainText('could not fetch http://127.0.0.1:9/model.off');
+  await expect(page.locator('.sl-message')).toContainText('it does not let other sites read its files (no Access-Control-Allow-Origin header); save the file and open it here instead');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
+});
+
+test('a link to a model dragged from another page loads that URL; of several files dropped, the OFF file loads', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const url = new URL('models/sphere-low.off', page.url()).href;
+  const drop = (make: string, arg: string) => page.evaluateHandle(([make, arg]) => {
+    const d = new DataTransfer();
+    if (make === 'link') {
+      d.setData('text/uri-list', `# a comment line\r\n${arg}\r\n`);
+      d.setData('text/plain', arg);
+    } else {
+      d.items.add(new File(['some notes'], 'notes.txt'));
+      d.items.add(new File([arg], 'quad.OFF'));
+    }
+    return d;
+  }, [make, arg]);
+  await page.dispatchEvent('#app', 'drop', { dataTransfer: await drop('link', url) });
+  await page.waitForFunction((u) => (window as any).shadingLab.viewer.settings.model === u && (window as any).shadingLab.viewer.stats.name === u, url);
+  const sphere = bundledMesh('sphere-low');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.triangles)).toBe(sphere.indices.length / 3);
+  await page.dispatchEvent('#app', 'drop', { dataTransfer: await drop('files', 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n') });
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'quad.OFF');
+  // text that is not a link does nothing
+  const before = await page.evaluate(() => (window as any).shadingLab.viewer.frame);
+  const words = await page.evaluateHandle(() => { const d = new DataTransfer(); d.setData('text/plain', 'a sentence, not a link'); return d; });
+  await page.dispatchEvent('#app', 'drop', { dataTransfer: words });
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('quad.OFF');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.frame)).toBe(before);
 });
 
 test('a link cut inside a %-escape opens with the rest of its settings', async ({ page }) => {
