@@ -12,6 +12,7 @@ uniform vec2 uViewport; // device pixels
 uniform float uWidth;   // device pixels
 
 #include "lib/data-texel.glsl"
+#include "lib/screen-line.glsl"
 
 vec3 fetchPosition(uint i) {
   return texelFetch(uPositions, dataTexel(int(i)), 0).xyz;
@@ -19,20 +20,8 @@ vec3 fetchPosition(uint i) {
 
 void main() {
   int edge = gl_VertexID / 6;
-  // two triangles over four corners: 0 = (a, left), 1 = (a, right), 2 = (b, left), 3 = (b, right)
-  int ids[6] = int[6](0, 1, 2, 2, 1, 3);
-  int c = ids[gl_VertexID - edge * 6];
   uvec2 ab = texelFetch(uEdges, dataTexel(edge), 0).rg;
   vec4 pa = uViewProj * uModel * vec4(fetchPosition(ab.x), 1.0);
   vec4 pb = uViewProj * uModel * vec4(fetchPosition(ab.y), 1.0);
-  vec2 sa = pa.xy / pa.w * uViewport * 0.5;
-  vec2 sb = pb.xy / pb.w * uViewport * 0.5;
-  vec2 d = sb - sa;
-  vec2 dir = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);
-  vec2 across = vec2(-dir.y, dir.x);
-  vec4 p = c < 2 ? pa : pb;
-  // half a width to each side, and half a width past each end so that edges meet at the corners
-  vec2 offset = (across * ((c % 2 == 0) ? -1.0 : 1.0) + dir * (c < 2 ? -1.0 : 1.0)) * (uWidth * 0.5);
-  p.xy += offset / (uViewport * 0.5) * p.w;
-  gl_Position = p;
+  gl_Position = lineCorner(pa, pb, lineQuadCorner(gl_VertexID - edge * 6), uViewport, uWidth);
 }

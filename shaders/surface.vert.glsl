@@ -9,8 +9,6 @@ uniform mat4 uModel;
 uniform mat4 uViewProj;
 uniform mat3 uNormalMatrix; // inverse-transpose of the model matrix: normals stay normal under non-uniform scale (NORMAL_MATRIX)
 uniform float uPointSize;
-uniform float uTime;        // seconds (a setting, so tests can fix it)
-uniform vec3 uWave;         // amplitude (model radii), speed (cycles per second), model radius
 
 #if NEEDS_WORLD_POS
 out vec3 vWorldPos;
@@ -35,6 +33,9 @@ out vec3 vBary;
 flat out uint vSides;
 #endif
 
+#if ANIMATE
+#include "lib/wave.glsl"
+#endif
 #if VERTEX_LIGHTING
 #include "lib/lighting.glsl"
 #endif
@@ -48,9 +49,7 @@ void main() {
 #endif
   vec3 position = aPosition;
 #if ANIMATE
-  // a travelling wave along the normal; the normals are left as they are (an approximation)
-  float phase = 6.2831853 * (uWave.y * uTime + 2.0 * position.y / uWave.z);
-  position += normalize(aNormal) * (uWave.x * uWave.z * sin(phase));
+  position = waved(position, aNormal);
 #endif
   vec4 world = uModel * vec4(position, 1.0);
 #if NORMAL_MATRIX

@@ -53,6 +53,8 @@ export interface Settings {
   scale: [number, number, number];
   /** `naive` uses the model matrix for normals: the artefact the lab warns about. */
   normals: 'correct' | 'naive';
+  /** The vertex normals drawn as short lines, turned by the normal matrix `normals` says (a hedgehog). */
+  normallines: boolean;
   colors: ColorSource;
   /**
    * Transparency: the alpha of the file's colours (OFF's RGBA) blends each face over what lies
@@ -171,6 +173,7 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   cam: tuple(3, [-3600, -89, 1.05], [3600, 89, 50]) as unknown as Field<[number, number, number]>,
   scale: tuple(3, [0.05, 0.05, 0.05], [20, 20, 20]) as unknown as Field<[number, number, number]>,
   normals: oneOf('correct', 'naive'),
+  normallines: bool,
   colors: oneOf('none', 'file', 'noise', 'normal'),
   alpha: bool,
   wire: oneOf('off', 'overlay', 'only'),
@@ -211,6 +214,7 @@ export function defaultSettings(): Settings {
     cam: [0, 0, 3],
     scale: [1, 1, 1],
     normals: 'correct',
+    normallines: false,
     colors: 'file',
     alpha: false,
     wire: 'off',

@@ -1,6 +1,7 @@
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { Settings } from '../settings';
 import { lightDirection } from '../settings';
+import { NORMAL_LINE_MAX } from '../shading/normal-lines';
 
 /** Everything a frame needs from the settings and the mesh bounds: matrices and vectors, world space. */
 export interface FrameMatrices {
@@ -21,18 +22,28 @@ export const FOVY_DEGREES = 45;
  * Whether the whole model lies beyond the near plane (see frameMatrices): the eye is then outside
  * its bounding sphere, and the near plane cuts nothing of it open.
  */
-export function modelBeyondNearPlane(s: Pick<Settings, 'cam' | 'scale'>): boolean {
+export function modelBeyondNearPlane(s: ReachSettings & Pick<Settings, 'cam'>): boolean {
   const distance = s.cam[2];
-  const reach = modelReach(s.scale);
-  return clipPlanes(distance, reach).near < distance - reach;
+  return clipPlanes(distance, drawnReach(s)).near < distance - surfaceReach(s);
 }
 
-/** The farthest a point of the scaled model (in its unit sphere) is from the origin. */
-function modelReach(scale: readonly number[]): number {
-  return Math.max(scale[0], scale[1], scale[2]);
+type ReachSettings = Pick<Settings, 'scale'> & Partial<Pick<Settings, 'anim' | 'amp' | 'normallines'>>;
+
+/**
+ * The farthest a point of the surface is from the origin: the scaled model (in its unit sphere),
+ * pushed out by the animation's wave (`amp` radii along the normal, before the scale).
+ */
+function surfaceReach(s: ReachSettings): number {
+  const { scale } = s;
+  return Math.max(scale[0], scale[1], scale[2]) * (1 + (s.anim ? s.amp ?? 0 : 0));
 }
 
-/** Near and far planes that keep the whole scaled model between them. */
+/** The farthest a point drawn is: the surface, and the tips of the normals drawn as lines (world units). */
+function drawnReach(s: ReachSettings): number {
+  return surfaceReach(s) + (s.normallines ? NORMAL_LINE_MAX : 0);
+}
+
+/** Near and far planes that keep everything within `reach` of the origin between them. */
 function clipPlanes(distance: number, reach: number): { near: number; far: number } {
   return { near: Math.max(distance - reach * 1.01, distance * 0.01), far: distance + reach * 1.01 };
 }
@@ -42,7 +53,7 @@ function clipPlanes(distance: number, reach: number): { near: number; far: numbe
  * View: an orbit camera at `distance` radii, on +Z at yaw = pitch = 0, looking at the origin.
  */
 export function frameMatrices(
-  s: Pick<Settings, 'cam' | 'scale' | 'light' | 'normals' | 'headlight'>,
+  s: Pick<Settings, 'cam' | 'light' | 'normals' | 'headlight'> & ReachSettings,
   bounds: { center: ArrayLike<number>; radius: number },
   aspect: number,
 ): FrameMatrices {
@@ -56,8 +67,8 @@ export function frameMatrices(
   const p = (pitch * Math.PI) / 180;
   const eye = vec3.fromValues(distance * Math.cos(p) * Math.sin(y), distance * Math.sin(p), distance * Math.cos(p) * Math.cos(y));
   const view = mat4.lookAt(mat4.create(), eye, [0, 0, 0], [0, 1, 0]);
-  // the scaled model may reach max(scale) from the origin: keep it between the clip planes
-  const { near, far } = clipPlanes(distance, modelReach(s.scale));
+  // keep all that is drawn between the clip planes (see drawnReach)
+  const { near, far } = clipPlanes(distance, drawnReach(s));
   // 45° across the shorter side, so a portrait phone sees the whole model too
   const half = (FOVY_DEGREES * Math.PI) / 360;
   const fovy = aspect >= 1 ? 2 * half : 2 * Math.atan(Math.tan(half) / aspect);

@@ -4,11 +4,13 @@ import type { MeshData, MeshSizes } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants, blendsAlpha } from '../shading/variants';
 import { autoCullSide } from '../shading/auto-cull';
+import { NORMAL_LINE_COLOR, normalLineLength } from '../shading/normal-lines';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { EdgeBuffers } from './edge-buffers';
 import { PullBuffers, PULL_UNITS } from './pull-buffers';
 import { COMPOSITE_UNIT, PEEL_DEPTH_UNIT, PeelTargets } from './peel-targets';
+import { NormalLineBuffers } from './normal-lines';
 import { ProgramCache } from './program-cache';
 import type { Program } from './program';
 
@@ -48,6 +50,7 @@ export class Renderer {
   private boundary: EdgeBuffers | null = null;
   private pull: PullBuffers | null = null;
   private peel: PeelTargets | null = null;
+  private normalLines: NormalLineBuffers | null = null;
   private mesh: MeshData | null = null;
   private readonly sources: Record<string, string>;
 
@@ -157,7 +160,8 @@ export class Renderer {
     for (const d of all) this.cache.get(VERT, FRAG, d);
     this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
     this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});
-    return all.length + 2;
+    for (const ANIMATE of [0, 1] as const) this.cache.get(NORMALS_VERT, 'edge.frag.glsl', { ANIMATE });
+    return all.length + 4;
   }
 
   /**
@@ -193,6 +197,7 @@ export class Renderer {
         programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', {}));
       }
       if (this.translucent(p.settings)) programs.push(this.cache.prepare('composite.vert.glsl', 'composite.frag.glsl', {}));
+      if (p.settings.normallines) programs.push(this.cache.prepare(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(p.settings)));
     }
     // Asking the driver anything waits for every command before the question. So new compiles get
     // a fence (as do new buffers and uploads, see reserveBuffers and uploadStep), and only once the
@@ -269,7 +274,10 @@ export class Renderer {
     if (!b) return 0;
     let cost = 0;
     // (a translucent view draws its surface once for the depth and once a layer, see drawPeeled)
-    for (const p of panes) cost += b.triangleCount * (this.translucent(p.settings) ? PEEL_LAYERS + 1 : 1) + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
+    for (const p of panes) {
+      cost += b.triangleCount * (this.translucent(p.settings) ? PEEL_LAYERS + 1 : 1) + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
+      if (p.settings.normallines) cost += 2 * b.vertexCount;
+    }
     return cost;
   }
 
@@ -466,6 +474,32 @@ export class Renderer {
       if (wire === 'only' && s.backedges) gl.disable(gl.DEPTH_TEST);
       this.drawEdges(s, m, width, height, dpr, quads);
     }
+    // over the surface, hidden by it where it is in front (with the back edges, like them, not)
+    if (s.normallines) this.drawNormalLines(s, m, width, height, time, dpr);
+  }
+
+  /** The vertex normals as lines (shaders/normals.vert.glsl), built on first use. */
+  private drawNormalLines(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): void {
+    const gl = this.gl;
+    const mesh = this.mesh!;
+    const lines = (this.normalLines ??= new NormalLineBuffers(gl, mesh.positions, mesh.normals));
+    const p = this.cache.get(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(s));
+    gl.useProgram(p.program);
+    p.drawn = true;
+    gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
+    gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
+    gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
+    gl.uniform2f(p.uniform('uViewport'), width, height);
+    gl.uniform1f(p.uniform('uWidth'), NORMAL_LINE_CSS_PX * dpr);
+    gl.uniform1f(p.uniform('uLength'), normalLineLength(mesh.stats.vertices));
+    gl.uniform3fv(p.uniform('uEdgeColor'), NORMAL_LINE_COLOR);
+    gl.uniform1f(p.uniform('uTime'), time);
+    gl.uniform3f(p.uniform('uWave'), s.amp, s.speed, mesh.radius);
+    gl.uniform1i(p.uniform('uPositions'), 0);
+    gl.uniform1i(p.uniform('uNormals'), 1);
+    lines.bind();
+    gl.disable(gl.CULL_FACE);
+    gl.drawArrays(gl.TRIANGLES, 0, 6 * lines.count);
   }
 
   /** Whether the mesh's colours have an alpha below 1. */
@@ -643,7 +677,7 @@ export class Renderer {
     for (const f of FENCES) this[f] = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
-    this.edges = this.boundary = this.pull = null; // their GL objects went with the old context
+    this.edges = this.boundary = this.pull = this.normalLines = null; // their GL objects went with the old context
     if (mesh) {
       this.setMesh(mesh);
       this.uploadStep();
@@ -659,7 +693,8 @@ export class Renderer {
     this.edges?.dispose();
     this.boundary?.dispose();
     this.pull?.dispose();
-    this.edges = this.boundary = this.pull = null;
+    this.normalLines?.dispose();
+    this.edges = this.boundary = this.pull = this.normalLines = null;
   }
 
   dispose(): void {
@@ -705,6 +740,14 @@ export function edgeColor(s: Settings): [number, number, number] {
 const TERMS: Record<Settings['term'], [number, number, number]> = {
   total: [1, 1, 1], ambient: [1, 0, 0], diffuse: [0, 1, 0], specular: [0, 0, 1],
 };
+
+const NORMALS_VERT = 'normals.vert.glsl';
+/** The vertex normals drawn as lines: their width, in CSS pixels (colour and length: src/shading/normal-lines.ts). */
+const NORMAL_LINE_CSS_PX = 1.5;
+
+function normalLineDefines(s: Settings): Defines {
+  return { ANIMATE: s.anim ? 1 : 0 };
+}
 
 /** How wide a point cloud's points are drawn, in CSS pixels. */
 const POINT_CSS_PX = 3;

@@ -65,6 +65,7 @@ const GROUPS: [string, Control[]][] = [
     { key: 'scale', part: 1, label: 'scale y', type: 'vector', min: 0.25, max: 3, step: 0.05 },
     { key: 'scale', part: 2, label: 'scale z', type: 'vector', min: 0.25, max: 3, step: 0.05 },
     { key: 'normals', label: 'Normal matrix', type: 'select', options: [['correct', 'inverse-transpose (correct)'], ['naive', 'model matrix (naive)']] },
+    { key: 'normallines', label: 'Normals as lines', type: 'checkbox' },
     { key: 'bg', label: 'Background', type: 'color' },
   ]],
 ];

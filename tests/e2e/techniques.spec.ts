@@ -3,10 +3,11 @@ import { readFileSync } from 'node:fs';
 import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
 import { meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import {
-  corners, faceNormal, gouraudShadingAt, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
+  corners, cross, dot, faceNormal, gouraudShadingAt, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
   toByte, twoSided, type V3,
 } from '../reference/cpu-phong';
 import { parseOff } from '../../src/off/parse-off';
+import { NORMAL_LINE_COLOR, normalLineLength } from '../../src/shading/normal-lines';
 
 const set = (page: Page, partial: object) => page.evaluate((p) => (window as any).shadingLab.viewer.set(p), partial);
 
@@ -613,6 +614,61 @@ test('transparency with many layers (a translucent cube inside another): every f
   // each layer is kept in 8 bits a channel, then put under those before it in 8 bits (four
   // roundings where the CPU makes one; with only two layers blended the worst pixel is off by 19)
   expect(w.max, w.at).toBeLessThanOrEqual(3);
+});
+
+test('the vertex normals as lines: each from its vertex along the normal the chosen normal matrix gives it, as the CPU computes them, under a non-uniform scale', async ({ page }) => {
+  // A squashed, stretched sphere: the inverse-transpose keeps the normals normal to it, the model
+  // matrix itself leans them over (the lab's artefact). Each render must draw its own matrix's lines
+  // and not the other's: the points 85% along each line, projected on the CPU, are line-coloured.
+  const mesh = bundledMesh('sphere');
+  const lineRgb = NORMAL_LINE_COLOR.map(toByte);
+  const renders: Record<string, Grab> = {};
+  for (const normals of ['correct', 'naive'] as const) {
+    await openApp(page, `model=sphere&${BASE}&normallines=1&scale=1.8,0.5,1&cam=25,20,3.4&normals=${normals}`);
+    renders[normals] = await grab(page);
+  }
+  const g = renders.correct;
+  const M = g.m.model;
+  const col = (k: number): V3 => [M[4 * k], M[4 * k + 1], M[4 * k + 2]]; // the 3x3 part's columns
+  const [a, b, c] = [col(0), col(1), col(2)];
+  // the inverse-transpose up to a factor (its determinant): columns b×c, c×a, a×b
+  const cof = [cross(b, c), cross(c, a), cross(a, b)];
+  const length = normalLineLength(mesh.stats.vertices);
+  const project = (p: V3): [number, number] => {
+    const v = g.m.viewProj;
+    const x = v[0] * p[0] + v[4] * p[1] + v[8] * p[2] + v[12], y = v[1] * p[0] + v[5] * p[1] + v[9] * p[2] + v[13], w = v[3] * p[0] + v[7] * p[1] + v[11] * p[2] + v[15];
+    return [((x / w + 1) / 2) * g.width, ((y / w + 1) / 2) * g.height];
+  };
+  const onLine = (r: Grab, [x, y]: [number, number]) => pixel(r, Math.floor(x), Math.floor(y)).every((v, i) => Math.abs(v - lineRgb[i]) <= 1);
+  const probes: { correct: [number, number]; naive: [number, number] }[] = [];
+  for (let i = 0; i < mesh.positions.length / 3; i++) {
+    const p: V3 = [mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]];
+    const base: V3 = [0, 1, 2].map((r) => M[r] * p[0] + M[4 + r] * p[1] + M[8 + r] * p[2] + M[12 + r]) as V3;
+    const n: V3 = [mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]];
+    const dirs = {
+      correct: normalize([0, 1, 2].map((r) => cof[0][r] * n[0] + cof[1][r] * n[1] + cof[2][r] * n[2]) as V3),
+      naive: normalize([0, 1, 2].map((r) => a[r] * n[0] + b[r] * n[1] + c[r] * n[2]) as V3),
+    };
+    const along = (d: V3, t: number) => project([0, 1, 2].map((r) => base[r] + t * length * d[r]) as V3);
+    const toEye = normalize([0, 1, 2].map((r) => g.m.cameraPos[r] - base[r]) as V3);
+    // turned towards the eye, so that nothing of the convex surface hides its line
+    if (dot(dirs.correct, toEye) < 0.05 || dot(dirs.naive, toEye) < 0.05) continue;
+    const probe = { correct: along(dirs.correct, 0.85), naive: along(dirs.naive, 0.85) };
+    if (Math.hypot(probe.correct[0] - probe.naive[0], probe.correct[1] - probe.naive[1]) < 3) continue; // where the two lines are apart
+    if (![probe.correct, probe.naive].every(([x, y]) => x > 1 && y > 1 && x < g.width - 1 && y < g.height - 1)) continue;
+    probes.push(probe);
+  }
+  expect(probes.length).toBeGreaterThan(200);
+  for (const [mine, other] of [['correct', 'naive'], ['naive', 'correct']] as const) {
+    const r = renders[mine];
+    // every line this matrix gives is drawn where the CPU puts it, 85% along it
+    const found = probes.filter((q) => onLine(r, q[mine])).length;
+    expect(found, `${mine}: its own lines`).toBeGreaterThanOrEqual(0.97 * probes.length);
+    // where the other matrix would put its lines, this render has lines only by chance, where one
+    // of its own crosses (the lines do not cover the image: a render of the wrong matrix fails above)
+    const chance = probes.filter((q) => onLine(r, q[other])).length;
+    expect(chance, `${mine}: the other matrix's lines`).toBeLessThanOrEqual(0.6 * probes.length);
+  }
 });
 
 test('a face wound against its neighbours (Geomview\'s unitcube): the panel counts the edges between them and names what lights both', async ({ page }) => {

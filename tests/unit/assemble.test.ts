@@ -92,7 +92,7 @@ describe('data textures and the overlay corner words', () => {
     expect(m).not.toBeNull();
     expect(1 << Number(m![1])).toBe(DATA_TEX_WIDTH);
     // every shader that fetches by index goes through dataTexel, not a division of its own
-    for (const file of ['lib/pull.glsl', 'edge.vert.glsl']) {
+    for (const file of ['lib/pull.glsl', 'edge.vert.glsl', 'normals.vert.glsl']) {
       expect(SHADER_SOURCES[file]).toContain('#include "lib/data-texel.glsl"');
       expect(SHADER_SOURCES[file]).not.toMatch(/size\.x|textureSize\([^)]*\)\.x/);
     }

@@ -55,3 +55,32 @@ describe('the normal matrix under a uniform scale', () => {
     }
   }
 });
+
+describe('clip planes', () => {
+  // (for a camera outside it) the farthest a drawn point can be from the origin, by the settings' meaning: the unit sphere
+  // scaled, the wave's crest amp radii beyond it (before the scale), the normals' tips beyond that
+  const cases = [
+    { anim: false, amp: 0.05, normallines: false, scale: [1, 1, 1], cam: [0, 0, 3] },
+    { anim: true, amp: 0.05, normallines: false, scale: [1, 1, 1], cam: [0, 0, 3] }, // the defaults, animated
+    { anim: true, amp: 0.5, normallines: true, scale: [1.5, 0.5, 1], cam: [30, 40, 3] },
+    { anim: false, amp: 0.2, normallines: true, scale: [0.5, 0.5, 0.5], cam: [-90, 10, 1.2] },
+  ] as const;
+  for (const c of cases) {
+    it(`keep every drawn point between them: ${JSON.stringify(c)}`, () => {
+      const s = { ...defaultSettings(), ...c, scale: [...c.scale] as [number, number, number], cam: [...c.cam] as [number, number, number] };
+      const m = frameMatrices(s, { center: [0, 0, 0], radius: 1 }, 4 / 3);
+      const r = Math.max(...c.scale) * (1 + (c.anim ? c.amp : 0)) + (c.normallines ? 0.15 : 0);
+      let nearest = Infinity;
+      for (let i = 0; i <= 36; i++)
+        for (let j = 0; j < 72; j++) {
+          const th = (Math.PI * i) / 36, ph = (2 * Math.PI * j) / 72;
+          const p = vec4.transformMat4(vec4.create(), [r * Math.sin(th) * Math.cos(ph), r * Math.cos(th), r * Math.sin(th) * Math.sin(ph), 1], m.viewProj);
+          expect(p[2], `(${th}, ${ph})`).toBeGreaterThan(-p[3]);
+          expect(p[2]).toBeLessThan(p[3]);
+          nearest = Math.min(nearest, (p[2] / p[3] + 1) / 2);
+        }
+      // and not much more: the near plane is close to the nearest point (depth precision)
+      expect(nearest).toBeLessThan(0.05);
+    });
+  }
+});
