@@ -44,7 +44,7 @@ export class ReservedBuffers {
 
 /**
  * The mesh on the GPU: one VAO over positions, normals and the colour streams and a triangle index
- * buffer (the wireframe has its own, EdgeBuffers). Switching the colour source only re-points
+ * buffer (the wireframe has its own, FetchBuffers). Switching the colour source only re-points
  * attribute 2; the noise colours are uploaded the first time they are shown, then kept.
  */
 export class MeshBuffers {

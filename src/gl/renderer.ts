@@ -7,10 +7,9 @@ import { autoCullSide } from '../shading/auto-cull';
 import { NORMAL_LINE_COLOR, normalLineLength } from '../shading/normal-lines';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
-import { EdgeBuffers } from './edge-buffers';
+import { FetchBuffers } from './fetch-buffers';
 import { PullBuffers, PULL_UNITS } from './pull-buffers';
 import { COMPOSITE_UNIT, PEEL_DEPTH_UNIT, PeelTargets } from './peel-targets';
-import { NormalLineBuffers } from './normal-lines';
 import { ProgramCache } from './program-cache';
 import type { Program } from './program';
 
@@ -46,11 +45,11 @@ export class Renderer {
   readonly gl: WebGL2RenderingContext;
   private cache: ProgramCache;
   private buffers: MeshBuffers | null = null;
-  private edges: EdgeBuffers | null = null;
-  private boundary: EdgeBuffers | null = null;
+  private edges: FetchBuffers | null = null;
+  private boundary: FetchBuffers | null = null;
   private pull: PullBuffers | null = null;
   private peel: PeelTargets | null = null;
-  private normalLines: NormalLineBuffers | null = null;
+  private normalLines: FetchBuffers | null = null;
   private mesh: MeshData | null = null;
   private readonly sources: Record<string, string>;
 
@@ -482,7 +481,7 @@ export class Renderer {
   private drawNormalLines(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): void {
     const gl = this.gl;
     const mesh = this.mesh!;
-    const lines = (this.normalLines ??= new NormalLineBuffers(gl, mesh.positions, mesh.normals));
+    const lines = (this.normalLines ??= FetchBuffers.normalLines(gl, mesh.positions, mesh.normals));
     const p = this.cache.get(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(s));
     gl.useProgram(p.program);
     p.drawn = true;
@@ -617,8 +616,8 @@ export class Renderer {
     const mesh = this.mesh!;
     // built on first use: a viewer that never shows the wireframe pays nothing
     const edges = which === 'all'
-      ? (this.edges ??= new EdgeBuffers(gl, mesh.positions, mesh.edges))
-      : (this.boundary ??= new EdgeBuffers(gl, mesh.positions, mesh.boundaryEdges));
+      ? (this.edges ??= FetchBuffers.edges(gl, mesh.positions, mesh.edges))
+      : (this.boundary ??= FetchBuffers.edges(gl, mesh.positions, mesh.boundaryEdges));
     const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
     gl.useProgram(p.program);
     p.drawn = true;

@@ -44,6 +44,15 @@ export async function openApp(page: Page, hash: string): Promise<void> {
   expect(errors).toEqual([]);
 }
 
+/** Loads an OFF file's text into the viewer, as bytes (as a dropped file is read), and waits for its frame. */
+export async function loadText(page: Page, source: string, name: string): Promise<void> {
+  await page.evaluate(async ([source, name]) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new TextEncoder().encode(source).buffer, name);
+    await v.ready();
+  }, [source, name] as const);
+}
+
 export interface Grab {
   width: number;
   height: number;

@@ -548,7 +548,7 @@ test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a w
 
 test('what is made on first use leaves the first frame that shows it as it is drawn again: the overlay\'s vertex textures, a colour source, the edge lists, the panes', async ({ page }) => {
   // each resource a state makes when it is first shown (src/gl: PullBuffers, its colour textures,
-  // the noise colours, EdgeBuffers; the layouts' panes), in a fresh page and after another state
+  // the noise colours, the edges' FetchBuffers; the layouts' panes), in a fresh page and after another state
   const states = [
     'model=cube-face-colors&cam=35,25,4&wire=overlay&colors=file',
     'model=sphere-colors&wire=overlay&colors=noise',

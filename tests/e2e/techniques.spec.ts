@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
+import { BASE, bundledMesh, grab, loadText, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
 import { meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import {
   corners, cross, dot, faceNormal, gouraudShadingAt, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
@@ -184,11 +184,7 @@ test('two-sided lighting (twoside=1): a face seen from behind is lit with its no
   for (const shading of ['phong', 'gouraud'] as const) {
     await openApp(page, `model=sphere&shading=${shading}&twoside=1&${BASE}`);
     const sphere = await grab(page);
-    await page.evaluate(async (source) => {
-      const v = (window as any).shadingLab.viewer;
-      await v.load(new TextEncoder().encode(source).buffer, 'sphere-reversed.off');
-      await v.ready();
-    }, reversed);
+    await loadText(page, reversed, 'sphere-reversed.off');
     const inside = await grab(page);
     // the panel says so, and what to do
     expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.insideOut)).toBe(true);
@@ -581,11 +577,7 @@ test('transparency with many layers (a translucent cube inside another): every f
   const mesh = prepareMesh(parseOff(new TextEncoder().encode(text)));
   const bg: V3 = [0.2, 0.3, 0.5];
   await openApp(page, `model=cube&${BASE}&colors=file&twoside=1&bg=334d80&cam=35,25,3.4&alpha=1`);
-  await page.evaluate(async (source) => {
-    const v = (window as any).shadingLab.viewer;
-    await v.load(new TextEncoder().encode(source).buffer, 'nested-cubes.off');
-    await v.ready();
-  }, text);
+  await loadText(page, text, 'nested-cubes.off');
   const g = await grab(page);
   const { scene, rc, mat } = setup(g, mesh);
   type Hit = ReturnType<typeof rc.castAll>[number];
