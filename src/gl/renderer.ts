@@ -272,9 +272,13 @@ export class Renderer {
     const b = this.buffers;
     if (!b) return 0;
     let cost = 0;
-    // (a translucent view draws its surface once for the depth and once a layer, see drawPeeled)
     for (const p of panes) {
-      cost += b.triangleCount * (this.translucent(p.settings) ? PEEL_LAYERS + 1 : 1) + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
+      // A translucent view draws its surface once for the depth and once a layer, and passes over
+      // its pixels twice a layer (see drawPeeled): in software, about 0.2 s at 1024x768 whatever
+      // the mesh, so such a frame is always deferred there.
+      const translucent = this.translucent(p.settings);
+      if (translucent && this.software) return Infinity;
+      cost += b.triangleCount * (translucent ? PEEL_LAYERS + 1 : 1) + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
       if (p.settings.normallines) cost += 2 * b.vertexCount;
     }
     return cost;

@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
-import { BASE, grab, interceptWorkers, openApp } from './helpers';
+import { readFileSync } from 'node:fs';
+import { BASE, grab, interceptWorkers, loadText, openApp } from './helpers';
 
 // Large frames are drawn offscreen and shown once a fence says the GPU is done (the page never
 // waits for a long draw); large files are fetched and parsed in the worker. These tests force the
@@ -72,6 +73,45 @@ test('in software, a frame that draws with a program for the first time is defer
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   expect(deferredFacet.equals(await shown(page))).toBe(true);
   expect(deferredFacet.equals(before)).toBe(false);
+});
+
+test('in software, a translucent frame (depth peeling: nine passes) is always deferred, and shows what a direct frame shows', async ({ page }) => {
+  const facecube = readFileSync(new URL('../../../shared/off/corpus/geomview_facecube_rgba_float.off', import.meta.url), 'latin1');
+  await openApp(page, `model=cube&${BASE}&colors=file&twoside=1&bg=334d80&cam=30,25,3.2`);
+  await loadText(page, facecube, 'facecube.off');
+  const paths = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const r = v.renderer;
+    const seen: string[] = [];
+    const deferred = r.drawDeferred.bind(r);
+    r.drawDeferred = (...a: unknown[]) => (seen.push('deferred'), deferred(...a));
+    const direct = v.render.bind(v);
+    v.render = () => (seen.push('direct'), direct());
+    const step = async (s: object) => {
+      seen.length = 0;
+      v.set(s);
+      await v.ready();
+      return seen.join(',');
+    };
+    return {
+      software: r.software,
+      opaque: await step({ light: [20, 25] }),
+      translucent: await step({ alpha: true }),
+      again: await step({ light: [25, 25] }), // its programs have drawn: deferred all the same
+      opaqueAgain: await step({ alpha: false }),
+    };
+  });
+  expect(paths).toEqual({ software: true, opaque: 'direct', translucent: 'deferred', again: 'deferred', opaqueAgain: 'direct' });
+  // the passes drawn into the offscreen image give the image drawn straight to the canvas
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ alpha: true }));
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  const deferredFrame = await shown(page);
+  await page.evaluate(() => (window as any).shadingLab.viewer.render());
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  expect(deferredFrame.equals(await shown(page))).toBe(true);
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ alpha: false }));
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  expect(deferredFrame.equals(await shown(page))).toBe(false); // (the screenshots tell the two apart)
 });
 
 test('a change made while a deferred frame is drawn is shown next, and ready waits for it', async ({ page }) => {
