@@ -1,10 +1,16 @@
-// The vertex normals as short lines (a "hedgehog"): vertex v's line starts at its position and runs
-// uLength world units along its normal turned by uNormalMatrix, the matrix the surface's normals go
-// through (the inverse-transpose, or with normals=naive the model matrix itself, whose lines lean
-// over under a non-uniform scale). Screen-space quads from gl_VertexID, as the edges are.
+// The normals as short lines (a "hedgehog"), uLength world units long. Vertex normals: vertex v's
+// line starts at its position and runs along its normal turned by uNormalMatrix, the matrix the
+// surface's normals go through (the inverse-transpose, or with normals=naive the model matrix
+// itself, whose lines lean over under a non-uniform scale). FACES (facet shading, whose normal is
+// the face's own): triangle t's line starts at its centre and runs along the cross product of its
+// sides in world space, the normal of its winding, which no normal matrix turns. Screen-space quads
+// from gl_VertexID, as the edges are.
 
 uniform highp sampler2D uPositions; // RGB32F: model-space position of vertex i at texel i
 uniform highp sampler2D uNormals;   // RGB32F: its unit normal
+#if FACES
+uniform highp usampler2D uTriangles; // RGB32UI: the three vertex indices of triangle t at texel t
+#endif
 uniform mat4 uModel;
 uniform mat4 uViewProj;
 uniform mat3 uNormalMatrix;
@@ -18,14 +24,26 @@ uniform float uLength;  // world units
 #include "lib/wave.glsl"
 #endif
 
-void main() {
-  int v = gl_VertexID / 6;
-  vec3 position = texelFetch(uPositions, dataTexel(v), 0).xyz;
-  vec3 normal = texelFetch(uNormals, dataTexel(v), 0).xyz;
+// vertex i in world space, where the surface draws it
+vec3 worldVertex(int i) {
+  vec3 position = texelFetch(uPositions, dataTexel(i), 0).xyz;
 #if ANIMATE
-  position = waved(position, normal); // where the surface's vertex is drawn
+  position = waved(position, texelFetch(uNormals, dataTexel(i), 0).xyz);
 #endif
-  vec4 base = uModel * vec4(position, 1.0);
-  vec3 tip = base.xyz + normalize(uNormalMatrix * normal) * uLength;
-  gl_Position = lineCorner(uViewProj * base, uViewProj * vec4(tip, 1.0), lineQuadCorner(gl_VertexID - v * 6), uViewport, uWidth);
+  return (uModel * vec4(position, 1.0)).xyz;
+}
+
+void main() {
+  int item = gl_VertexID / 6;
+#if FACES
+  uvec3 t = texelFetch(uTriangles, dataTexel(item), 0).xyz;
+  vec3 a = worldVertex(int(t.x)), b = worldVertex(int(t.y)), c = worldVertex(int(t.z));
+  vec3 base = (a + b + c) / 3.0;
+  vec3 dir = normalize(cross(b - a, c - a));
+#else
+  vec3 base = worldVertex(item);
+  vec3 dir = normalize(uNormalMatrix * texelFetch(uNormals, dataTexel(item), 0).xyz);
+#endif
+  vec3 tip = base + dir * uLength;
+  gl_Position = lineCorner(uViewProj * vec4(base, 1.0), uViewProj * vec4(tip, 1.0), lineQuadCorner(gl_VertexID - item * 6), uViewport, uWidth);
 }

@@ -3,7 +3,7 @@ import { dataTexture } from './data-texture';
 /**
  * Data that a shader fetches from gl_VertexID alone, with no vertex attributes: the edges (their two
  * vertex indices, RG32UI, and the positions) and the normals drawn as lines (the positions and the
- * normals, RGB32F), each drawn as 6 vertices (a screen-space quad) per item by one plain drawArrays
+ * normals, RGB32F, and for the faces' normals the triangles, RGB32UI), each drawn as 6 vertices (a screen-space quad) per item by one plain drawArrays
  * call (instancing is slow under SwiftShader: one draw per instance). Built on first use.
  */
 export class FetchBuffers {
@@ -27,6 +27,15 @@ export class FetchBuffers {
     return new FetchBuffers(gl, positions.length / 3, [
       dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
       dataTexture(gl, normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
+    ]);
+  }
+
+  /** The faces' normals as lines: positions on unit 0, normals on unit 1, each triangle's three vertex indices on unit 2. */
+  static faceNormalLines(gl: WebGL2RenderingContext, positions: Float32Array, normals: Float32Array, indices: Uint32Array): FetchBuffers {
+    return new FetchBuffers(gl, indices.length / 3, [
+      dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
+      dataTexture(gl, normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
+      dataTexture(gl, indices, 3, gl.RGB32UI, gl.RGB_INTEGER, gl.UNSIGNED_INT),
     ]);
   }
 

@@ -50,6 +50,7 @@ export class Renderer {
   private pull: PullBuffers | null = null;
   private peel: PeelTargets | null = null;
   private normalLines: FetchBuffers | null = null;
+  private faceNormalLines: FetchBuffers | null = null;
   private mesh: MeshData | null = null;
   private readonly sources: Record<string, string>;
 
@@ -159,8 +160,8 @@ export class Renderer {
     for (const d of all) this.cache.get(VERT, FRAG, d);
     this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
     this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});
-    for (const ANIMATE of [0, 1] as const) this.cache.get(NORMALS_VERT, 'edge.frag.glsl', { ANIMATE });
-    return all.length + 4;
+    for (const ANIMATE of [0, 1] as const) for (const FACES of [0, 1] as const) this.cache.get(NORMALS_VERT, 'edge.frag.glsl', { ANIMATE, FACES });
+    return all.length + 6;
   }
 
   /**
@@ -196,7 +197,7 @@ export class Renderer {
         programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', {}));
       }
       if (this.translucent(p.settings)) programs.push(this.cache.prepare('composite.vert.glsl', 'composite.frag.glsl', {}));
-      if (p.settings.normallines) programs.push(this.cache.prepare(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(p.settings)));
+      if (p.settings.normallines) programs.push(this.cache.prepare(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(p.settings, (this.mesh?.indices.length ?? 1) > 0)));
     }
     // Asking the driver anything waits for every command before the question. So new compiles get
     // a fence (as do new buffers and uploads, see reserveBuffers and uploadStep), and only once the
@@ -279,7 +280,7 @@ export class Renderer {
       const translucent = this.translucent(p.settings);
       if (translucent && this.software) return Infinity;
       cost += b.triangleCount * (translucent ? PEEL_LAYERS + 1 : 1) + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
-      if (p.settings.normallines) cost += 2 * b.vertexCount;
+      if (p.settings.normallines) cost += 2 * (p.settings.shading === 'facet' ? b.triangleCount : b.vertexCount);
     }
     return cost;
   }
@@ -481,12 +482,18 @@ export class Renderer {
     if (s.normallines) this.drawNormalLines(s, m, width, height, time, dpr);
   }
 
-  /** The vertex normals as lines (shaders/normals.vert.glsl), built on first use. */
+  /**
+   * The normals as lines (shaders/normals.vert.glsl), built on first use: the vertex normals, or
+   * under facet shading (and for a mesh of triangles) the faces' own normals, which it shades with.
+   */
   private drawNormalLines(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number): void {
     const gl = this.gl;
     const mesh = this.mesh!;
-    const lines = (this.normalLines ??= FetchBuffers.normalLines(gl, mesh.positions, mesh.normals));
-    const p = this.cache.get(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(s));
+    const defines = normalLineDefines(s, mesh.indices.length > 0);
+    const lines = defines.FACES
+      ? (this.faceNormalLines ??= FetchBuffers.faceNormalLines(gl, mesh.positions, mesh.normals, mesh.indices))
+      : (this.normalLines ??= FetchBuffers.normalLines(gl, mesh.positions, mesh.normals));
+    const p = this.cache.get(NORMALS_VERT, 'edge.frag.glsl', defines);
     gl.useProgram(p.program);
     p.drawn = true;
     gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
@@ -494,12 +501,13 @@ export class Renderer {
     gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
     gl.uniform2f(p.uniform('uViewport'), width, height);
     gl.uniform1f(p.uniform('uWidth'), NORMAL_LINE_CSS_PX * dpr);
-    gl.uniform1f(p.uniform('uLength'), normalLineLength(mesh.stats.vertices));
+    gl.uniform1f(p.uniform('uLength'), normalLineLength(defines.FACES ? mesh.stats.triangles : mesh.stats.vertices));
     gl.uniform3fv(p.uniform('uEdgeColor'), NORMAL_LINE_COLOR);
     gl.uniform1f(p.uniform('uTime'), time);
     gl.uniform3f(p.uniform('uWave'), s.amp, s.speed, mesh.radius);
     gl.uniform1i(p.uniform('uPositions'), 0);
     gl.uniform1i(p.uniform('uNormals'), 1);
+    gl.uniform1i(p.uniform('uTriangles'), 2);
     lines.bind();
     gl.disable(gl.CULL_FACE);
     gl.drawArrays(gl.TRIANGLES, 0, 6 * lines.count);
@@ -680,7 +688,7 @@ export class Renderer {
     for (const f of FENCES) this[f] = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
-    this.edges = this.boundary = this.pull = this.normalLines = null; // their GL objects went with the old context
+    this.edges = this.boundary = this.pull = this.normalLines = this.faceNormalLines = null; // their GL objects went with the old context
     if (mesh) {
       this.setMesh(mesh);
       this.uploadStep();
@@ -697,7 +705,8 @@ export class Renderer {
     this.boundary?.dispose();
     this.pull?.dispose();
     this.normalLines?.dispose();
-    this.edges = this.boundary = this.pull = this.normalLines = null;
+    this.faceNormalLines?.dispose();
+    this.edges = this.boundary = this.pull = this.normalLines = this.faceNormalLines = null;
   }
 
   dispose(): void {
@@ -748,8 +757,8 @@ const NORMALS_VERT = 'normals.vert.glsl';
 /** The vertex normals drawn as lines: their width, in CSS pixels (colour and length: src/shading/normal-lines.ts). */
 const NORMAL_LINE_CSS_PX = 1.5;
 
-function normalLineDefines(s: Settings): Defines {
-  return { ANIMATE: s.anim ? 1 : 0 };
+function normalLineDefines(s: Settings, triangles: boolean): Defines {
+  return { ANIMATE: s.anim ? 1 : 0, FACES: s.shading === 'facet' && triangles ? 1 : 0 };
 }
 
 /** How wide a point cloud's points are drawn, in CSS pixels. */

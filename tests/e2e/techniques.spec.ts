@@ -663,6 +663,37 @@ test('the vertex normals as lines: each from its vertex along the normal the cho
   }
 });
 
+test("the faces' normals as lines under facet shading: from each triangle's centre along the cross product of its sides, which no normal matrix turns", async ({ page }) => {
+  // facet shading lights a face with its own normal: the lines show that one, even with the naive
+  // matrix under a non-uniform scale (the vertex normals' lines would lean)
+  const mesh = bundledMesh('sphere-low');
+  const lineRgb = NORMAL_LINE_COLOR.map(toByte);
+  await openApp(page, `model=sphere-low&${BASE}&normallines=1&shading=facet&scale=1.8,0.5,1&cam=25,20,3.4&normals=naive`);
+  const g = await grab(page);
+  const M = g.m.model, v = g.m.viewProj;
+  const world = (i: number): V3 => [0, 1, 2].map((r) => M[r] * mesh.positions[3 * i] + M[4 + r] * mesh.positions[3 * i + 1] + M[8 + r] * mesh.positions[3 * i + 2] + M[12 + r]) as V3;
+  const project = (p: V3): [number, number] => {
+    const x = v[0] * p[0] + v[4] * p[1] + v[8] * p[2] + v[12], y = v[1] * p[0] + v[5] * p[1] + v[9] * p[2] + v[13], w = v[3] * p[0] + v[7] * p[1] + v[11] * p[2] + v[15];
+    return [((x / w + 1) / 2) * g.width, ((y / w + 1) / 2) * g.height];
+  };
+  const onLine = ([x, y]: [number, number]) => pixel(g, Math.floor(x), Math.floor(y)).every((c, i) => Math.abs(c - lineRgb[i]) <= 1);
+  const length = normalLineLength(mesh.stats.triangles);
+  let probes = 0, found = 0;
+  for (let t = 0; t < mesh.indices.length; t += 3) {
+    const [a, b, c] = [world(mesh.indices[t]), world(mesh.indices[t + 1]), world(mesh.indices[t + 2])];
+    const centre = [0, 1, 2].map((r) => (a[r] + b[r] + c[r]) / 3) as V3;
+    const n = normalize(cross([b[0] - a[0], b[1] - a[1], b[2] - a[2]], [c[0] - a[0], c[1] - a[1], c[2] - a[2]]));
+    const toEye = normalize([0, 1, 2].map((r) => g.m.cameraPos[r] - centre[r]) as V3);
+    if (dot(n, toEye) < 0.05) continue; // turned towards the eye: nothing of the convex surface hides it
+    const q = project([0, 1, 2].map((r) => centre[r] + 0.85 * length * n[r]) as V3);
+    if (!(q[0] > 1 && q[1] > 1 && q[0] < g.width - 1 && q[1] < g.height - 1)) continue;
+    probes++;
+    found += Number(onLine(q));
+  }
+  expect(probes).toBeGreaterThan(20);
+  expect(found).toBeGreaterThanOrEqual(0.97 * probes);
+});
+
 test('a face wound against its neighbours (Geomview\'s unitcube): the panel counts the edges between them and names what lights both', async ({ page }) => {
   await openApp(page, 'model=cube');
   const file = readFileSync(new URL('../../../shared/off/corpus/geomview_unitcube_trailing_comments.off', import.meta.url));
