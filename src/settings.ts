@@ -55,6 +55,8 @@ export interface Settings {
   normals: 'correct' | 'naive';
   /** The vertex normals drawn as short lines, turned by the normal matrix `normals` says (a hedgehog). */
   normallines: boolean;
+  /** Probe mode: a click or drag on the model shows the formula's numbers at that point (instead of moving the light). */
+  probe: boolean;
   colors: ColorSource;
   /**
    * Transparency: the alpha of the file's colours (OFF's RGBA) blends each face over what lies
@@ -174,6 +176,7 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   scale: tuple(3, [0.05, 0.05, 0.05], [20, 20, 20]) as unknown as Field<[number, number, number]>,
   normals: oneOf('correct', 'naive'),
   normallines: bool,
+  probe: bool,
   colors: oneOf('none', 'file', 'noise', 'normal'),
   alpha: bool,
   wire: oneOf('off', 'overlay', 'only'),
@@ -215,6 +218,7 @@ export function defaultSettings(): Settings {
     scale: [1, 1, 1],
     normals: 'correct',
     normallines: false,
+    probe: false,
     colors: 'file',
     alpha: false,
     wire: 'off',

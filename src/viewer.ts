@@ -1,4 +1,4 @@
-import { vec3 } from 'gl-matrix';
+import { vec3, vec4 } from 'gl-matrix';
 import { defaultSettings, lightDirection, type Settings } from './settings';
 import { frameMatrices, type FrameMatrices } from './camera/orbit';
 import { PointerControls } from './camera/controls';
@@ -16,6 +16,8 @@ import { HelpOverlay } from './ui/help-overlay';
 import { shortcutFor } from './ui/keys';
 import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
+import { ProbeBox, probeText } from './ui/probe-box';
+import { pickPoint, probeValues, type ProbePoint, type ProbeValues } from './shading/probe';
 
 /** Bytes of a mesh upload sent per task. */
 const UPLOAD_SLICE = 2 << 20;
@@ -81,6 +83,7 @@ export class Viewer extends EventTarget {
     this.progress = new ProgressBox(this.root);
     this.help = new HelpOverlay(this.root);
     this.labels = new PaneLabels(this.root);
+    this.probeBox = new ProbeBox(this.root);
     // keys act only while this viewer has focus: an embedded viewer must not take a course page's keys
     this.canvas.addEventListener('keydown', this.onKey);
     this.canvas.addEventListener('pointerdown', () => this.canvas.focus({ preventScroll: true }));
@@ -118,6 +121,7 @@ export class Viewer extends EventTarget {
           this.gizmo.hidden = !on;
           this.placeGizmo();
         },
+        probeAt: (nx, ny) => this.probeAt(nx, ny),
       });
     } catch (e) {
       if (!(e instanceof NoWebGL2Error)) throw e;
@@ -209,6 +213,7 @@ export class Viewer extends EventTarget {
       early = mesh;
       this.sealedWait = sealedToCome ? { until: 0 } : null;
       this.meshData = mesh;
+      this.probed = null; // a point of the mesh before
       clearTimeout(timer);
       this.progress.hide();
       this.renderer?.setMesh(mesh);
@@ -409,7 +414,46 @@ export class Viewer extends EventTarget {
     this.frameShown();
   }
 
+  private readonly probeBox: ProbeBox;
+  /** The point the probe shows (probe mode), in the pane it was picked in. */
+  private probed: { pane: number; point: ProbePoint } | null = null;
+
+  /** Probe mode: picks the surface point under the pointer (−1..1 over the canvas), or none off the model. */
+  private probeAt(nx: number, ny: number): void {
+    const mesh = this.meshData;
+    if (!mesh) return;
+    const w = this.canvas.width, h = this.canvas.height;
+    const px = ((nx + 1) / 2) * w, py = ((ny + 1) / 2) * h; // bottom-left origin, like the panes
+    const panes = this.panes();
+    const index = Math.max(0, panes.findIndex((q) => px >= q.x && px < q.x + q.w && py >= q.y && py < q.y + q.h));
+    const p = panes[index];
+    const point = pickPoint(mesh, this.matrices(p), p.settings, this.animationTime(), ((px - p.x) / p.w) * 2 - 1, ((py - p.y) / p.h) * 2 - 1);
+    this.probed = point ? { pane: index, point } : null;
+    this.showProbe();
+  }
+
+  /** The probe's values at its point for the view as set and drawn; null without a point (or with probe mode off). */
+  get probe(): ProbeValues | null {
+    const pane = this.probed && this.state.probe && this.meshData ? this.panes()[this.probed.pane] : undefined;
+    if (!pane) return null;
+    return probeValues(this.meshData!, pane.settings, this.matrices(pane), this.probed!.point, this.animationTime());
+  }
+
+  /** The probe's box and marker, for the frame shown. */
+  private showProbe(): void {
+    if (!this.state.probe) return this.probeBox.show(null);
+    const v = this.probe;
+    if (!v) return this.probeBox.show('hint');
+    const pane = this.panes()[this.probed!.pane];
+    const clip = vec4.transformMat4(vec4.create(), [...v.position, 1], this.matrices(pane).viewProj);
+    const scale = this.canvas.clientWidth / Math.max(1, this.canvas.width); // CSS px per drawing-buffer px
+    const x = (pane.x + ((clip[0] / clip[3] + 1) / 2) * pane.w) * scale;
+    const y = this.canvas.clientHeight - (pane.y + ((clip[1] / clip[3] + 1) / 2) * pane.h) * scale;
+    this.probeBox.show({ text: probeText(v, pane.settings), x, y });
+  }
+
   private frameShown(): void {
+    this.showProbe();
     // displayed with its first frame: until then the compositor has nothing to read back
     this.canvas.style.display = '';
     this.frame++;

@@ -8,16 +8,19 @@ export interface ControlTarget {
   lightFromPointer(nx: number, ny: number): [number, number];
   /** Shows or hides the light gizmo while dragging. */
   dragging(on: boolean): void;
+  /** Probe mode (the `probe` setting): the pointer (−1..1) picks the point the probe shows. */
+  probeAt(nx: number, ny: number): void;
 }
 
 /**
- * Pointer events on the canvas (mouse, touch, pen): a plain drag moves the light; right-drag, or a
+ * Pointer events on the canvas (mouse, touch, pen): a plain drag moves the light (in probe mode,
+ * the probe's point); right-drag, or a
  * drag with Shift/Ctrl/Alt, or two fingers, orbits the camera; the wheel or a pinch zooms.
  * The wheel is only taken over the canvas, so an embedding page still scrolls elsewhere.
  */
 export class PointerControls {
   private readonly pointers = new Map<number, { x: number; y: number }>();
-  private mode: 'light' | 'orbit' | null = null;
+  private mode: 'light' | 'orbit' | 'probe' | null = null;
   private pinch = 0;
   private readonly off: (() => void)[] = [];
 
@@ -49,7 +52,8 @@ export class PointerControls {
       this.target.dragging(false);
       return;
     }
-    this.mode = e.button === 2 || e.shiftKey || e.ctrlKey || e.altKey || e.metaKey ? 'orbit' : 'light';
+    this.mode = e.button === 2 || e.shiftKey || e.ctrlKey || e.altKey || e.metaKey ? 'orbit' : this.target.settings().probe ? 'probe' : 'light';
+    if (this.mode === 'probe') this.probe(e);
     if (this.mode === 'light') {
       this.target.dragging(true);
       this.light(e);
@@ -64,6 +68,10 @@ export class PointerControls {
     p.y = e.clientY;
     if (this.mode === 'light') {
       this.light(e);
+      return;
+    }
+    if (this.mode === 'probe') {
+      this.probe(e);
       return;
     }
     const [yaw, pitch, dist] = this.target.settings().cam;
@@ -84,6 +92,11 @@ export class PointerControls {
       if (this.mode === 'light') this.target.dragging(false);
       this.mode = null;
     }
+  }
+
+  private probe(e: PointerEvent): void {
+    const [nx, ny] = this.normalized(e);
+    this.target.probeAt(nx, ny);
   }
 
   private light(e: PointerEvent): void {

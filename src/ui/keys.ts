@@ -19,6 +19,7 @@ export const SHORTCUTS: Shortcut[] = [
   { keys: ['w'], label: 'wireframe: off, overlay, edges only', apply: (s) => ({ wire: next(WIRES, s.wire) }) },
   { keys: ['h'], label: 'headlight on/off', apply: (s) => ({ headlight: !s.headlight }) },
   { keys: ['t'], label: 'two-sided lighting on/off', apply: (s) => ({ twoside: !s.twoside }) },
+  { keys: ['p'], label: 'probe on/off: click or drag on the model for the formula\'s numbers at a point', apply: (s) => ({ probe: !s.probe }) },
   { keys: ['n'], label: 'vertex normals as lines on/off', apply: (s) => ({ normallines: !s.normallines }) },
   { keys: ['a'], label: 'transparency (the file\'s alpha) on/off', apply: (s) => ({ alpha: !s.alpha }) },
   { keys: ['r'], label: 'reset camera and light', apply: () => ({ cam: defaultSettings().cam, light: defaultSettings().light }) },

@@ -43,6 +43,7 @@ const GROUPS: [string, Control[]][] = [
     { key: 'light', part: 1, label: 'elevation °', type: 'vector', min: -90, max: 90, step: 1 },
     { key: 'headlight', label: 'Headlight (view space)', type: 'checkbox' },
     { key: 'twoside', label: 'Two-sided lighting', type: 'checkbox' },
+    { key: 'probe', label: 'Probe a point (click)', type: 'checkbox' },
   ]],
   ['Wireframe', [
     { key: 'wire', label: 'Edges', type: 'select', options: [['off', 'faces only'], ['overlay', 'faces + edges'], ['only', 'edges only']] },

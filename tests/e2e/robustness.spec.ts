@@ -109,10 +109,15 @@ test('a link to a model dragged from another page loads that URL; of several fil
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.triangles)).toBe(sphere.indices.length / 3);
   await page.dispatchEvent('#app', 'drop', { dataTransfer: await drop('files', 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n') });
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'quad.OFF');
-  // text that is not a link does nothing
-  const before = await page.evaluate(() => (window as any).shadingLab.viewer.frame);
+  // text that is not a link does nothing (once the quad's own frames are drawn)
+  const before = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    await v.ready();
+    return v.frame;
+  });
   const words = await page.evaluateHandle(() => { const d = new DataTransfer(); d.setData('text/plain', 'a sentence, not a link'); return d; });
   await page.dispatchEvent('#app', 'drop', { dataTransfer: words });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('quad.OFF');
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.frame)).toBe(before);
 });

@@ -694,6 +694,59 @@ test("the faces' normals as lines under facet shading: from each triangle's cent
   expect(found).toBeGreaterThanOrEqual(0.97 * probes);
 });
 
+test('the probe: a click shows the formula term by term at that point, and the colour it says the pixel has is the pixel the GPU drew', async ({ page }) => {
+  // every shading, the Blinn lobe with toon bands, one term alone, two-sided lighting on a face seen
+  // from behind (the open cube's inside), a file's colours and the normal as a colour
+  const cases: [string, string][] = [
+    ['sphere', 'shading=phong'], ['sphere', 'shading=gouraud'], ['sphere-low', 'shading=flat'], ['sphere-low', 'shading=facet'],
+    ['sphere', 'shading=unlit&colors=normal'], ['sphere', 'specular=blinn&toon=4'], ['sphere', 'term=specular&shininess=8'],
+    ['sphere-colors', 'colors=file&shading=gouraud'], ['bunny', 'shading=phong&twoside=1&cam=150,-20,1.6&scale=1.4,1,1'],
+  ];
+  for (const [model, hash] of cases) {
+    await openApp(page, `model=${model}&${BASE}&probe=1&${hash}`);
+    await expect(page.locator('.sl-probe')).toContainText('click or drag on the model');
+    const g = await grab(page);
+    const { rc, scene, mat } = setup(g, bundledMesh(model));
+    const points = samples(rc, g, 24).filter((_, i) => i % 7 === 3).slice(0, 6);
+    expect(points.length, hash).toBeGreaterThan(2);
+    const canvas = (await page.locator('canvas').boundingBox())!;
+    for (const s of points) {
+      // the pixel's centre, in CSS pixels from the top left (DPR 1)
+      await page.mouse.click(canvas.x + s.x + 0.5, canvas.y + (g.height - 1 - s.y) + 0.5);
+      const v = await page.evaluate(() => (window as any).shadingLab.viewer.probe);
+      const at = `${model} ${hash} at (${s.x},${s.y})`;
+      expect(v, at).not.toBeNull();
+      expect(v.point.triangle, at).toBe(s.hit.triangle); // the triangle the CPU's ray meets first
+      const px = pixel(g, s.x, s.y);
+      const shown = v.shown.map(toByte);
+      expect(Math.max(...shown.map((c: number, i: number) => Math.abs(c - px[i]))), `${at}: probe ${shown}, pixel ${px}`).toBeLessThanOrEqual(2);
+      await expect(page.locator('.sl-probe')).toContainText(`rgb(${shown.join(', ')})`);
+      if (hash === 'shading=phong') {
+        // each term the box lists, against the reference's own evaluation of the formula
+        const ref = phongTerms(mat, interpolatedNormal(rc, scene, s.hit), scene.lightDir, s.hit.worldPos, scene.cameraPos);
+        for (const term of ['ambient', 'diffuse', 'specular'] as const) {
+          expect(Math.max(...ref[term].map((c, i) => Math.abs(c - v.here[term][i]))), `${at} ${term}`).toBeLessThan(2e-3);
+        }
+      }
+    }
+  }
+  // probe mode off: a click moves the light again, and the box goes
+  await openApp(page, `model=sphere&${BASE}&probe=1`);
+  const canvas = (await page.locator('canvas').boundingBox())!;
+  const click = () => page.mouse.click(canvas.x + canvas.width * 0.3, canvas.y + canvas.height * 0.4);
+  const settings = () => page.evaluate(() => (window as any).shadingLab.viewer.settings);
+  const before = await settings();
+  await click(); // probes, and gives the view the focus keys need
+  expect((await settings()).light).toEqual(before.light);
+  await page.keyboard.press('p');
+  await click();
+  const after = await settings();
+  expect(after.probe).toBe(false);
+  expect(after.light).not.toEqual(before.light);
+  await expect(page.locator('.sl-probe')).toBeHidden();
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.probe)).toBeNull();
+});
+
 test('a face wound against its neighbours (Geomview\'s unitcube): the panel counts the edges between them and names what lights both', async ({ page }) => {
   await openApp(page, 'model=cube');
   const file = readFileSync(new URL('../../../shared/off/corpus/geomview_unitcube_trailing_comments.off', import.meta.url));

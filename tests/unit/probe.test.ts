@@ -1,0 +1,61 @@
+import { describe, expect, it } from 'vitest';
+import { parseOff } from '../../src/off/parse-off';
+import { prepareMesh } from '../../src/mesh/mesh-data';
+import { frameMatrices } from '../../src/camera/orbit';
+import { defaultSettings, type Settings } from '../../src/settings';
+import { pickPoint, probeValues } from '../../src/shading/probe';
+import { probeText } from '../../src/ui/probe-box';
+
+// one triangle in the z = 0 plane, wound counter-clockwise seen from +z (where the camera starts)
+const triangle = (order: string) => prepareMesh(parseOff(new TextEncoder().encode(`OFF\n3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 ${order}\n`)));
+
+describe('the probe', () => {
+  const s = (p: Partial<Settings> = {}): Settings => ({ ...defaultSettings(), colors: 'none', ...p });
+  it('picks the point under the pointer, with its barycentric weights; the lab\'s culling hides a face seen from behind', () => {
+    const front = triangle('0 1 2'), back = triangle('0 2 1');
+    const m = frameMatrices(s(), front, 1);
+    const hit = pickPoint(front, m, s(), 0, 0, 0)!;
+    expect(hit.triangle).toBe(0);
+    expect(hit.bary.reduce((a, b) => a + b, 0)).toBeCloseTo(1, 9);
+    expect(hit.bary.every((w) => w > 0)).toBe(true);
+    expect(pickPoint(front, m, s(), 0, 0.99, 0.99)).toBeNull(); // beside the triangle
+    expect(pickPoint(back, m, s(), 0, 0, 0)).not.toBeNull();
+    expect(pickPoint(back, m, s({ cull: true }), 0, 0, 0)).toBeNull();
+    expect(pickPoint(front, m, s({ cull: true }), 0, 0, 0)).not.toBeNull();
+  });
+
+  it('evaluates the formula with the light and eye straight in front: ambient + diffuse + the full highlight', () => {
+    const mesh = triangle('0 1 2');
+    const set = s({ light: [0, 0], ka: 0.1, kd: 0.6, ks: 0.3 });
+    const m = frameMatrices(set, mesh, 1);
+    const v = probeValues(mesh, set, m, pickPoint(mesh, m, set, 0, 0, 0)!, 0)!;
+    expect(v.here.n[2]).toBeCloseTo(1, 3); // facing +z
+    expect(v.here.cosLight).toBeCloseTo(1, 3);
+    expect(v.here.ambient[0]).toBeCloseTo(0.1, 6);
+    expect(v.here.diffuse[0]).toBeCloseTo(0.6, 3);
+    // r·e is 1 only on the axis; the pick at the view's centre is on it
+    expect(v.here.specular[0]).toBeCloseTo(0.3, 2);
+    expect(v.shown[0]).toBeCloseTo(1, 2);
+    expect(v.how).toBe('fragment');
+    // from behind (the camera and the light turned round), one-sided lighting lights the face with
+    // its winding's normal, away from both: the ambient term alone; two-sided lights it as in front
+    const behind = { ...set, cam: [180, 0, 3] as [number, number, number], light: [180, 0] as [number, number] };
+    const mb = frameMatrices(behind, mesh, 1);
+    const vb = probeValues(mesh, behind, mb, pickPoint(mesh, mb, behind, 0, 0, 0)!, 0)!;
+    expect(vb.behind).toBe(true);
+    expect(vb.here.diffuse[0]).toBe(0);
+    const two = { ...behind, twoside: true };
+    const vt = probeValues(mesh, two, frameMatrices(two, mesh, 1), vb.point, 0)!;
+    expect(vt.here.diffuse[0]).toBeCloseTo(0.6, 3);
+  });
+
+  it('says it in words: the vectors, the terms, and what the pixel shows', () => {
+    const mesh = triangle('0 1 2');
+    const set = s({ light: [0, 0], shading: 'gouraud' });
+    const m = frameMatrices(set, mesh, 1);
+    const text = probeText(probeValues(mesh, set, m, pickPoint(mesh, m, set, 0, 0, 0)!, 0)!, set);
+    for (const words of ['n  = (', '−l = (', 'e  = (', 'r  = (', 'ρa·La', 'ρd·Ld·max(−n·l, 0)', 'ρs·Ls·max(r·e, 0)^32', 'corner 3: Lf', "pixel: Gouraud: the corners' Lf interpolated → rgb("]) {
+      expect(text).toContain(words);
+    }
+  });
+});
