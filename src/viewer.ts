@@ -443,13 +443,14 @@ export class Viewer extends EventTarget {
   private showProbe(): void {
     if (!this.state.probe) return this.probeBox.show(null);
     const v = this.probe;
-    if (!v) return this.probeBox.show('hint');
+    const labelled = this.state.layout !== 'single';
+    if (!v) return this.probeBox.show('hint', labelled);
     const pane = this.panes()[this.probed!.pane];
     const clip = vec4.transformMat4(vec4.create(), [...v.position, 1], this.matrices(pane).viewProj);
     const scale = this.canvas.clientWidth / Math.max(1, this.canvas.width); // CSS px per drawing-buffer px
     const x = (pane.x + ((clip[0] / clip[3] + 1) / 2) * pane.w) * scale;
     const y = this.canvas.clientHeight - (pane.y + ((clip[1] / clip[3] + 1) / 2) * pane.h) * scale;
-    this.probeBox.show({ text: probeText(v, pane.settings), x, y });
+    this.probeBox.show({ text: probeText(v, pane.settings, labelled ? pane.label : ''), x, y }, labelled);
   }
 
   private frameShown(): void {

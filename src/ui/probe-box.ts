@@ -26,11 +26,11 @@ function terms(e: Evaluation, s: Pick<Settings, 'specular' | 'shininess' | 'toon
 }
 
 /** What the probe box says: the point, the vectors, the terms, and what the pixel shows (pure: tested in Node). */
-export function probeText(v: ProbeValues, s: Pick<Settings, 'shading' | 'specular' | 'shininess' | 'toon' | 'debug'>): string {
+export function probeText(v: ProbeValues, s: Pick<Settings, 'shading' | 'specular' | 'shininess' | 'toon' | 'debug'>, pane = ''): string {
   const h = v.here;
   const white = h.albedo.every((c) => c === 1);
   const lines = [
-    `probe at ${vec(v.position)}${v.behind ? ', seen from behind' : ''}`,
+    `probe${pane ? ` (${pane})` : ''} at ${vec(v.position)}${v.behind ? ', seen from behind' : ''}`,
     `n  = ${vec(h.n)}  the normal${s.shading === 'facet' ? ' of the face' : ', interpolated'}`,
     `−l = ${vec(h.toLight)}  towards the light`,
     `e  = ${vec(h.e)}  towards the eye`,
@@ -59,9 +59,13 @@ export class ProbeBox {
     parent.append(this.box, this.dot);
   }
 
-  /** Hidden (probe off), a hint (no point yet), or the values at a point shown at (x, y) CSS pixels from the top left. */
-  show(state: null | 'hint' | { text: string; x: number; y: number }): void {
+  /**
+   * Hidden (probe off), a hint (no point yet), or the values at a point shown at (x, y) CSS pixels
+   * from the top left. `labelled`: the panes have labels at their top left, which the box goes below.
+   */
+  show(state: null | 'hint' | { text: string; x: number; y: number }, labelled = false): void {
     this.box.hidden = state === null;
+    this.box.classList.toggle('sl-probe-low', labelled);
     this.dot.hidden = state === null || state === 'hint';
     if (state === null) return;
     if (state === 'hint') {
