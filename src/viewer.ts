@@ -7,6 +7,7 @@ import { NoWebGL2Error, Renderer, type PaneView } from './gl/renderer';
 import { paneLayout, type Pane } from './layout';
 import { ShaderCompileError } from './gl/program';
 import { SHADER_SOURCES } from './shading/sources';
+import { showsTranslucent } from './shading/variants';
 import { loadMesh, LoadError, type MeshSource } from './load/load-mesh';
 import { modelUrl } from './load/model-url';
 import type { MeshData, MeshSizes, MeshStats } from './mesh/mesh-data';
@@ -450,7 +451,9 @@ export class Viewer extends EventTarget {
     const scale = this.canvas.clientWidth / Math.max(1, this.canvas.width); // CSS px per drawing-buffer px
     const x = (pane.x + ((clip[0] / clip[3] + 1) / 2) * pane.w) * scale;
     const y = this.canvas.clientHeight - (pane.y + ((clip[1] / clip[3] + 1) / 2) * pane.h) * scale;
-    this.probeBox.show({ text: probeText(v, pane.settings, labelled ? pane.label : ''), x, y }, labelled);
+    const s = this.stats;
+    const translucent = !!s && showsTranslucent(pane.settings, s);
+    this.probeBox.show({ text: probeText(v, pane.settings, labelled ? pane.label : '', translucent), x, y }, labelled);
   }
 
   private frameShown(): void {

@@ -60,6 +60,11 @@ export function blendsAlpha(s: Pick<VariantSettings, 'colors' | 'debug' | 'alpha
   return !!s.alpha && s.colors === 'file' && fileColors && fileAlpha && s.debug === 'none';
 }
 
+/** blendsAlpha for a mesh known by its stats (the panel's and the probe's words): whether the view as set shows it translucent. */
+export function showsTranslucent(s: Pick<VariantSettings, 'colors' | 'debug' | 'alpha'>, stats: { colors: string; minAlpha: number }): boolean {
+  return blendsAlpha(s, stats.colors !== 'none', stats.minAlpha < 1);
+}
+
 /** Whether a model scale scales every axis alike (its normal matrix is then a multiple of the identity). */
 export function isUniformScale(scale: readonly number[]): boolean {
   return scale[0] === scale[1] && scale[1] === scale[2];

@@ -1,7 +1,7 @@
 import { formatSetting, parseSetting, toHash, type Settings } from '../settings';
 import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
-import { blendsAlpha } from '../shading/variants';
+import { showsTranslucent } from '../shading/variants';
 import { whyHiddenFacesDrawn } from '../shading/auto-cull';
 
 /** The model picker's value while a file opened or dropped is shown (no model name can be it). */
@@ -81,7 +81,7 @@ function surfaceNote(s: ViewerStats, v: Settings): string {
     return `; ${s.flippedEdges.toLocaleString('en')} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
   }
   if (!s.sealed) return '';
-  const drawn = whyHiddenFacesDrawn(v, s, shownTranslucent(s, v));
+  const drawn = whyHiddenFacesDrawn(v, s, showsTranslucent(v, s));
   // the lab's culling of the faces wound clockwise on screen takes the near side of one wound inside out
   const culled = v.cull && s.insideOut ? ': back-face culling takes its near side away' : drawn ? `: hidden faces drawn (${drawn})` : ': hidden faces culled';
   if (!s.insideOut) return `; closed surface${culled}`;
@@ -89,15 +89,10 @@ function surfaceNote(s: ViewerStats, v: Settings): string {
   return `; closed surface wound inside out${s.normalsFromFile ? '' : ' (its normals point inwards: two-sided lighting, key t, lights it)'}${culled}`;
 }
 
-/** Whether the view as set blends the faces by their alpha (the renderer's rule, blendsAlpha). */
-function shownTranslucent(s: ViewerStats, v: Settings): boolean {
-  return blendsAlpha(v, s.colors !== 'none', s.minAlpha < 1);
-}
-
 /** What the stats say of colours that are not all opaque: how transparent, and how to see it where it is not shown. */
 function alphaNote(s: ViewerStats, v: Settings): string {
   if (s.minAlpha >= 1) return '';
-  const how = shownTranslucent(s, v) ? '' : '; transparency, key a, shows it';
+  const how = showsTranslucent(v, s) ? '' : '; transparency, key a, shows it';
   return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}${how})`;
 }
 

@@ -26,7 +26,7 @@ function terms(e: Evaluation, s: Pick<Settings, 'specular' | 'shininess' | 'toon
 }
 
 /** What the probe box says: the point, the vectors, the terms, and what the pixel shows (pure: tested in Node). */
-export function probeText(v: ProbeValues, s: Pick<Settings, 'shading' | 'specular' | 'shininess' | 'toon' | 'debug'>, pane = ''): string {
+export function probeText(v: ProbeValues, s: Pick<Settings, 'shading' | 'specular' | 'shininess' | 'toon' | 'debug'>, pane = '', translucent = false): string {
   const h = v.here;
   const white = h.albedo.every((c) => c === 1);
   const lines = [
@@ -41,6 +41,7 @@ export function probeText(v: ProbeValues, s: Pick<Settings, 'shading' | 'specula
   if (v.corners) lines.push(...v.corners.map((c, k) => `corner ${k + 1}: Lf = ${vec(c.total)}`));
   lines.push(`pixel: ${HOW[v.how]} → ${rgb(v.shown)}`);
   if (s.debug !== 'none') lines.push('(the debug view shows a vector, not this colour)');
+  else if (translucent) lines.push('(translucent: the pixel blends this with what lies behind it)');
   return lines.join('\n');
 }
 
