@@ -24,6 +24,30 @@ function setDeferred(page: Page, partial: object): Promise<{ inFlight: boolean; 
   }, partial);
 }
 
+/**
+ * Applies each step's settings in turn and says, for each, how its frame was drawn: straight to the
+ * canvas ('direct') or offscreen and shown once done ('deferred'); and whether the GPU is software.
+ */
+async function framePaths(page: Page, steps: Record<string, object>): Promise<Record<string, string | boolean>> {
+  return page.evaluate(async (steps) => {
+    const v = (window as any).shadingLab.viewer;
+    const r = v.renderer;
+    const seen: string[] = [];
+    const deferred = r.drawDeferred.bind(r);
+    r.drawDeferred = (...a: unknown[]) => (seen.push('deferred'), deferred(...a));
+    const direct = v.render.bind(v);
+    v.render = () => (seen.push('direct'), direct());
+    const out: Record<string, string | boolean> = { software: r.software };
+    for (const [name, settings] of Object.entries(steps)) {
+      seen.length = 0;
+      v.set(settings);
+      await v.ready();
+      out[name] = seen.join(',');
+    }
+    return out;
+  }, steps);
+}
+
 test('a deferred frame shows exactly what a direct frame of the same state shows', async ({ page }) => {
   await openApp(page, `model=sphere&shading=phong&${BASE}`);
   const direct = await shown(page);
@@ -40,28 +64,12 @@ test('in software, a frame that draws with a program for the first time is defer
   // SwiftShader compiles a program's routines at its first draw: drawn straight to a displayed
   // canvas, the compositor's read back of it would hold the page's thread meanwhile
   await openApp(page, 'model=bunny');
-  const paths = await page.evaluate(async () => {
-    const v = (window as any).shadingLab.viewer;
-    const r = v.renderer;
-    const seen: string[] = [];
-    const deferred = r.drawDeferred.bind(r);
-    r.drawDeferred = (...a: unknown[]) => (seen.push('deferred'), deferred(...a));
-    const direct = v.render.bind(v);
-    v.render = () => (seen.push('direct'), direct());
-    const step = async (s: object) => {
-      seen.length = 0;
-      v.set(s);
-      await v.ready();
-      return seen.join(',');
-    };
-    return {
-      software: r.software,
-      light: await step({ light: [20, 25] }), // Phong has drawn: straight to the canvas
-      flat: await step({ shading: 'flat' }), // flat has not
-      flatAgain: await step({ light: [25, 25] }),
-      overlay: await step({ wire: 'overlay' }), // a new variant again
-      phongAgain: await step({ shading: 'phong', wire: 'off' }),
-    };
+  const paths = await framePaths(page, {
+    light: { light: [20, 25] }, // Phong has drawn: straight to the canvas
+    flat: { shading: 'flat' }, // flat has not
+    flatAgain: { light: [25, 25] },
+    overlay: { wire: 'overlay' }, // a new variant again
+    phongAgain: { shading: 'phong', wire: 'off' },
   });
   expect(paths).toEqual({ software: true, light: 'direct', flat: 'deferred', flatAgain: 'direct', overlay: 'deferred', phongAgain: 'direct' });
   // what the deferred frame showed is what a direct frame of the same state shows
@@ -79,27 +87,11 @@ test('in software, a translucent frame (depth peeling: nine passes) is always de
   const facecube = readFileSync(new URL('../../../shared/off/corpus/geomview_facecube_rgba_float.off', import.meta.url), 'latin1');
   await openApp(page, `model=cube&${BASE}&colors=file&twoside=1&bg=334d80&cam=30,25,3.2`);
   await loadText(page, facecube, 'facecube.off');
-  const paths = await page.evaluate(async () => {
-    const v = (window as any).shadingLab.viewer;
-    const r = v.renderer;
-    const seen: string[] = [];
-    const deferred = r.drawDeferred.bind(r);
-    r.drawDeferred = (...a: unknown[]) => (seen.push('deferred'), deferred(...a));
-    const direct = v.render.bind(v);
-    v.render = () => (seen.push('direct'), direct());
-    const step = async (s: object) => {
-      seen.length = 0;
-      v.set(s);
-      await v.ready();
-      return seen.join(',');
-    };
-    return {
-      software: r.software,
-      opaque: await step({ light: [20, 25] }),
-      translucent: await step({ alpha: true }),
-      again: await step({ light: [25, 25] }), // its programs have drawn: deferred all the same
-      opaqueAgain: await step({ alpha: false }),
-    };
+  const paths = await framePaths(page, {
+    opaque: { light: [20, 25] },
+    translucent: { alpha: true },
+    again: { light: [25, 25] }, // its programs have drawn: deferred all the same
+    opaqueAgain: { alpha: false },
   });
   expect(paths).toEqual({ software: true, opaque: 'direct', translucent: 'deferred', again: 'deferred', opaqueAgain: 'direct' });
   // the passes drawn into the offscreen image give the image drawn straight to the canvas
