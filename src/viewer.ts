@@ -18,7 +18,7 @@ import { shortcutFor } from './ui/keys';
 import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
-import { pickPoint, probeValues, type ProbePoint, type ProbeValues } from './shading/probe';
+import { pickPoint, probeArrows, probeValues, type ProbePoint, type ProbeValues } from './shading/probe';
 
 /** Bytes of a mesh upload sent per task. */
 const UPLOAD_SLICE = 2 << 20;
@@ -430,7 +430,7 @@ export class Viewer extends EventTarget {
     const p = panes[index];
     const point = pickPoint(mesh, this.matrices(p), p.settings, this.animationTime(), ((px - p.x) / p.w) * 2 - 1, ((py - p.y) / p.h) * 2 - 1);
     this.probed = point ? { pane: index, point } : null;
-    this.showProbe();
+    this.requestRender(); // its vectors are drawn with the frame, which shows the box too
   }
 
   /** The probe's values at its point for the view as set and drawn; null without a point (or with probe mode off). */
@@ -501,7 +501,8 @@ export class Viewer extends EventTarget {
   private paneViews(width: number, height: number): PaneView[] {
     const panes = this.panes(width, height);
     this.labels.place(panes, width, height);
-    return panes.map((p) => ({ ...p, matrices: this.matrices(p) }));
+    const probe = this.probe;
+    return panes.map((p, i) => ({ ...p, matrices: this.matrices(p), probe: probe && i === this.probed?.pane ? probeArrows(probe) : undefined }));
   }
 
 

@@ -2,6 +2,7 @@ import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { Settings } from '../settings';
 import { lightDirection } from '../settings';
 import { NORMAL_LINE_MAX } from '../shading/normal-lines';
+import { PROBE_VECTOR_LENGTH } from '../shading/probe';
 
 /** Everything a frame needs from the settings and the mesh bounds: matrices and vectors, world space. */
 export interface FrameMatrices {
@@ -27,7 +28,7 @@ export function modelBeyondNearPlane(s: ReachSettings & Pick<Settings, 'cam'>): 
   return clipPlanes(distance, drawnReach(s)).near < distance - surfaceReach(s);
 }
 
-type ReachSettings = Pick<Settings, 'scale'> & Partial<Pick<Settings, 'anim' | 'amp' | 'normallines'>>;
+type ReachSettings = Pick<Settings, 'scale'> & Partial<Pick<Settings, 'anim' | 'amp' | 'normallines' | 'probe'>>;
 
 /**
  * The farthest a point of the surface is from the origin: the scaled model (in its unit sphere),
@@ -38,9 +39,9 @@ function surfaceReach(s: ReachSettings): number {
   return Math.max(scale[0], scale[1], scale[2]) * (1 + (s.anim ? s.amp ?? 0 : 0));
 }
 
-/** The farthest a point drawn is: the surface, and the tips of the normals drawn as lines (world units). */
+/** The farthest a point drawn is: the surface, and the tips of the normals drawn as lines and of the probe's vectors (world units). */
 function drawnReach(s: ReachSettings): number {
-  return surfaceReach(s) + (s.normallines ? NORMAL_LINE_MAX : 0);
+  return surfaceReach(s) + Math.max(s.normallines ? NORMAL_LINE_MAX : 0, s.probe ? PROBE_VECTOR_LENGTH : 0);
 }
 
 /** Near and far planes that keep everything within `reach` of the origin between them. */

@@ -18,8 +18,6 @@ export class PeelTargets {
   /** The layer's colour with depth[0], and with depth[1]. */
   readonly layerFb: [WebGLFramebuffer, WebGLFramebuffer];
   readonly accumFb: WebGLFramebuffer;
-  /** No attributes: the composite pass's triangle comes from gl_VertexID. */
-  readonly vao: WebGLVertexArrayObject;
 
   constructor(private readonly gl: WebGL2RenderingContext, readonly width: number, readonly height: number) {
     this.depth = [this.texture(gl.DEPTH_COMPONENT32F), this.texture(gl.DEPTH_COMPONENT32F)];
@@ -27,7 +25,6 @@ export class PeelTargets {
     this.accum = this.texture(gl.RGBA8);
     this.layerFb = [this.framebuffer(this.layer, this.depth[0]), this.framebuffer(this.layer, this.depth[1])];
     this.accumFb = this.framebuffer(this.accum, null);
-    this.vao = gl.createVertexArray()!;
   }
 
   private texture(format: number): WebGLTexture {
@@ -57,6 +54,5 @@ export class PeelTargets {
     const gl = this.gl;
     for (const fb of [...this.layerFb, this.accumFb]) gl.deleteFramebuffer(fb);
     for (const t of [...this.depth, this.layer, this.accum]) gl.deleteTexture(t);
-    gl.deleteVertexArray(this.vao);
   }
 }

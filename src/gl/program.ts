@@ -92,7 +92,8 @@ export class Program {
     const n = gl.getProgramParameter(this.program, gl.ACTIVE_UNIFORMS) as number;
     for (let i = 0; i < n; i++) {
       const info = gl.getActiveUniform(this.program, i);
-      if (info) this.uniforms.set(info.name, gl.getUniformLocation(this.program, info.name));
+      // an array is listed as `name[0]`: it is set whole through `name`
+      if (info) this.uniforms.set(info.name.replace(/\[0\]$/, ''), gl.getUniformLocation(this.program, info.name));
     }
   }
 

@@ -5,6 +5,7 @@ import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants, blendsAlpha } from '../shading/variants';
 import { autoCullSide } from '../shading/auto-cull';
 import { NORMAL_LINE_COLOR, normalLineLength } from '../shading/normal-lines';
+import { PROBE_VECTOR_COLORS, PROBE_VECTOR_LENGTH, type ProbeArrows } from '../shading/probe';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { FetchBuffers } from './fetch-buffers';
@@ -27,6 +28,8 @@ export interface PaneView {
   y: number;
   w: number;
   h: number;
+  /** The probe's vectors, in the pane it was picked in. */
+  probe?: ProbeArrows;
 }
 
 /** No WebGL2 in this browser (or it was refused). */
@@ -160,8 +163,9 @@ export class Renderer {
     for (const d of all) this.cache.get(VERT, FRAG, d);
     this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
     this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});
+    this.cache.get('probe.vert.glsl', 'probe.frag.glsl', {});
     for (const ANIMATE of [0, 1] as const) for (const FACES of [0, 1] as const) this.cache.get(NORMALS_VERT, 'edge.frag.glsl', { ANIMATE, FACES });
-    return all.length + 6;
+    return all.length + 7;
   }
 
   /**
@@ -197,6 +201,7 @@ export class Renderer {
         programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', {}));
       }
       if (this.translucent(p.settings)) programs.push(this.cache.prepare('composite.vert.glsl', 'composite.frag.glsl', {}));
+      if (p.probe) programs.push(this.cache.prepare('probe.vert.glsl', 'probe.frag.glsl', {}));
       if (p.settings.normallines) programs.push(this.cache.prepare(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(p.settings, (this.mesh?.indices.length ?? 1) > 0)));
     }
     // Asking the driver anything waits for every command before the question. So new compiles get
@@ -425,6 +430,7 @@ export class Renderer {
       gl.viewport(p.x, p.y, p.w, p.h);
       gl.scissor(p.x, p.y, p.w, p.h);
       this.drawView(p.settings, p.matrices, eyeRayMatrix(p.matrices, p.x, p.y, p.w, p.h), p.w, p.h, time, dpr);
+      if (p.probe) this.drawProbe(p.probe, p.matrices, p.w, p.h, dpr);
     }
     gl.disable(gl.SCISSOR_TEST);
     gl.bindVertexArray(null);
@@ -513,6 +519,29 @@ export class Renderer {
     gl.drawArrays(gl.TRIANGLES, 0, 6 * lines.count);
   }
 
+  /** The probe's vectors at its point, over everything, the last on top (shaders/probe.vert.glsl). */
+  private drawProbe(a: ProbeArrows, m: FrameMatrices, width: number, height: number, dpr: number): void {
+    const gl = this.gl;
+    const p = this.cache.get('probe.vert.glsl', 'probe.frag.glsl', {});
+    gl.useProgram(p.program);
+    p.drawn = true;
+    gl.uniform3fv(p.uniform('uPoint'), a.point);
+    gl.uniform3fv(p.uniform('uDirs'), a.dirs.flat());
+    gl.uniform3fv(p.uniform('uColors'), PROBE_VECTOR_COLORS.flat());
+    gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
+    gl.uniform2f(p.uniform('uViewport'), width, height);
+    gl.uniform1f(p.uniform('uWidth'), PROBE_LINE_CSS_PX * dpr);
+    gl.uniform1f(p.uniform('uLength'), PROBE_VECTOR_LENGTH);
+    gl.bindVertexArray(this.emptyVao ??= gl.createVertexArray());
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.CULL_FACE);
+    gl.drawArrays(gl.TRIANGLES, 0, 6 * a.dirs.length);
+    gl.enable(gl.DEPTH_TEST);
+  }
+
+  /** Bound for draws that fetch everything from gl_VertexID and uniforms. */
+  private emptyVao: WebGLVertexArrayObject | null = null;
+
   /** Whether the mesh's colours have an alpha below 1. */
   private fileAlpha(): boolean {
     return (this.mesh?.stats.minAlpha ?? 1) < 1;
@@ -594,7 +623,7 @@ export class Renderer {
     gl.activeTexture(gl.TEXTURE0 + COMPOSITE_UNIT);
     gl.bindTexture(gl.TEXTURE_2D, image);
     gl.activeTexture(gl.TEXTURE0);
-    gl.bindVertexArray(this.peel!.vao);
+    gl.bindVertexArray(this.emptyVao ??= gl.createVertexArray());
     gl.enable(gl.BLEND);
     gl.blendFuncSeparate(srcRgb, dstRgb, srcA, dstA);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
@@ -684,7 +713,7 @@ export class Renderer {
   /** After webglcontextrestored: every GPU object is rebuilt from the kept mesh data and sources. */
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
-    this.back = this.peel = null; // their objects and the fences went with the old context
+    this.back = this.peel = this.emptyVao = null; // their objects and the fences went with the old context
     for (const f of FENCES) this[f] = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
@@ -717,6 +746,8 @@ export class Renderer {
     this.disposeWire();
     this.disposeBack();
     this.disposePeel();
+    if (this.emptyVao) this.gl.deleteVertexArray(this.emptyVao);
+    this.emptyVao = null;
     for (const f of FENCES) this.cancelSync(f);
     this.cache.dispose();
     this.mesh = null;
@@ -756,6 +787,8 @@ const TERMS: Record<Settings['term'], [number, number, number]> = {
 const NORMALS_VERT = 'normals.vert.glsl';
 /** The vertex normals drawn as lines: their width, in CSS pixels (colour and length: src/shading/normal-lines.ts). */
 const NORMAL_LINE_CSS_PX = 1.5;
+/** The probe's vectors: their width, in CSS pixels. */
+const PROBE_LINE_CSS_PX = 2.5;
 
 function normalLineDefines(s: Settings, triangles: boolean): Defines {
   return { ANIMATE: s.anim ? 1 : 0, FACES: s.shading === 'facet' && triangles ? 1 : 0 };

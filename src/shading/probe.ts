@@ -12,6 +12,24 @@ import { isUniformScale } from './variants';
  */
 export type V3 = [number, number, number];
 
+/**
+ * The probe's vectors as drawn at its point: n, −l, and r or h, in these colours, this long (world
+ * units). Not e: it points at the eye, so every view sees it end on, as a dot.
+ */
+export const PROBE_VECTOR_COLORS: [V3, V3, V3] = [[0.2, 0.8, 1], [1, 0.84, 0.29], [1, 0.36, 0.78]];
+export const PROBE_VECTOR_LENGTH = 0.35;
+
+/** What the renderer draws of the probe: its point and its three unit vectors (see PROBE_VECTOR_COLORS). */
+export interface ProbeArrows {
+  point: V3;
+  dirs: [V3, V3, V3];
+}
+
+export function probeArrows(v: ProbeValues): ProbeArrows {
+  const h = v.here;
+  return { point: v.position, dirs: [h.n, h.toLight, unit(h.mirror)] };
+}
+
 /** A point of the surface: a triangle of MeshData.indices and the barycentric weights of its three corners. */
 export interface ProbePoint {
   triangle: number;

@@ -31,10 +31,10 @@ export function probeText(v: ProbeValues, s: Pick<Settings, 'shading' | 'specula
   const white = h.albedo.every((c) => c === 1);
   const lines = [
     `probe${pane ? ` (${pane})` : ''} at ${vec(v.position)}${v.behind ? ', seen from behind' : ''}`,
-    `n  = ${vec(h.n)}  the normal${s.shading === 'facet' ? ' of the face' : ', interpolated'}`,
-    `−l = ${vec(h.toLight)}  towards the light`,
-    `e  = ${vec(h.e)}  towards the eye`,
-    s.specular === 'blinn' ? `h  = ${vec(h.mirror)}  half vector of −l and e` : `r  = ${vec(h.mirror)}  reflect(l, n)`,
+    `n  = ${vec(h.n)}  the normal${s.shading === 'facet' ? ' of the face' : ', interpolated'} (cyan)`,
+    `−l = ${vec(h.toLight)}  towards the light (yellow)`,
+    `e  = ${vec(h.e)}  towards the eye (at you: not drawn)`,
+    s.specular === 'blinn' ? `h  = ${vec(h.mirror)}  half vector of −l and e (pink)` : `r  = ${vec(h.mirror)}  reflect(l, n) (pink)`,
     ...(white ? [] : [`albedo ${vec(h.albedo)} tints ρa and ρd`]),
     ...terms(h, s),
   ];

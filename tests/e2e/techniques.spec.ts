@@ -8,6 +8,7 @@ import {
 } from '../reference/cpu-phong';
 import { parseOff } from '../../src/off/parse-off';
 import { NORMAL_LINE_COLOR, normalLineLength } from '../../src/shading/normal-lines';
+import { PROBE_VECTOR_COLORS, PROBE_VECTOR_LENGTH } from '../../src/shading/probe';
 
 const set = (page: Page, partial: object) => page.evaluate((p) => (window as any).shadingLab.viewer.set(p), partial);
 
@@ -745,6 +746,45 @@ test('the probe: a click shows the formula term by term at that point, and the c
   expect(after.light).not.toEqual(before.light);
   await expect(page.locator('.sl-probe')).toBeHidden();
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.probe)).toBeNull();
+});
+
+test("the probe's vectors: n, −l, and r or h drawn from the point, each along the direction the box lists, in its colour", async ({ page }) => {
+  // seen from the side; e is not drawn (it points at the eye: a dot in any view)
+  await openApp(page, `model=sphere&${BASE}&probe=1&cam=40,15,3`);
+  const canvas = (await page.locator('canvas').boundingBox())!;
+  for (const [specular, light] of [['phong', [-60, 30]], ['blinn', [-150, 60]]] as const) {
+    await page.evaluate(([specular, light]) => (window as any).shadingLab.viewer.set({ specular, light }), [specular, light] as const);
+    await page.mouse.click(canvas.x + canvas.width * 0.45, canvas.y + canvas.height * 0.55);
+    const v = await page.evaluate(() => (window as any).shadingLab.viewer.probe);
+    const g = await grab(page);
+    const vp = g.m.viewProj;
+    const project = (p: number[]): [number, number] => {
+      const x = vp[0] * p[0] + vp[4] * p[1] + vp[8] * p[2] + vp[12], y = vp[1] * p[0] + vp[5] * p[1] + vp[9] * p[2] + vp[13], w = vp[3] * p[0] + vp[7] * p[1] + vp[11] * p[2] + vp[15];
+      return [((x / w + 1) / 2) * g.width, ((y / w + 1) / 2) * g.height];
+    };
+    const dirs: V3[] = [v.here.n, v.here.toLight, normalize(v.here.mirror)];
+    const base = project(v.position);
+    const along = (d: V3, t: number) => project([0, 1, 2].map((k) => v.position[k] + t * PROBE_VECTOR_LENGTH * d[k]));
+    const distance = ([x, y]: [number, number], [bx, by]: [number, number]) => {
+      const [ax, ay] = base, dx = bx - ax, dy = by - ay;
+      const t = Math.max(0, Math.min(1, ((x - ax) * dx + (y - ay) * dy) / Math.max(1e-9, dx * dx + dy * dy)));
+      return Math.hypot(x - ax - t * dx, y - ay - t * dy);
+    };
+    const checked: number[] = [];
+    dirs.forEach((d, k) => {
+      const q = along(d, 0.8);
+      if (Math.hypot(q[0] - base[0], q[1] - base[1]) < 12) return; // foreshortened: too short to tell
+      // drawn in order, the last on top: skip where a later one passes (h runs along −l on the screen)
+      if (dirs.some((o, j) => j > k && distance(q, along(o, 1)) < 4)) return;
+      const want = PROBE_VECTOR_COLORS[k].map(toByte);
+      const got = pixel(g, Math.floor(q[0]), Math.floor(q[1]));
+      expect(Math.max(...want.map((c, i) => Math.abs(c - got[i]))), `${specular} vector ${k}: ${got} for ${want}`).toBeLessThanOrEqual(1);
+      checked.push(k);
+    });
+    // r or h, the vector the two lobes differ by, among them, and one other at least
+    expect(checked, specular).toContain(2);
+    expect(checked.length, specular).toBeGreaterThanOrEqual(2);
+  }
 });
 
 test('a face wound against its neighbours (Geomview\'s unitcube): the panel counts the edges between them and names what lights both', async ({ page }) => {

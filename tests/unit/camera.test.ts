@@ -64,12 +64,13 @@ describe('clip planes', () => {
     { anim: true, amp: 0.05, normallines: false, scale: [1, 1, 1], cam: [0, 0, 3] }, // the defaults, animated
     { anim: true, amp: 0.5, normallines: true, scale: [1.5, 0.5, 1], cam: [30, 40, 3] },
     { anim: false, amp: 0.2, normallines: true, scale: [0.5, 0.5, 0.5], cam: [-90, 10, 1.2] },
+    { anim: true, amp: 0.1, normallines: true, probe: true, scale: [1, 1, 1], cam: [40, 15, 3] }, // the probe's vectors reach farther
   ] as const;
   for (const c of cases) {
     it(`keep every drawn point between them: ${JSON.stringify(c)}`, () => {
       const s = { ...defaultSettings(), ...c, scale: [...c.scale] as [number, number, number], cam: [...c.cam] as [number, number, number] };
       const m = frameMatrices(s, { center: [0, 0, 0], radius: 1 }, 4 / 3);
-      const r = Math.max(...c.scale) * (1 + (c.anim ? c.amp : 0)) + (c.normallines ? 0.15 : 0);
+      const r = Math.max(...c.scale) * (1 + (c.anim ? c.amp : 0)) + ('probe' in c && c.probe ? 0.35 : c.normallines ? 0.15 : 0);
       let nearest = Infinity;
       for (let i = 0; i <= 36; i++)
         for (let j = 0; j < 72; j++) {
