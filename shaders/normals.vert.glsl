@@ -17,6 +17,8 @@ uniform mat3 uNormalMatrix;
 uniform vec2 uViewport; // device pixels
 uniform float uWidth;   // device pixels
 uniform float uLength;  // world units
+uniform float uTime;    // the animation's (lib/wave.glsl)
+uniform vec3 uWave;
 
 #include "lib/data-texel.glsl"
 #include "lib/screen-line.glsl"

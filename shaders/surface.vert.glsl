@@ -9,6 +9,8 @@ uniform mat4 uModel;
 uniform mat4 uViewProj;
 uniform mat3 uNormalMatrix; // inverse-transpose of the model matrix: normals stay normal under non-uniform scale (NORMAL_MATRIX)
 uniform float uPointSize;
+uniform float uTime;        // seconds (a setting, so tests can fix it): see lib/wave.glsl
+uniform vec3 uWave;         // amplitude (model radii), speed (cycles per second), model radius
 
 #if NEEDS_WORLD_POS
 out vec3 vWorldPos;

@@ -424,8 +424,10 @@ export class Renderer {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     this.autoCulled = 0;
     if (!this.buffers) return;
-    // (the scissor keeps a pane's clears and full-pane passes, see drawPeeled, to its rectangle)
-    gl.enable(gl.SCISSOR_TEST);
+    // The scissor keeps a pane's clears and full-pane passes (see drawPeeled) to its rectangle; a
+    // single opaque view needs none, and goes without (the test costs a little under SwiftShader).
+    const scissor = panes.length > 1 || panes.some((p) => this.translucent(p.settings));
+    if (scissor) gl.enable(gl.SCISSOR_TEST);
     for (const p of panes) {
       gl.viewport(p.x, p.y, p.w, p.h);
       gl.scissor(p.x, p.y, p.w, p.h);
