@@ -423,12 +423,8 @@ export class Viewer extends EventTarget {
   private probeAt(nx: number, ny: number): void {
     const mesh = this.meshData;
     if (!mesh) return;
-    const w = this.canvas.width, h = this.canvas.height;
-    const px = ((nx + 1) / 2) * w, py = ((ny + 1) / 2) * h; // bottom-left origin, like the panes
-    const panes = this.panes();
-    const index = Math.max(0, panes.findIndex((q) => px >= q.x && px < q.x + q.w && py >= q.y && py < q.y + q.h));
-    const p = panes[index];
-    const point = pickPoint(mesh, this.matrices(p), p.settings, this.animationTime(), ((px - p.x) / p.w) * 2 - 1, ((py - p.y) / p.h) * 2 - 1);
+    const { index, pane, x, y } = this.paneAt(nx, ny);
+    const point = pickPoint(mesh, this.matrices(pane), pane.settings, this.animationTime(), x, y);
     this.probed = point ? { pane: index, point } : null;
     this.requestRender(); // its vectors are drawn with the frame, which shows the box too
   }
@@ -474,11 +470,18 @@ export class Viewer extends EventTarget {
    * pane under the pointer, so dragging in any pane moves the one light all panes share.
    */
   private lightFromPointer(nx: number, ny: number): [number, number] {
+    const { pane, x, y } = this.paneAt(nx, ny);
+    return pointerToLight(x, y, this.matrices(pane).view);
+  }
+
+  /** The pane under the pointer (−1..1 over the canvas; the first where none is), and the pointer in it (−1..1). */
+  private paneAt(nx: number, ny: number): { index: number; pane: Pane; x: number; y: number } {
     const w = this.canvas.width, h = this.canvas.height;
     const px = ((nx + 1) / 2) * w, py = ((ny + 1) / 2) * h; // bottom-left origin, like the panes
     const panes = this.panes();
-    const p = panes.find((q) => px >= q.x && px < q.x + q.w && py >= q.y && py < q.y + q.h) ?? panes[0];
-    return pointerToLight(((px - p.x) / p.w) * 2 - 1, ((py - p.y) / p.h) * 2 - 1, this.matrices(p).view);
+    const index = Math.max(0, panes.findIndex((q) => px >= q.x && px < q.x + q.w && py >= q.y && py < q.y + q.h));
+    const pane = panes[index];
+    return { index, pane, x: ((px - pane.x) / pane.w) * 2 - 1, y: ((py - pane.y) / pane.h) * 2 - 1 };
   }
 
   /** Seconds: the fixed `time` setting, or the clock since the page started when time = -1. */
