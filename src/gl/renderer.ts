@@ -285,7 +285,7 @@ export class Renderer {
       const translucent = this.translucent(p.settings);
       if (translucent && this.software) return Infinity;
       cost += b.triangleCount * (translucent ? PEEL_LAYERS + 1 : 1) + (p.settings.wire !== 'off' ? 2 * b.edgeCount : 0);
-      if (p.settings.normallines) cost += 2 * (p.settings.shading === 'facet' ? b.triangleCount : b.vertexCount);
+      if (p.settings.normallines) cost += 2 * (normalLineDefines(p.settings, b.triangleCount > 0).FACES ? b.triangleCount : b.vertexCount);
     }
     return cost;
   }
@@ -425,7 +425,7 @@ export class Renderer {
     this.autoCulled = 0;
     if (!this.buffers) return;
     // The scissor keeps a pane's clears and full-pane passes (see drawPeeled) to its rectangle; a
-    // single opaque view needs none, and goes without (the test costs a little under SwiftShader).
+    // single opaque view needs none, and goes without, as it always did.
     const scissor = panes.length > 1 || panes.some((p) => this.translucent(p.settings));
     if (scissor) gl.enable(gl.SCISSOR_TEST);
     for (const p of panes) {
