@@ -150,6 +150,25 @@ console.log('  first frames done');
   const raw = await page(`${base}bench/pages/raw.html`);
   await raw.evaluate(() => window.rawBench.load('/bench/generated/ico-1m.off'));
   browserRows.raw = await frames(raw, '() => window.rawBench.frame()');
+  // the floor of the Phong target: the raw page's least forward Phong against its constant colour,
+  // both with the faces turned away culled (as ours draws this sealed mesh), rounds interleaved
+  browserRows.rawLit = await raw.evaluate(async (rounds) => {
+    window.rawBench.prepareLit();
+    const modes = { lit: { culled: true, lit: true }, constant: { culled: true } };
+    const t = { lit: [], constant: [] };
+    for (const k of Object.keys(modes)) { window.rawBench.frame(modes[k]); window.rawBench.frame(modes[k]); }
+    for (let r = 0; r < rounds; r++) {
+      for (const k of Object.keys(modes)) {
+        window.rawBench.frame(modes[k]);
+        const t0 = performance.now();
+        window.rawBench.frame(modes[k]);
+        t[k].push(performance.now() - t0);
+      }
+    }
+    const med = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
+    const row = (a) => { const s = [...a].sort((x, y) => x - y); return { median: med(s), min: s[0], max: s[s.length - 1] }; };
+    return { lit: { ...row(t.lit), ratio: med(t.lit.map((x, i) => x / t.constant[i])) }, constant: row(t.constant) };
+  }, quick ? 6 : 10);
   await raw.close();
 
   const ours = await page(`${base}dist/index.html?embed#model=${model(files.ico1m)}`);
@@ -248,6 +267,8 @@ out('');
 out('| frame, 1M triangles, 1024x768 | time | vs raw constant colour |');
 out('|---|---|---|');
 out(`| raw WebGL2, constant colour | ${f(b.raw)} | 1.00x |`);
+out(`| raw WebGL2, constant colour, faces turned away culled, interleaved with the next | ${f(b.rawLit.constant)} | ${x(b.rawLit.constant, b.raw).toFixed(2)}x |`);
+out(`| raw WebGL2, the least forward Phong (packed normals, culled) | ${f(b.rawLit.lit)} | ${x(b.rawLit.lit, b.raw).toFixed(2)}x (${b.rawLit.lit.ratio.toFixed(2)}x the culled constant colour, median of per-round ratios) |`);
 out(`| ours, unlit (constant colour), same page as Phong, rounds interleaved | ${f(b.same.unlit)} | ${x(b.same.unlit, b.raw).toFixed(2)}x |`);
 out(`| ours, Phong, interleaved with unlit | ${f(b.same.phong)} | ${x(b.same.phong, b.raw).toFixed(2)}x (${b.same.phong.ratio.toFixed(2)}x unlit, median of per-round ratios) |`);
 out(`| ours, Gouraud (one vec3 varying), interleaved with unlit | ${f(b.same.gouraud)} | ${x(b.same.gouraud, b.raw).toFixed(2)}x (${b.same.gouraud.ratio.toFixed(2)}x unlit) |`);
@@ -281,7 +302,7 @@ target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (r
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(2)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled)`);
-target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(2)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);
