@@ -132,6 +132,11 @@ async function firstFrame(url) {
 const firstUrls = {
   firstOurs: `${base}dist/index.html?embed#model=${model(files.ico1m)}`,
   firstRaw: `${base}bench/pages/raw.html#model=/bench/generated/ico-1m.off`,
+  // the same page with its fetch and scan in a worker, the arrays transferred: what moving the
+  // parse off the page's thread (the issue's other demand of ours) costs the least page in time.
+  // It still uploads in one call and waits for its draw on the page's thread, as the raw page does,
+  // so its longest task is not the 100 ms target's kind of page.
+  firstRawWorker: `${base}bench/pages/raw.html#model=/bench/generated/ico-1m.off&worker`,
   firstThree: `${base}bench/pages/three.html#model=/bench/generated/ico-1m.off`,
 };
 const firstRuns = Object.fromEntries(Object.keys(firstUrls).map((k) => [k, []]));
@@ -286,6 +291,7 @@ out('');
 out('| first frame after navigation, 1M OFF | time | vs raw page: median of per-round ratios (ratio of medians) | longest main-thread task |');
 out('|---|---|---|---|');
 out(`| raw: fetch + minimal scanner + upload + constant-colour draw | ${f(b.firstRaw)} | 1.00x | ${b.firstRaw.longest.toFixed(0)} ms |`);
+out(`| raw, its fetch and scan in a worker (arrays transferred) | ${f(b.firstRawWorker)} | ${b.firstRawWorker.ratio.toFixed(2)}x (${x(b.firstRawWorker, b.firstRaw).toFixed(2)}x) | ${b.firstRawWorker.longest.toFixed(0)} ms |`);
 out(`| ours (worker parse, Phong) | ${f(b.firstOurs)} | ${b.firstOurs.ratio.toFixed(2)}x (${x(b.firstOurs, b.firstRaw).toFixed(2)}x) | ${b.firstOurs.longest.toFixed(0)} ms |`);
 out(`| three.js + split-based parse | ${f(b.firstThree)} | ${b.firstThree.ratio.toFixed(2)}x (${x(b.firstThree, b.firstRaw).toFixed(2)}x) | ${b.firstThree.longest.toFixed(0)} ms |`);
 out('');
@@ -301,7 +307,7 @@ const target = (ok, text) => out(`${ok ? 'PASS' : 'FAIL'}  ${text}`);
 target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (rounds interleaved): 1M ${r1m.ratio.toFixed(2)}x, 4M ${r4m.ratio.toFixed(2)}x`);
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
-target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(2)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled)`);
+target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(2)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled; the minimal page with its scan in a worker: ${b.firstRawWorker.ratio.toFixed(2)}x)`);
 target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(2)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count

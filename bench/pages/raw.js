@@ -59,6 +59,19 @@ window.rawBench = {
     window.rawTimes = { fetched: performance.now() };
     const { positions, indices } = minimalScan(bytes);
     window.rawTimes.scanned = performance.now();
+    this.upload(positions, indices);
+  },
+  /** The least page that keeps its thread free: fetch and scan in a worker (raw-worker.js). */
+  async loadInWorker(url) {
+    const worker = new Worker(new URL('raw-worker.js', import.meta.url), { type: 'module' });
+    const { positions, indices } = await new Promise((resolve) => {
+      worker.onmessage = ({ data }) => resolve(data);
+      worker.postMessage(new URL(url, location.href).href);
+    });
+    worker.terminate();
+    this.upload(positions, indices);
+  },
+  upload(positions, indices) {
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
     const b = gl.createBuffer();
@@ -122,9 +135,11 @@ window.rawBench = {
 };
 
 // first-frame mode: raw.html#model=<url> loads and draws once, then records the time
+// (raw.html#model=<url>&worker: fetched and scanned in a worker)
 const m = /model=([^&]+)/.exec(location.hash);
 if (m) {
-  await window.rawBench.load(decodeURIComponent(m[1]));
+  const url = decodeURIComponent(m[1]);
+  await (/[#&]worker(&|$)/.test(location.hash) ? window.rawBench.loadInWorker(url) : window.rawBench.load(url));
   window.rawBench.frame();
   window.firstFrame = performance.now();
 }
