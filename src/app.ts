@@ -5,17 +5,18 @@ import { chooseDrop } from './ui/drop';
 /**
  * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless
  * `?embed`, the URL hash kept in step with its settings, and drag-and-drop of .off files.
- * `fromHash`: the settings the page's hash gave (main.ts read them).
+ * `fromHash`: the settings the page's hash gave (main.ts read them), `problems`: what of the hash
+ * was ignored, and why (the page shows it).
  */
-export function startApp(fromHash: Partial<Settings>): void {
+export function startApp(fromHash: Partial<Settings>, problems: string[] = []): void {
   defineShadingViewer();
   // The viewer (its element, panel and first load) is made in a task of its own, after this
   // module's, so that task is the script's evaluation alone. The viewer makes its WebGL context
   // later still, in a task of its own (Viewer.start).
-  setTimeout(() => start(fromHash), 0);
+  setTimeout(() => start(fromHash, problems), 0);
 }
 
-function start(fromHash: Partial<Settings>): void {
+function start(fromHash: Partial<Settings>, problems: string[]): void {
   const app = document.getElementById('app')!;
   const el = document.createElement('shading-viewer') as ShadingViewerElement;
   // `?embed` (or `#embed`): the chrome-free view for iframes and screenshot tests
@@ -24,6 +25,7 @@ function start(fromHash: Partial<Settings>): void {
   el.settings = { ...defaultSettings(), ...fromHash };
   app.append(el);
   const viewer = el.viewer!;
+  viewer.notice(problems);
 
   let hashTimer = 0;
   let writing = false;
@@ -38,7 +40,10 @@ function start(fromHash: Partial<Settings>): void {
     }, 150);
   });
   window.addEventListener('hashchange', () => {
-    if (!writing) viewer.set({ ...defaultSettings(), ...parseHash(location.hash) });
+    if (writing) return;
+    const problems: string[] = [];
+    viewer.set({ ...defaultSettings(), ...parseHash(location.hash, problems) });
+    viewer.notice(problems);
   });
 
   // drop a .off file anywhere on the page

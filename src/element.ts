@@ -21,6 +21,8 @@ export class ShadingViewerElement extends HTMLElement {
   private viewerImpl: Viewer | null = null;
   private visibility: IntersectionObserver | null = null;
   private pending: Partial<Settings> = {};
+  /** Each attribute whose value is not one its setting takes, and why (shown by the viewer's note). */
+  private readonly badAttributes = new Map<string, string>();
   private hideTimer = 0;
 
   /** The viewer behind the element (created when the element is connected). */
@@ -39,6 +41,7 @@ export class ShadingViewerElement extends HTMLElement {
     const initial: Partial<Settings> = { ...this.fromAttributes(), ...this.pending };
     this.pending = {};
     const v = (this.viewerImpl = new Viewer(host, initial));
+    if (this.badAttributes.size) v.notice([...this.badAttributes.values()]);
     for (const type of ['load', 'error', 'change']) {
       v.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: (e as CustomEvent).detail })));
     }
@@ -67,8 +70,10 @@ export class ShadingViewerElement extends HTMLElement {
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
     if (name === 'controls') return;
     const key = name === 'src' ? 'model' : name;
-    if (!isSettingKey(key) || value === null) return;
-    const v = parseSetting(key, value);
+    if (!isSettingKey(key)) return;
+    const v = value === null ? undefined : this.parseAttribute(name, key, value);
+    if (value === null) this.badAttributes.delete(name);
+    this.viewerImpl?.notice([...this.badAttributes.values()]);
     if (v === undefined) return;
     if (this.viewerImpl) this.viewerImpl.set({ [key]: v });
     else this.pending = { ...this.pending, [key]: v };
@@ -80,10 +85,19 @@ export class ShadingViewerElement extends HTMLElement {
       const value = this.getAttribute(name);
       const key = name === 'src' ? 'model' : name;
       if (value === null || !isSettingKey(key)) continue;
-      const v = parseSetting(key, value);
+      const v = this.parseAttribute(name, key, value);
       if (v !== undefined) out[key] = v;
     }
     return out as Partial<Settings>;
+  }
+
+  /** An attribute's value as its setting, or undefined with the reason kept for the viewer's note. */
+  private parseAttribute<K extends keyof Settings>(name: string, key: K, value: string): Settings[K] | undefined {
+    const problems: string[] = [];
+    const v = parseSetting(key, value, problems);
+    if (problems.length) this.badAttributes.set(name, problems[0].replace(/^model:/, 'src:'));
+    else this.badAttributes.delete(name);
+    return v;
   }
 
   /** The current settings (a copy); assigning a partial object updates those keys. */

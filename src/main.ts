@@ -8,6 +8,7 @@ import { startEarlyLoad } from './load/early-load';
  * model's download in a worker at once (see early-load.ts), then loads the app itself (app.ts),
  * which takes that download over, and hands it the settings the URL's hash gave.
  */
-const fromHash = parseHash(location.hash);
+const problems: string[] = [];
+const fromHash = parseHash(location.hash, problems);
 startEarlyLoad(modelUrl(fromHash.model ?? defaultSettings().model, document.baseURI));
-void import('./app').then((app) => app.startApp(fromHash));
+void import('./app').then((app) => app.startApp(fromHash, problems));

@@ -93,6 +93,8 @@ type Key = keyof Settings;
 interface Field<T> {
   parse(text: string): T | undefined;
   format(value: T): string;
+  /** What it takes, for the message that names a value it does not (after "it takes "). */
+  accepts: string;
 }
 
 const num = (min: number, max: number): Field<number> => ({
@@ -101,6 +103,7 @@ const num = (min: number, max: number): Field<number> => ({
     return t.trim() !== '' && Number.isFinite(v) ? Math.min(max, Math.max(min, v)) : undefined;
   },
   format: (v) => String(round(v)),
+  accepts: `a number from ${min} to ${max}`,
 });
 
 const tuple = <N extends number>(n: N, min: number[], max: number[]): Field<number[]> => ({
@@ -111,16 +114,19 @@ const tuple = <N extends number>(n: N, min: number[], max: number[]): Field<numb
     return out.some((v) => v === undefined) ? undefined : (out as number[]);
   },
   format: (v) => v.map(round).join(','),
+  accepts: `${n} numbers separated by commas (${min.map((m, i) => `${m} to ${max[i]}`).join(', ')})`,
 });
 
 const oneOf = <T extends string>(...values: T[]): Field<T> => ({
   parse: (t) => (values.includes(t as T) ? (t as T) : undefined),
   format: (v) => v,
+  accepts: `one of ${values.join(', ')}`,
 });
 
 const bool: Field<boolean> = {
   parse: (t) => (t === '1' || t === 'true' ? true : t === '0' || t === 'false' ? false : undefined),
   format: (v) => (v ? '1' : '0'),
+  accepts: '1 or 0 (true or false)',
 };
 
 const hex: Field<Rgb> = {
@@ -131,6 +137,7 @@ const hex: Field<Rgb> = {
     return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
   },
   format: (v) => v.map((c) => Math.round(c * 255).toString(16).padStart(2, '0')).join(''),
+  accepts: 'a colour as 6 hex digits, like ff8800',
 };
 
 const toonLevels: Field<number> = {
@@ -139,6 +146,7 @@ const toonLevels: Field<number> = {
     return Number.isInteger(v) && (v === 0 || (v >= 2 && v <= 8)) ? v : undefined;
   },
   format: (v) => String(v),
+  accepts: '0 (off) or a whole number of levels from 2 to 8',
 };
 
 const paneList: Field<PaneName[]> = {
@@ -147,9 +155,10 @@ const paneList: Field<PaneName[]> = {
     return list.length >= 2 && list.length <= 6 && list.every((p) => PANE_NAMES.includes(p as PaneName)) ? (list as PaneName[]) : undefined;
   },
   format: (v) => v.join(','),
+  accepts: `2 to 6 of ${PANE_NAMES.join(', ')}, separated by commas`,
 };
 
-const text: Field<string> = { parse: (t) => (t.trim() ? t.trim() : undefined), format: (v) => v };
+const text: Field<string> = { parse: (t) => (t.trim() ? t.trim() : undefined), format: (v) => v, accepts: 'a model name or a URL' };
 
 function round(v: number): number {
   return Math.round(v * 1e4) / 1e4;
@@ -236,16 +245,62 @@ export function defaultSettings(): Settings {
   };
 }
 
-/** Parses one key's text; undefined (and a console warning) when the key or value is bad. */
-export function parseSetting<K extends Key>(key: K, value: string): Settings[K] | undefined {
+/**
+ * Parses one key's text; undefined when the key or value is bad, and then a line that says why goes
+ * to `problems` (the page shows them: see Viewer.notice), or without it to the console.
+ */
+export function parseSetting<K extends Key>(key: K, value: string, problems?: string[]): Settings[K] | undefined {
   const field = FIELDS[key] as Field<Settings[K]> | undefined;
   if (!field) {
-    console.warn(`shading-lab: unknown setting '${key}' ignored`);
+    report(problems, unknownSetting(key));
     return undefined;
   }
   const v = field.parse(value);
-  if (v === undefined) console.warn(`shading-lab: bad value '${value}' for '${key}' ignored`);
+  if (v === undefined) report(problems, `${key}: '${value}' ignored; it takes ${field.accepts}`);
   return v;
+}
+
+function report(problems: string[] | undefined, line: string): void {
+  if (problems) problems.push(line);
+  else console.warn(`shading-lab: ${line}`);
+}
+
+/** "'shadng' is not a setting (did you mean 'shading'?)": the nearest key by spelling, if one is near. */
+export function unknownSetting(key: string): string {
+  const near = nearestKey(key);
+  return `'${key}' is not a setting: ignored${near ? ` (did you mean '${near}'?)` : ''}`;
+}
+
+/** Names users reach for that are settings under another name. */
+const ALIASES: Record<string, Key> = { src: 'model', mesh: 'model', file: 'model', url: 'model', color: 'colors', colour: 'colors', colours: 'colors', wireframe: 'wire', shader: 'shading', background: 'bg', camera: 'cam', zoom: 'cam' };
+
+/** The setting a mistyped key most likely meant: an alias, one or two letters off, or cut short. */
+export function nearestKey(key: string): Key | undefined {
+  const k = key.toLowerCase();
+  if (isSettingKey(k)) return k; // a capital letter: keys are lower case
+  if (Object.prototype.hasOwnProperty.call(ALIASES, k)) return ALIASES[k];
+  let best: Key | undefined;
+  let bestD = Infinity;
+  for (const c of SETTING_KEYS) {
+    const d = editDistance(k, c);
+    // a short key (ka, ld, anim…) is a letter or two off many others: only one edit for those
+    const allowed = Math.min(c.length, k.length) <= 4 ? 1 : 2;
+    if (d <= allowed && d < bestD) [best, bestD] = [c, d];
+  }
+  return best ?? SETTING_KEYS.find((c) => c.length >= 4 && k.length >= 3 && (c.startsWith(k) || k.startsWith(c)));
+}
+
+/** Levenshtein distance, with a swap of two neighbours counted as one edit (shaidng → shading). */
+export function editDistance(a: string, b: string): number {
+  const d = Array.from({ length: a.length + 1 }, (_, i) => Array.from({ length: b.length + 1 }, (_, j) => (i === 0 ? j : j === 0 ? i : 0)));
+  for (let i = 1; i <= a.length; i++) {
+    for (let j = 1; j <= b.length; j++) {
+      const cost = a[i - 1] === b[j - 1] ? 0 : 1;
+      d[i][j] = Math.min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost);
+      if (i > 1 && j > 1 && a[i - 1] === b[j - 2] && a[i - 2] === b[j - 1]) d[i][j] = Math.min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.length][b.length];
 }
 
 export function formatSetting<K extends Key>(key: K, value: Settings[K]): string {
@@ -256,8 +311,11 @@ export function isSettingKey(key: string): key is Key {
   return Object.prototype.hasOwnProperty.call(FIELDS, key);
 }
 
-/** `#model=bunny&shading=gouraud` → a partial update; bad values are left out (with a warning). */
-export function parseHash(hash: string): Partial<Settings> {
+/**
+ * `#model=bunny&shading=gouraud` → a partial update; bad keys and values are left out, and each
+ * gets a line in `problems` (or the console without it).
+ */
+export function parseHash(hash: string, problems?: string[]): Partial<Settings> {
   const out: Partial<Record<Key, unknown>> = {};
   const body = hash.replace(/^#/, '');
   if (!body) return {};
@@ -270,14 +328,14 @@ export function parseHash(hash: string): Partial<Settings> {
       value = eq < 0 ? '' : decodeURIComponent(pair.slice(eq + 1));
     } catch {
       // a cut or mistyped %-escape (a link pasted in part): that pair alone is lost
-      console.warn(`shading-lab: '${pair}' is not a valid URL-encoded setting: ignored`);
+      report(problems, `'${pair}' is not a valid URL-encoded setting (a % not followed by two hex digits): ignored`);
       continue;
     }
     if (!isSettingKey(key)) {
-      if (key !== 'embed') console.warn(`shading-lab: unknown setting '${key}' ignored`);
+      if (key !== 'embed') report(problems, unknownSetting(key));
       continue;
     }
-    const v = parseSetting(key, value);
+    const v = parseSetting(key, value, problems);
     if (v !== undefined) out[key] = v;
   }
   return out as Partial<Settings>;

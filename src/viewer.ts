@@ -47,6 +47,8 @@ export class Viewer extends EventTarget {
   private renderer: Renderer | null = null;
   private controls: PointerControls | null = null;
   private readonly message: MessageBox;
+  /** Settings the page asked for and did not get (a mistyped key or value in a link or attribute). */
+  private readonly noticeBox: MessageBox;
   private readonly progress: ProgressBox;
   readonly help: HelpOverlay;
   private readonly labels: PaneLabels;
@@ -80,7 +82,11 @@ export class Viewer extends EventTarget {
     this.gizmo.hidden = true;
     this.root.append(this.canvas, this.gizmo);
     container.append(this.root);
-    this.message = new MessageBox(this.root);
+    const messages = document.createElement('div');
+    messages.className = 'sl-messages';
+    this.root.append(messages);
+    this.noticeBox = new MessageBox(messages, 'sl-notice');
+    this.message = new MessageBox(messages);
     this.progress = new ProgressBox(this.root);
     this.help = new HelpOverlay(this.root);
     this.labels = new PaneLabels(this.root);
@@ -394,6 +400,21 @@ export class Viewer extends EventTarget {
       this.message.show(e.message, 'error');
       this.dispatchEvent(new CustomEvent('error', { detail: e }));
     }
+  }
+
+  /**
+   * Shows what was ignored of the settings a page gave (lines from parseHash or parseSetting), or
+   * hides the note with none. It stays until dismissed or replaced: a load does not hide it.
+   */
+  notice(problems: string[]): void {
+    if (!problems.length) return this.noticeBox.hide();
+    const heading = problems.length === 1 ? 'A setting was ignored:' : `${problems.length} settings were ignored:`;
+    this.noticeBox.show([heading, ...problems.map((p) => `• ${p}`)].join('\n'), 'notice');
+  }
+
+  /** The settings note's text, or null when none is shown. */
+  get noticeText(): string | null {
+    return this.noticeBox.visible;
   }
 
   /** Draws now, straight to the canvas (tests read pixels right after, in the same task). */

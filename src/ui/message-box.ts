@@ -1,12 +1,16 @@
-/** An in-page message (a parse error with its line, a shader error): never a blank page, never an alert(). */
+/**
+ * An in-page message (a parse error with its line, a shader error): never a blank page, never an
+ * alert(). With `className` 'sl-notice': a note that asks for no action at once (settings ignored),
+ * announced politely rather than as an alert.
+ */
 export class MessageBox {
   private readonly el: HTMLElement;
   private readonly text: HTMLElement;
 
-  constructor(parent: HTMLElement) {
+  constructor(parent: HTMLElement, className: 'sl-message' | 'sl-notice' = 'sl-message') {
     this.el = document.createElement('div');
-    this.el.className = 'sl-message';
-    this.el.setAttribute('role', 'alert');
+    this.el.className = className;
+    this.el.setAttribute('role', className === 'sl-message' ? 'alert' : 'status');
     this.el.hidden = true;
     this.text = document.createElement('pre');
     const close = document.createElement('button');
@@ -18,7 +22,7 @@ export class MessageBox {
     parent.append(this.el);
   }
 
-  show(message: string, kind: 'error' | 'fatal'): void {
+  show(message: string, kind: 'error' | 'fatal' | 'notice'): void {
     this.text.textContent = message;
     this.el.dataset.kind = kind;
     this.el.hidden = false;

@@ -96,6 +96,28 @@ test('changing an attribute re-renders; ready resolves; a bad file fires error w
   });
 });
 
+test('an attribute with a value its setting does not take is ignored, and the viewer says so until it is mended', async ({ page }) => {
+  await openEmbed(page);
+  const note = page.locator('#v-gouraud .sl-notice');
+  await expect(note).toBeHidden();
+  const shading = await page.evaluate(async () => {
+    const el = document.querySelector('#v-gouraud') as any;
+    el.setAttribute('shading', 'phongg');
+    el.setAttribute('src', ' ');
+    await el.ready;
+    return el.settings.shading;
+  });
+  expect(shading).toBe('gouraud');
+  await expect(note).toContainText('2 settings were ignored:');
+  await expect(note).toContainText("shading: 'phongg' ignored; it takes one of gouraud, phong, flat, facet, unlit");
+  await expect(note).toContainText("src: ' ' ignored; it takes a model name or a URL");
+  await page.evaluate(() => document.querySelector('#v-gouraud')!.setAttribute('shading', 'phong'));
+  await expect(note).toContainText('A setting was ignored:');
+  await page.evaluate(() => document.querySelector('#v-gouraud')!.removeAttribute('src'));
+  await expect(note).toBeHidden();
+  expect(await page.evaluate(() => (document.querySelector('#v-gouraud') as any).settings.shading)).toBe('phong');
+});
+
 test('settings, stats, load() and toBlob() on the element; events load and change', async ({ page }) => {
   await openEmbed(page);
   const r = await page.evaluate(async () => {

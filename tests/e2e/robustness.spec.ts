@@ -71,6 +71,38 @@ test('a broken file shows file, line and message, and the previous mesh stays', 
   await expect(page.locator('.sl-message')).toBeHidden();
 });
 
+test('a link with a mistyped setting shows the rest, and a note says what was ignored and why', async ({ page }) => {
+  await openApp(page, 'model=cube&shadng=gouraud&ka=abc&kd=0.3');
+  const v = await page.evaluate(() => {
+    const v = (window as any).shadingLab.viewer;
+    return { name: v.stats.name, kd: v.settings.kd, ka: v.settings.ka, shading: v.settings.shading };
+  });
+  // what the link set right is set; the two mistakes leave their defaults
+  expect(v).toEqual({ name: 'cube', kd: 0.3, ka: 0.15, shading: 'phong' });
+  const note = page.locator('.sl-notice');
+  await expect(note).toBeVisible(); // and still, after the model loaded
+  await expect(note).toHaveText([
+    '2 settings were ignored:',
+    "• 'shadng' is not a setting: ignored (did you mean 'shading'?)",
+    "• ka: 'abc' ignored; it takes a number from 0 to 1",
+  ].join('\n') + '×');
+  await expect(note).toHaveAttribute('role', 'status');
+  // an error shows beside it, not in its place
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'no-such-model' }));
+  await expect(page.locator('.sl-message')).toContainText('no-such-model: could not fetch');
+  await expect(note).toBeVisible();
+  const [n, m] = await Promise.all([note.boundingBox(), page.locator('.sl-message').boundingBox()]);
+  expect(n!.y + n!.height).toBeLessThanOrEqual(m!.y); // the note above the error, not over it
+  // a link edited right takes the note away; × dismisses one
+  await page.evaluate(() => (location.hash = '#model=cube&shading=gouraud'));
+  await expect(note).toBeHidden();
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.settings.shading === 'gouraud');
+  await page.evaluate(() => (location.hash = '#model=cube&wireframe=1'));
+  await expect(note).toContainText("'wireframe' is not a setting: ignored (did you mean 'wire'?)");
+  await note.getByRole('button', { name: 'Dismiss' }).click();
+  await expect(note).toBeHidden();
+});
+
 test('a missing model URL is an error in the page, and the previous mesh stays', async ({ page }) => {
   await openApp(page, 'model=cube');
   await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'no-such-model' }));

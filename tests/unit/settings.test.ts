@@ -1,5 +1,5 @@
 import { describe, expect, it, vi } from 'vitest';
-import { defaultSettings, lightDirection, parseHash, toHash, type Settings } from '../../src/settings';
+import { defaultSettings, editDistance, lightDirection, nearestKey, parseHash, SETTING_KEYS, toHash, type Settings } from '../../src/settings';
 import { paneLayout } from '../../src/layout';
 
 describe('settings ↔ hash', () => {
@@ -33,6 +33,50 @@ describe('settings ↔ hash', () => {
     expect(parseHash('#model=a%E0%A4&kd=0.5&%zz=1')).toEqual({ kd: 0.5 });
     expect(warn).toHaveBeenCalledTimes(8);
     warn.mockRestore();
+  });
+  it('with a list given, each key or value ignored gets a line that says why, and nothing goes to the console', () => {
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
+    const problems: string[] = [];
+    const p = parseHash('#shadng=phong&shading=phongg&ka=abc&light=1&cull=maybe&toon=9&bg=red&panes=phong&embed&wireframe=1&kd=0.25&%zz=1', problems);
+    expect(p).toEqual({ kd: 0.25 });
+    expect(warn).not.toHaveBeenCalled();
+    warn.mockRestore();
+    expect(problems).toEqual([
+      "'shadng' is not a setting: ignored (did you mean 'shading'?)",
+      "shading: 'phongg' ignored; it takes one of gouraud, phong, flat, facet, unlit",
+      "ka: 'abc' ignored; it takes a number from 0 to 1",
+      "light: '1' ignored; it takes 2 numbers separated by commas (-360 to 360, -90 to 90)",
+      "cull: 'maybe' ignored; it takes 1 or 0 (true or false)",
+      "toon: '9' ignored; it takes 0 (off) or a whole number of levels from 2 to 8",
+      "bg: 'red' ignored; it takes a colour as 6 hex digits, like ff8800",
+      "panes: 'phong' ignored; it takes 2 to 6 of gouraud, phong, flat, facet, unlit, blinn, toon, separated by commas",
+      "'wireframe' is not a setting: ignored (did you mean 'wire'?)",
+      "'%zz=1' is not a valid URL-encoded setting (a % not followed by two hex digits): ignored",
+    ]);
+    // every line a value gets names what its key takes: each field says it
+    for (const key of SETTING_KEYS.filter((k) => k !== 'model')) {
+      const lines: string[] = [];
+      parseHash(`#${key}=%E2%88%85`, lines); // "∅", a value no setting takes
+      expect(lines, key).toEqual([expect.stringMatching(new RegExp(`^${key}: '∅' ignored; it takes \\S`))]);
+    }
+  });
+  it('a mistyped key is matched to the setting it most likely meant, and a far one to none', () => {
+    expect(editDistance('shading', 'shading')).toBe(0);
+    expect(editDistance('shadng', 'shading')).toBe(1);
+    expect(editDistance('shaidng', 'shading')).toBe(1); // two letters swapped
+    expect(editDistance('kitten', 'sitting')).toBe(3);
+    expect(nearestKey('Shading')).toBe('shading');
+    expect(nearestKey('shinyness')).toBe('shininess');
+    expect(nearestKey('specualr')).toBe('specular');
+    expect(nearestKey('wirewdith')).toBe('wirewidth');
+    expect(nearestKey('src')).toBe('model');
+    expect(nearestKey('colour')).toBe('colors');
+    expect(nearestKey('anima')).toBe('anim'); // one letter more
+    expect(nearestKey('kq')).toBe('ka'); // two letters: one off, the first of the nearest
+    expect(nearestKey('zoom')).toBe('cam'); // the camera's distance is cam's third number
+    expect(nearestKey('size')).toBeUndefined(); // two letters off time: too many for four
+    expect(nearestKey('xy')).toBeUndefined();
+    expect(nearestKey('texture')).toBeUndefined();
   });
   it('numbers are clamped to their range', () => {
     expect(parseHash('#ks=7&shininess=0&cam=0,120,1')).toEqual({ ks: 1, shininess: 1, cam: [0, 89, 1.05] });
