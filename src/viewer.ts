@@ -403,13 +403,14 @@ export class Viewer extends EventTarget {
   }
 
   /**
-   * Shows what was ignored of the settings a page gave (lines from parseHash or parseSetting), or
-   * hides the note with none. It stays until dismissed or replaced: a load does not hide it.
+   * A note in the view's corner: what was ignored of the settings a page gave (lines from parseHash
+   * or parseSetting, under a heading that counts them), or the lines under `heading`; none hides it.
+   * It stays until dismissed or replaced: a load does not hide it.
    */
-  notice(problems: string[]): void {
-    if (!problems.length) return this.noticeBox.hide();
-    const heading = problems.length === 1 ? 'A setting was ignored:' : `${problems.length} settings were ignored:`;
-    this.noticeBox.show([heading, ...problems.map((p) => `• ${p}`)].join('\n'), 'notice');
+  notice(lines: string[], heading?: string): void {
+    if (!lines.length) return this.noticeBox.hide();
+    heading ??= lines.length === 1 ? 'A setting was ignored:' : `${lines.length} settings were ignored:`;
+    this.noticeBox.show([heading, ...lines.map((p) => `• ${p}`)].join('\n'), 'notice');
   }
 
   /** The settings note's text, or null when none is shown. */

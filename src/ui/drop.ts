@@ -6,7 +6,7 @@
  */
 export type DropChoice = { file: number; of: number } | { url: string } | null;
 
-const OFF_NAME = /\.off(\.gz)?$/i;
+export const OFF_NAME = /\.off(\.gz)?$/i;
 
 export function chooseDrop(fileNames: readonly string[], uriList: string, text: string): DropChoice {
   if (fileNames.length > 0) {

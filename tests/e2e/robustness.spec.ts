@@ -141,6 +141,8 @@ test('a link to a model dragged from another page loads that URL; of several fil
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.triangles)).toBe(sphere.indices.length / 3);
   await page.dispatchEvent('#app', 'drop', { dataTransfer: await drop('files', 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n') });
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'quad.OFF');
+  // the choice is told in the view, not only in the console
+  await expect(page.locator('.sl-notice')).toHaveText('2 files dropped:\n• showing quad.OFF (the OFF file among them); drop one file to choose×');
   // text that is not a link does nothing (once the quad's own frames are drawn)
   const before = await page.evaluate(async () => {
     const v = (window as any).shadingLab.viewer;
