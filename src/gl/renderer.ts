@@ -682,6 +682,7 @@ export class Renderer {
     const max = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number;
     if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
     const { fb, color, depth } = colorDepthTarget(gl, width, height);
+    const peel = this.peel;
     try {
       this.drawPanes(panes, width, height, time, dpr, fb);
       return this.readPixels(width, height);
@@ -690,7 +691,15 @@ export class Renderer {
       gl.deleteFramebuffer(fb);
       gl.deleteRenderbuffer(color);
       gl.deleteRenderbuffer(depth);
+      // depth peeling's textures made for this image's size (at 4x, 16 bytes a pixel: about 200 MB
+      // at 4096x3072) go with it; the next translucent frame on screen makes its own again
+      if (this.peel !== peel) this.disposePeel();
     }
+  }
+
+  /** GPU bytes held by depth peeling's textures (two 32-bit depths and two RGBA8 colours a pixel). */
+  get peelBytes(): number {
+    return this.peel ? this.peel.width * this.peel.height * 16 : 0;
   }
 
   /** RGBA bytes of the drawing buffer, bottom row first (call in the same task as draw). */

@@ -549,6 +549,16 @@ test("transparency (alpha=1): the near faces blended over the far ones over the 
   }
   expect(translucent).toBe(0);
   expect(pngMax).toBeLessThanOrEqual(1);
+  // at 4x, the peeling's textures of that size are let go with the image: what stays is the
+  // on-screen frame's (16 bytes a pixel of the canvas), not 16 times that
+  const held = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    const before = v.renderStats.peelBytes;
+    await v.toBlob(4);
+    return { before, after: v.renderStats.peelBytes };
+  });
+  expect(held.before).toBe(g.width * g.height * 16);
+  expect(held.after).toBeLessThanOrEqual(held.before);
 
   // off: every face opaque, the near one alone (and the test can tell the two apart)
   const opaque = await open(0);
