@@ -6,8 +6,7 @@
 
 uniform highp usampler2D uEdges;    // RG32UI: the two vertex indices of edge e at texel e
 uniform highp sampler2D uPositions; // RGB32F: model-space position of vertex i at texel i
-uniform mat4 uModel;
-uniform mat4 uViewProj;
+uniform mat4 uModelViewProj;
 uniform vec2 uViewport; // device pixels
 uniform float uWidth;   // device pixels
 
@@ -21,7 +20,7 @@ vec3 fetchPosition(uint i) {
 void main() {
   int edge = gl_VertexID / 6;
   uvec2 ab = texelFetch(uEdges, dataTexel(edge), 0).rg;
-  vec4 pa = uViewProj * uModel * vec4(fetchPosition(ab.x), 1.0);
-  vec4 pb = uViewProj * uModel * vec4(fetchPosition(ab.y), 1.0);
+  vec4 pa = uModelViewProj * vec4(fetchPosition(ab.x), 1.0);
+  vec4 pb = uModelViewProj * vec4(fetchPosition(ab.y), 1.0);
   gl_Position = lineCorner(pa, pb, lineQuadCorner(gl_VertexID - edge * 6), uViewport, uWidth);
 }

@@ -6,7 +6,7 @@
 #include "lib/varyings.glsl"
 
 uniform mat4 uModel;
-uniform mat4 uViewProj;
+uniform mat4 uModelViewProj; // uViewProj · uModel, formed once a frame (one product a vertex, not two)
 uniform mat3 uNormalMatrix; // inverse-transpose of the model matrix: normals stay normal under non-uniform scale (NORMAL_MATRIX)
 uniform float uPointSize;
 uniform float uTime;        // seconds (a setting, so tests can fix it): see lib/wave.glsl
@@ -53,7 +53,9 @@ void main() {
 #if ANIMATE
   position = waved(position, aNormal);
 #endif
-  vec4 world = uModel * vec4(position, 1.0);
+#if VERTEX_LIGHTING || NEEDS_WORLD_POS
+  vec4 world = uModel * vec4(position, 1.0); // (only where it is used: e per vertex, the facet's derivatives)
+#endif
 #if NORMAL_MATRIX
   vec3 n = normalize(uNormalMatrix * aNormal);
 #elif VERTEX_LIGHTING || !NEEDS_NORMAL
@@ -87,5 +89,5 @@ void main() {
   vWorldPos = world.xyz;
 #endif
   gl_PointSize = uPointSize;
-  gl_Position = uViewProj * world;
+  gl_Position = uModelViewProj * vec4(position, 1.0);
 }

@@ -10,6 +10,8 @@ export interface FrameMatrices {
   view: mat4;
   proj: mat4;
   viewProj: mat4;
+  /** viewProj · model, formed once a frame: a vertex's clip position in one product, not two. */
+  modelViewProj: mat4;
   normalMatrix: mat3;
   /** The eye, from inverse(view) (the lab's way: the camera's world matrix holds it in its last column). */
   cameraPos: vec3;
@@ -85,7 +87,8 @@ export function frameMatrices(
   // a headlight reads light=az,el in view space (the camera's own axes): it turns with the camera
   if (s.headlight) vec3.transformMat3(toLight, toLight, mat3.fromMat4(mat3.create(), camWorld));
   const lightDir = vec3.fromValues(-toLight[0], -toLight[1], -toLight[2]);
-  return { model, view, proj, viewProj, normalMatrix, cameraPos, lightDir };
+  const modelViewProj = mat4.multiply(mat4.create(), viewProj, model);
+  return { model, view, proj, viewProj, modelViewProj, normalMatrix, cameraPos, lightDir };
 }
 
 /**

@@ -664,8 +664,7 @@ export class Renderer {
     const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
     gl.useProgram(p.program);
     p.drawn = true;
-    gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
-    gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
+    gl.uniformMatrix4fv(p.uniform('uModelViewProj'), false, m.modelViewProj);
     gl.uniform2f(p.uniform('uViewport'), width, height);
     gl.uniform1f(p.uniform('uWidth'), s.wirewidth * dpr);
     gl.uniform3fv(p.uniform('uEdgeColor'), edgeColor(s));
@@ -810,7 +809,7 @@ const POINT_CSS_PX = 3;
 
 function setUniforms(gl: WebGL2RenderingContext, p: Program, s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, radius: number, dpr: number): void {
   gl.uniformMatrix4fv(p.uniform('uModel'), false, m.model);
-  gl.uniformMatrix4fv(p.uniform('uViewProj'), false, m.viewProj);
+  gl.uniformMatrix4fv(p.uniform('uModelViewProj'), false, m.modelViewProj);
   gl.uniformMatrix3fv(p.uniform('uNormalMatrix'), false, m.normalMatrix);
   // a point cloud's points: 3 CSS pixels across at any devicePixelRatio, as the edges' width is
   gl.uniform1f(p.uniform('uPointSize'), POINT_CSS_PX * dpr);
