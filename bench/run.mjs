@@ -303,13 +303,14 @@ out(`Switching Gouraud/Phong 4 times on the 1M mesh: ${b.switching.compiles} com
 out('');
 const r1m = parse.find((r) => r.name === '1M');
 const r4m = parse.find((r) => r.name === '4M');
+// the ratios a target compares are printed to 3 decimals: 1.1503 is over 1.15, and 1.15 would hide it
 const target = (ok, text) => out(`${ok ? 'PASS' : 'FAIL'}  ${text}`);
-target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (rounds interleaved): 1M ${r1m.ratio.toFixed(2)}x, 4M ${r4m.ratio.toFixed(2)}x`);
+target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (rounds interleaved): 1M ${r1m.ratio.toFixed(3)}x, 4M ${r4m.ratio.toFixed(3)}x`);
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
-target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(2)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled; the minimal page with its scan in a worker: ${b.firstRawWorker.ratio.toFixed(2)}x)`);
-target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(2)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
-target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(2)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
+target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(3)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled; the minimal page with its scan in a worker: ${b.firstRawWorker.ratio.toFixed(2)}x)`);
+target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(3)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(3)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);
 target(b.switching.compiles === 0 && b.switching.uploads === 0, `switching modes: no recompile, no re-upload (${b.switching.compiles} compiles, ${b.switching.uploads} uploads)`);
