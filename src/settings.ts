@@ -95,7 +95,12 @@ interface Field<T> {
   format(value: T): string;
   /** What it takes, for the message that names a value it does not (after "it takes "). */
   accepts: string;
+  /** A value given from script (`el.settings = …`, `viewer.set`): as stored (a number clamped), or undefined. */
+  check(value: unknown): T | undefined;
 }
+
+const finite = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+const clamp = (v: number, min: number, max: number) => Math.min(max, Math.max(min, v));
 
 const num = (min: number, max: number): Field<number> => ({
   parse(t) {
@@ -104,6 +109,7 @@ const num = (min: number, max: number): Field<number> => ({
   },
   format: (v) => String(round(v)),
   accepts: `a number from ${min} to ${max}`,
+  check: (v) => (finite(v) ? clamp(v, min, max) : undefined),
 });
 
 const tuple = <N extends number>(n: N, min: number[], max: number[]): Field<number[]> => ({
@@ -115,18 +121,21 @@ const tuple = <N extends number>(n: N, min: number[], max: number[]): Field<numb
   },
   format: (v) => v.map(round).join(','),
   accepts: `${n} numbers separated by commas (${min.map((m, i) => `${m} to ${max[i]}`).join(', ')})`,
+  check: (v) => (Array.isArray(v) && v.length === n && v.every(finite) ? v.map((x, i) => clamp(x, min[i], max[i])) : undefined),
 });
 
 const oneOf = <T extends string>(...values: T[]): Field<T> => ({
   parse: (t) => (values.includes(t as T) ? (t as T) : undefined),
   format: (v) => v,
   accepts: `one of ${values.join(', ')}`,
+  check: (v) => (values.includes(v as T) ? (v as T) : undefined),
 });
 
 const bool: Field<boolean> = {
   parse: (t) => (t === '1' || t === 'true' ? true : t === '0' || t === 'false' ? false : undefined),
   format: (v) => (v ? '1' : '0'),
   accepts: '1 or 0 (true or false)',
+  check: (v) => (typeof v === 'boolean' ? v : v === 1 ? true : v === 0 ? false : undefined),
 };
 
 const hex: Field<Rgb> = {
@@ -138,6 +147,8 @@ const hex: Field<Rgb> = {
   },
   format: (v) => v.map((c) => Math.round(c * 255).toString(16).padStart(2, '0')).join(''),
   accepts: 'a colour as 6 hex digits, like ff8800',
+  // from script: [r, g, b] from 0 to 1, as the settings hold it
+  check: (v) => (Array.isArray(v) && v.length === 3 && v.every(finite) ? (v.map((c) => clamp(c, 0, 1)) as Rgb) : undefined),
 };
 
 const toonLevels: Field<number> = {
@@ -147,6 +158,7 @@ const toonLevels: Field<number> = {
   },
   format: (v) => String(v),
   accepts: '0 (off) or a whole number of levels from 2 to 8',
+  check: (v) => (finite(v) && toonLevels.parse(String(v)) === v ? v : undefined),
 };
 
 const paneList: Field<PaneName[]> = {
@@ -156,9 +168,15 @@ const paneList: Field<PaneName[]> = {
   },
   format: (v) => v.join(','),
   accepts: `2 to 6 of ${PANE_NAMES.join(', ')}, separated by commas`,
+  check: (v) => (Array.isArray(v) && v.every((p) => typeof p === 'string') ? paneList.parse(v.join(',')) : undefined),
 };
 
-const text: Field<string> = { parse: (t) => (t.trim() ? t.trim() : undefined), format: (v) => v, accepts: 'a model name or a URL' };
+const text: Field<string> = {
+  parse: (t) => (t.trim() ? t.trim() : undefined),
+  format: (v) => v,
+  accepts: 'a model name or a URL',
+  check: (v) => (typeof v === 'string' ? text.parse(v) : undefined),
+};
 
 function round(v: number): number {
   return Math.round(v * 1e4) / 1e4;
@@ -301,6 +319,37 @@ export function editDistance(a: string, b: string): number {
     }
   }
   return d[a.length][b.length];
+}
+
+/**
+ * Settings given from script (`el.settings = { … }`, `viewer.set`), checked as the hash's are: each
+ * value as the settings hold it (a number, [r, g, b] from 0 to 1 …) or as the hash writes it (a
+ * string: `light: '45,30'`). What is not a setting, or not a value it takes, is left out, with a
+ * line in `problems` (or the console without it); the rest is returned.
+ */
+export function checkSettings(partial: Record<string, unknown>, problems?: string[]): Partial<Settings> {
+  const out: Partial<Record<Key, unknown>> = {};
+  for (const [key, value] of Object.entries(partial)) {
+    if (value === undefined) continue; // { ...spread } of an optional key: not given
+    if (!isSettingKey(key)) {
+      report(problems, unknownSetting(key));
+      continue;
+    }
+    const field = FIELDS[key] as Field<unknown>;
+    const v = typeof value === 'string' && key !== 'model' ? field.parse(value) : field.check(value);
+    if (v === undefined) report(problems, `${key}: ${describe(value)} ignored; it takes ${field.accepts}`);
+    else out[key] = v;
+  }
+  return out as Partial<Settings>;
+}
+
+function describe(value: unknown): string {
+  if (typeof value === 'string') return `'${value}'`;
+  try {
+    return JSON.stringify(value) ?? String(value);
+  } catch {
+    return String(value);
+  }
 }
 
 export function formatSetting<K extends Key>(key: K, value: Settings[K]): string {

@@ -1,5 +1,5 @@
 import { vec3, vec4 } from 'gl-matrix';
-import { defaultSettings, lightDirection, type Settings } from './settings';
+import { checkSettings, defaultSettings, lightDirection, type Settings } from './settings';
 import { frameMatrices, type FrameMatrices } from './camera/orbit';
 import { PointerControls } from './camera/controls';
 import { pointerToLight } from './camera/trackball';
@@ -70,7 +70,8 @@ export class Viewer extends EventTarget {
   constructor(container: HTMLElement, initial: Partial<Settings> = {}, opts: { base?: string } = {}) {
     super();
     this.base = opts.base ?? document.baseURI;
-    this.state = { ...defaultSettings(), ...initial };
+    const problems: string[] = [];
+    this.state = { ...defaultSettings(), ...checkSettings(initial as Record<string, unknown>, problems) };
     this.root = document.createElement('div');
     this.root.className = 'sl-viewer';
     this.canvas = document.createElement('canvas');
@@ -87,6 +88,7 @@ export class Viewer extends EventTarget {
     this.root.append(messages);
     this.noticeBox = new MessageBox(messages, 'sl-notice');
     this.message = new MessageBox(messages);
+    this.ignored(problems);
     this.progress = new ProgressBox(this.root);
     this.help = new HelpOverlay(this.root);
     this.labels = new PaneLabels(this.root);
@@ -122,7 +124,7 @@ export class Viewer extends EventTarget {
       this.renderer = new Renderer(this.canvas, SHADER_SOURCES);
       this.controls = new PointerControls(this.canvas, {
         settings: () => this.state,
-        update: (p) => this.set(p),
+        update: (p) => this.apply(p),
         lightFromPointer: (nx, ny) => this.lightFromPointer(nx, ny),
         dragging: (on) => {
           this.gizmo.hidden = !on;
@@ -159,8 +161,27 @@ export class Viewer extends EventTarget {
     return structuredClone(this.state);
   }
 
-  /** Partial update; a new `model` starts a load. Fires `change`. */
+  /**
+   * Partial update; a new `model` starts a load. Fires `change`. Values are checked as the hash's
+   * are (checkSettings): a key or value that is not one leaves the setting as it was, and the note
+   * (and the console) say why, so a course page's script cannot break the view.
+   */
   set(partial: Partial<Settings>): void {
+    const problems: string[] = [];
+    const checked = checkSettings(partial as Record<string, unknown>, problems);
+    this.ignored(problems);
+    this.apply(checked);
+  }
+
+  /** Settings given from script and left out: told where its author looks (the console) and in the view. */
+  private ignored(problems: string[]): void {
+    if (!problems.length) return;
+    for (const p of problems) console.warn(`shading-lab: ${p}`);
+    this.notice(problems);
+  }
+
+  /** set() for values made here (the pointer, the keys), which need no check. */
+  private apply(partial: Partial<Settings>): void {
     const before = this.state;
     this.state = { ...this.state, ...partial };
     if (partial.model !== undefined && partial.model !== before.model) this.loadModel(partial.model);
@@ -587,7 +608,7 @@ export class Viewer extends EventTarget {
     else {
       const change = shortcutFor(e.key, this.state);
       if (!change) return;
-      this.set(change);
+      this.apply(change);
     }
     e.preventDefault();
   };

@@ -118,6 +118,39 @@ test('an attribute with a value its setting does not take is ignored, and the vi
   expect(await page.evaluate(() => (document.querySelector('#v-gouraud') as any).settings.shading)).toBe('phong');
 });
 
+test('settings set from script with wrong values leave those settings as they were, say why, and break nothing', async ({ page }) => {
+  const problems = await openEmbed(page);
+  const pageErrors: string[] = [];
+  page.on('pageerror', (e) => pageErrors.push(e.message));
+  const before = await elementPixels(page, '#v-phong');
+  const r = await page.evaluate(async () => {
+    const el = document.querySelector('#v-phong') as any;
+    const was = el.settings;
+    // each of these broke the page before (a light of one number, a colour as a name, two camera numbers…)
+    el.settings = { light: 45, bg: 'red', cam: [0, 0], panes: ['phong'], shading: 'bogus', ks: 'x' };
+    await el.ready;
+    const now = el.settings;
+    const same = ['light', 'bg', 'cam', 'panes', 'shading', 'ks'].every((k) => JSON.stringify(now[k]) === JSON.stringify(was[k]));
+    // and what is right among wrong ones applies
+    el.settings = { ks: 0.9, light: '45' };
+    await el.ready;
+    return { same, ks: el.settings.ks, light: el.settings.light, wasLight: was.light };
+  });
+  expect(r).toEqual({ same: true, ks: 0.9, light: r.wasLight, wasLight: r.wasLight });
+  const note = page.locator('#v-phong .sl-notice');
+  await expect(note).toContainText('A setting was ignored:');
+  await expect(note).toContainText("light: '45' ignored; it takes 2 numbers separated by commas");
+  expect(pageErrors).toEqual([]);
+  expect(problems).toEqual([]);
+  // the view still draws: the ks change shows, and setting it back gives the first image again
+  await page.evaluate(async () => {
+    const el = document.querySelector('#v-phong') as any;
+    el.settings = { ks: 0.5 };
+    await el.ready;
+  });
+  expect(maxDiff(await elementPixels(page, '#v-phong'), before)).toBeLessThanOrEqual(1);
+});
+
 test('settings, stats, load() and toBlob() on the element; events load and change', async ({ page }) => {
   await openEmbed(page);
   const r = await page.evaluate(async () => {

@@ -1,5 +1,5 @@
 import { describe, expect, it, vi } from 'vitest';
-import { defaultSettings, editDistance, lightDirection, nearestKey, parseHash, SETTING_KEYS, toHash, type Settings } from '../../src/settings';
+import { checkSettings, defaultSettings, editDistance, lightDirection, nearestKey, parseHash, SETTING_KEYS, toHash, type Settings } from '../../src/settings';
 import { paneLayout } from '../../src/layout';
 
 describe('settings ↔ hash', () => {
@@ -77,6 +77,39 @@ describe('settings ↔ hash', () => {
     expect(nearestKey('size')).toBeUndefined(); // two letters off time: too many for four
     expect(nearestKey('xy')).toBeUndefined();
     expect(nearestKey('texture')).toBeUndefined();
+  });
+  it('settings from script are checked as the hash is: typed values or hash strings, the rest left out with a reason', () => {
+    const problems: string[] = [];
+    const got = checkSettings({
+      shading: 'gouraud', ks: 7, light: '45,30', cam: [10, 120, 2], bg: [0, 0.5, 2], twoside: 1, wire: undefined, toon: 3,
+      panes: ['phong', 'toon'], model: ' models/cube.off ', alpha: 'true', la: 'ff0000',
+      // the bad ones
+      specular: 'blin', kd: 'much', ka: NaN, light2: 5, scale: [1, 2], toonish: 1, normals: null, ld: [1, 1], panes2: 0,
+    }, problems);
+    expect(got).toEqual({
+      shading: 'gouraud', ks: 1, light: [45, 30], cam: [10, 89, 2], bg: [0, 0.5, 1], twoside: true, toon: 3,
+      panes: ['phong', 'toon'], model: 'models/cube.off', alpha: true, la: [1, 0, 0],
+    });
+    expect(problems).toEqual([
+      "specular: 'blin' ignored; it takes one of phong, blinn",
+      "kd: 'much' ignored; it takes a number from 0 to 1",
+      'ka: null ignored; it takes a number from 0 to 1', // (NaN, as JSON writes it)
+      "'light2' is not a setting: ignored (did you mean 'light'?)",
+      'scale: [1,2] ignored; it takes 3 numbers separated by commas (0.05 to 20, 0.05 to 20, 0.05 to 20)',
+      "'toonish' is not a setting: ignored (did you mean 'toon'?)", // a setting's name and more
+      'normals: null ignored; it takes one of correct, naive',
+      'ld: [1,1] ignored; it takes a colour as 6 hex digits, like ff8800',
+      "'panes2' is not a setting: ignored (did you mean 'panes'?)",
+    ]);
+    // every value the defaults hold passes as it is: nothing a page reads back is refused when set again
+    expect(checkSettings({ ...defaultSettings() }, problems)).toEqual(defaultSettings());
+    expect(problems).toHaveLength(9);
+    // each field refuses a value of the wrong type, and says what it takes
+    for (const key of SETTING_KEYS) {
+      const lines: string[] = [];
+      expect(checkSettings({ [key]: { wrong: true } }, lines), key).toEqual({});
+      expect(lines, key).toEqual([expect.stringMatching(new RegExp(`^${key}: \\{"wrong":true\\} ignored; it takes \\S`))]);
+    }
   });
   it('numbers are clamped to their range', () => {
     expect(parseHash('#ks=7&shininess=0&cam=0,120,1')).toEqual({ ks: 1, shininess: 1, cam: [0, 89, 1.05] });
