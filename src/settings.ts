@@ -105,7 +105,7 @@ const clamp = (v: number, min: number, max: number) => Math.min(max, Math.max(mi
 const num = (min: number, max: number): Field<number> => ({
   parse(t) {
     const v = Number(t);
-    return t.trim() !== '' && Number.isFinite(v) ? Math.min(max, Math.max(min, v)) : undefined;
+    return t.trim() !== '' && Number.isFinite(v) ? clamp(v, min, max) : undefined;
   },
   format: (v) => String(round(v)),
   accepts: `a number from ${min} to ${max}`,
@@ -336,7 +336,7 @@ export function checkSettings(partial: Record<string, unknown>, problems?: strin
       continue;
     }
     const field = FIELDS[key] as Field<unknown>;
-    const v = typeof value === 'string' && key !== 'model' ? field.parse(value) : field.check(value);
+    const v = typeof value === 'string' ? field.parse(value) : field.check(value);
     if (v === undefined) report(problems, `${key}: ${describe(value)} ignored; it takes ${field.accepts}`);
     else out[key] = v;
   }

@@ -47,7 +47,7 @@ export class Viewer extends EventTarget {
   private renderer: Renderer | null = null;
   private controls: PointerControls | null = null;
   private readonly message: MessageBox;
-  /** Settings the page asked for and did not get (a mistyped key or value in a link or attribute). */
+  /** The note: settings the page asked for and did not get (a mistyped key or value), or which of several dropped files shows. */
   private readonly noticeBox: MessageBox;
   private readonly progress: ProgressBox;
   readonly help: HelpOverlay;
