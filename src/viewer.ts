@@ -18,7 +18,7 @@ import { shortcutFor } from './ui/keys';
 import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
-import { pickPoint, probeArrows, probeValues, type ProbePoint, type ProbeValues } from './shading/probe';
+import { pickPoint, probeArrows, probeValues, PROBE_VECTOR_LENGTH, type ProbePoint, type ProbeValues } from './shading/probe';
 
 /** Bytes of a mesh upload sent per task. */
 const UPLOAD_SLICE = 2 << 20;
@@ -486,13 +486,25 @@ export class Viewer extends EventTarget {
     const labelled = this.state.layout !== 'single';
     if (!v) return this.probeBox.show('hint', labelled);
     const pane = this.panes()[this.probed!.pane];
-    const clip = vec4.transformMat4(vec4.create(), [...v.position, 1], this.matrices(pane).viewProj);
+    const viewProj = this.matrices(pane).viewProj;
     const scale = this.canvas.clientWidth / Math.max(1, this.canvas.width); // CSS px per drawing-buffer px
-    const x = (pane.x + ((clip[0] / clip[3] + 1) / 2) * pane.w) * scale;
-    const y = this.canvas.clientHeight - (pane.y + ((clip[1] / clip[3] + 1) / 2) * pane.h) * scale;
+    // a world point on the screen, in CSS px from the view's top left
+    const onScreen = (p: ArrayLike<number>) => {
+      const clip = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], viewProj);
+      return { x: (pane.x + ((clip[0] / clip[3] + 1) / 2) * pane.w) * scale, y: this.canvas.clientHeight - (pane.y + ((clip[1] / clip[3] + 1) / 2) * pane.h) * scale };
+    };
+    const { x, y } = onScreen(v.position);
+    const tips = probeArrows(v).dirs.map((d) => onScreen(v.position.map((c, k) => c + PROBE_VECTOR_LENGTH * d[k])));
     const s = this.stats;
     const translucent = !!s && showsTranslucent(pane.settings, s);
-    this.probeBox.show({ text: probeText(v, pane.settings, labelled ? pane.label : '', translucent), x, y }, labelled);
+    // the pane's rectangle from the top left, in CSS px (pane.y counts from the bottom, as GL does)
+    const rect = { x: pane.x * scale, y: this.canvas.clientHeight - (pane.y + pane.h) * scale, w: pane.w * scale, h: pane.h * scale };
+    this.probeBox.show({ text: probeText(v, pane.settings, labelled ? pane.label : '', translucent), x, y, pane: rect, tips }, labelled);
+  }
+
+  /** Where the probe's box is shown, in CSS px from the view's top left; null while it is hidden. */
+  get probeBoxRect(): { x: number; y: number; w: number; h: number } | null {
+    return this.state.probe ? this.probeBox.rect : null;
   }
 
   private frameShown(): void {

@@ -45,7 +45,37 @@ export function probeText(v: ProbeValues, s: Pick<Settings, 'shading' | 'specula
   return lines.join('\n');
 }
 
-/** The probe's box (top left of the view) and its marker on the point. */
+/** A rectangle in CSS pixels from the view's top left. */
+export interface CssRect {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+const MARGIN = 8; // CSS px from the view's sides
+const LABELLED_TOP = 36; // below the panes' labels
+const BOTTOM = 40; // above the help button (bottom right) and the messages (bottom left)
+
+/**
+ * Where the probe's box goes: the first of the view's corners (top left, top right, bottom right,
+ * bottom left) where it covers none of the pane probed, so that pane stays in sight beside its
+ * numbers; in the single view (every corner over the pane), the first where it covers none of what
+ * the probe draws: the points given (its point and its vectors' tips), with the marker's room.
+ */
+export function probeBoxCorner(view: { w: number; h: number }, box: { w: number; h: number }, pane: CssRect, drawn: readonly { x: number; y: number }[], labelled: boolean): { x: number; y: number } {
+  const top = labelled ? LABELLED_TOP : MARGIN;
+  const right = Math.max(MARGIN, view.w - MARGIN - box.w);
+  const bottom = Math.max(top, view.h - BOTTOM - box.h);
+  const corners = [{ x: MARGIN, y: top }, { x: right, y: top }, { x: right, y: bottom }, { x: MARGIN, y: bottom }];
+  const covers = (c: { x: number; y: number }, r: CssRect) => c.x < r.x + r.w && c.x + box.w > r.x && c.y < r.y + r.h && c.y + box.h > r.y;
+  // what the probe draws, with the marker's room round it
+  const xs = drawn.map((p) => p.x), ys = drawn.map((p) => p.y);
+  const near: CssRect = { x: Math.min(...xs) - 12, y: Math.min(...ys) - 12, w: Math.max(...xs) - Math.min(...xs) + 24, h: Math.max(...ys) - Math.min(...ys) + 24 };
+  return corners.find((c) => !covers(c, pane)) ?? corners.find((c) => !covers(c, near)) ?? corners[0];
+}
+
+/** The probe's box (in a corner of the view: see probeBoxCorner) and its marker on the point. */
 export class ProbeBox {
   private readonly box: HTMLElement;
   private readonly dot: HTMLElement;
@@ -62,12 +92,14 @@ export class ProbeBox {
 
   /**
    * Hidden (probe off), a hint (no point yet), or the values at a point shown at (x, y) CSS pixels
-   * from the top left. `labelled`: the panes have labels at their top left, which the box goes below.
+   * from the top left, in `pane`, its vectors' tips at `tips` (CSS pixels too). `labelled`: the
+   * panes have labels at their top left, which the box goes below.
    */
-  show(state: null | 'hint' | { text: string; x: number; y: number }, labelled = false): void {
+  show(state: null | 'hint' | { text: string; x: number; y: number; pane: CssRect; tips: { x: number; y: number }[] }, labelled = false): void {
     this.box.hidden = state === null;
     this.box.classList.toggle('sl-probe-low', labelled);
     this.dot.hidden = state === null || state === 'hint';
+    this.box.style.left = this.box.style.top = ''; // the stylesheet's top left, for the hint
     if (state === null) return;
     if (state === 'hint') {
       this.box.textContent = 'probe: click or drag on the model to see the formula at a point (key p ends it)';
@@ -76,6 +108,15 @@ export class ProbeBox {
     this.box.textContent = state.text;
     this.dot.style.left = `${state.x}px`;
     this.dot.style.top = `${state.y}px`;
+    const view = this.box.parentElement!;
+    const at = probeBoxCorner({ w: view.clientWidth, h: view.clientHeight }, { w: this.box.offsetWidth, h: this.box.offsetHeight }, state.pane, [state, ...state.tips], labelled);
+    this.box.style.left = `${at.x}px`;
+    this.box.style.top = `${at.y}px`;
+  }
+
+  /** Where the box is, in CSS pixels from the view's top left (for tests). */
+  get rect(): CssRect {
+    return { x: this.box.offsetLeft, y: this.box.offsetTop, w: this.box.offsetWidth, h: this.box.offsetHeight };
   }
 
   get text(): string {

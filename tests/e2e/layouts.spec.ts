@@ -120,3 +120,24 @@ test('Save PNG saves the whole grid with its labels', async ({ page }) => {
   for (const n of size.light) expect(n).toBeGreaterThan(10);
   expect(size.name).toBe('sphere-low-phong-compare.png');
 });
+
+test("the probe's box leaves the pane probed in sight, in any pane of the grid, and stays inside the view", async ({ page }) => {
+  await page.setViewportSize({ width: 900, height: 600 });
+  await openApp(page, `${STYLE}&layout=compare&panes=gouraud,phong,flat,blinn,toon&probe=1`);
+  const list = await panes(page);
+  const canvas = (await page.locator('canvas').boundingBox())!;
+  const height = await page.evaluate(() => (window as any).shadingLab.viewer.renderer.gl.drawingBufferHeight);
+  for (const [i, p] of list.entries()) {
+    // the pane's centre (the sphere's), in CSS pixels from the page's top left (DPR 1; pane.y from the bottom)
+    await page.mouse.click(canvas.x + p.x + p.w / 2, canvas.y + height - (p.y + p.h / 2));
+    await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+    const r = await page.evaluate(() => (window as any).shadingLab.viewer.probeBoxRect);
+    expect(await page.evaluate(() => (window as any).shadingLab.viewer.probe?.point), p.label).toBeTruthy();
+    await expect(page.locator('.sl-probe')).toContainText(`probe (${p.label})`);
+    const top = height - (p.y + p.h); // the pane's top, from the view's top
+    const overlaps = r.x < p.x + p.w && r.x + r.w > p.x && r.y < top + p.h && r.y + r.h > top;
+    expect(overlaps, `${p.label}: box ${JSON.stringify(r)}`).toBe(false);
+    expect(r.x >= 0 && r.y >= 0 && r.x + r.w <= canvas.width && r.y + r.h <= canvas.height, `${p.label} inside`).toBe(true);
+    if (i === 1) await page.screenshot({ path: test.info().outputPath('probe-in-grid.png') });
+  }
+});

@@ -4,7 +4,7 @@ import { prepareMesh } from '../../src/mesh/mesh-data';
 import { frameMatrices } from '../../src/camera/orbit';
 import { defaultSettings, type Settings } from '../../src/settings';
 import { pickPoint, probeValues } from '../../src/shading/probe';
-import { probeText } from '../../src/ui/probe-box';
+import { probeBoxCorner, probeText } from '../../src/ui/probe-box';
 
 // one triangle in the z = 0 plane, wound counter-clockwise seen from +z (where the camera starts)
 const triangle = (order: string) => prepareMesh(parseOff(new TextEncoder().encode(`OFF\n3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 ${order}\n`)));
@@ -57,5 +57,24 @@ describe('the probe', () => {
     for (const words of ['n  = (', '−l = (', 'e  = (', 'r  = (', 'ρa·La', 'ρd·Ld·max(−n·l, 0)', 'ρs·Ls·max(r·e, 0)^32', 'corner 3: Lf', "pixel: Gouraud: the corners' Lf interpolated → rgb("]) {
       expect(text).toContain(words);
     }
+  });
+  it("puts its box in the first corner that leaves the probed pane in sight, else one that leaves the point", () => {
+    const view = { w: 900, h: 600 }, box = { w: 280, h: 150 };
+    // a 3x2 grid of 300x300 panes, labelled: the box goes below the labels
+    const pane = (col: number, row: number) => ({ x: col * 300, y: row * 300, w: 300, h: 300 });
+    expect(probeBoxCorner(view, box, pane(1, 0), [{ x: 450, y: 150 }], true)).toEqual({ x: 8, y: 36 }); // top left: over the first pane only
+    expect(probeBoxCorner(view, box, pane(0, 0), [{ x: 150, y: 150 }], true)).toEqual({ x: 612, y: 36 }); // top right
+    // the middle top pane with a wider box: both top corners reach into it; bottom right does not
+    expect(probeBoxCorner(view, { w: 420, h: 150 }, pane(1, 0), [{ x: 450, y: 150 }], true)).toEqual({ x: 472, y: 410 }); // (above the help button)
+    // the single view: every corner is over the pane, so the first that leaves the point (and its marker) clear
+    const all = { x: 0, y: 0, w: 900, h: 600 };
+    expect(probeBoxCorner(view, box, all, [{ x: 450, y: 300 }], false)).toEqual({ x: 8, y: 8 });
+    expect(probeBoxCorner(view, box, all, [{ x: 100, y: 100 }], false)).toEqual({ x: 612, y: 8 });
+    expect(probeBoxCorner(view, box, all, [{ x: 295, y: 100 }], false)).toEqual({ x: 612, y: 8 }); // 7 px beyond the box: the marker's room counts
+    expect(probeBoxCorner(view, box, all, [{ x: 305, y: 100 }], false)).toEqual({ x: 8, y: 8 });
+    // the point clear of the top left, but one of its vectors reaching under it: top right
+    expect(probeBoxCorner(view, box, all, [{ x: 400, y: 300 }, { x: 450, y: 250 }, { x: 200, y: 100 }], false)).toEqual({ x: 612, y: 8 });
+    // a view smaller than the box: the top left, never off the view's left or top
+    expect(probeBoxCorner({ w: 200, h: 100 }, box, { x: 0, y: 0, w: 200, h: 100 }, [{ x: 100, y: 50 }], false)).toEqual({ x: 8, y: 8 });
   });
 });
