@@ -434,11 +434,6 @@ export class Viewer extends EventTarget {
     this.noticeBox.show([heading, ...lines.map((p) => `• ${p}`)].join('\n'), 'notice');
   }
 
-  /** The settings note's text, or null when none is shown. */
-  get noticeText(): string | null {
-    return this.noticeBox.visible;
-  }
-
   /** Draws now, straight to the canvas (tests read pixels right after, in the same task). */
   render(): void {
     if (!this.renderer || this.disposed || this.renderer.gl.isContextLost()) {
