@@ -18,7 +18,7 @@ import { shortcutFor } from './ui/keys';
 import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
-import { pickPoint, probeArrows, probeValues, PROBE_VECTOR_LENGTH, type ProbePoint, type ProbeValues } from './shading/probe';
+import { pickPoint, probeArrows, probeValues, PROBE_VECTOR_LENGTH, type ProbeArrows, type ProbePoint, type ProbeValues } from './shading/probe';
 
 /** Bytes of a mesh upload sent per task. */
 const UPLOAD_SLICE = 2 << 20;
@@ -456,6 +456,8 @@ export class Viewer extends EventTarget {
   private readonly probeBox: ProbeBox;
   /** The point the probe shows (probe mode), in the pane it was picked in. */
   private probed: { pane: number; point: ProbePoint } | null = null;
+  /** The probe as the frame last drawn has it (its vectors drawn), for the box shown with that frame: evaluated once. */
+  private drawnProbe: { values: ProbeValues; arrows: ProbeArrows; pane: number } | null = null;
 
   /** Probe mode: picks the surface point under the pointer (−1..1 over the canvas), or none off the model. */
   private probeAt(nx: number, ny: number): void {
@@ -477,10 +479,11 @@ export class Viewer extends EventTarget {
   /** The probe's box and marker, for the frame shown. */
   private showProbe(): void {
     if (!this.state.probe) return this.probeBox.show(null);
-    const v = this.probe;
     const labelled = this.state.layout !== 'single';
-    if (!v) return this.probeBox.show('hint', labelled);
-    const pane = this.panes()[this.probed!.pane];
+    const drawn = this.drawnProbe;
+    if (!drawn) return this.probeBox.show('hint', labelled);
+    const v = drawn.values;
+    const pane = this.panes()[drawn.pane];
     const viewProj = this.matrices(pane).viewProj;
     const scale = this.canvas.clientWidth / Math.max(1, this.canvas.width); // CSS px per drawing-buffer px
     // a world point on the screen, in CSS px from the view's top left
@@ -489,7 +492,7 @@ export class Viewer extends EventTarget {
       return { x: (pane.x + ((clip[0] / clip[3] + 1) / 2) * pane.w) * scale, y: this.canvas.clientHeight - (pane.y + ((clip[1] / clip[3] + 1) / 2) * pane.h) * scale };
     };
     const { x, y } = onScreen(v.position);
-    const tips = probeArrows(v).dirs.map((d) => onScreen(v.position.map((c, k) => c + PROBE_VECTOR_LENGTH * d[k])));
+    const tips = drawn.arrows.dirs.map((d) => onScreen(v.position.map((c, k) => c + PROBE_VECTOR_LENGTH * d[k])));
     const s = this.stats;
     const translucent = !!s && showsTranslucent(pane.settings, s);
     // the pane's rectangle from the top left, in CSS px (pane.y counts from the bottom, as GL does)
@@ -554,8 +557,10 @@ export class Viewer extends EventTarget {
   private paneViews(width: number, height: number): PaneView[] {
     const panes = this.panes(width, height);
     this.labels.place(panes, width, height);
-    const probe = this.probe;
-    return panes.map((p, i) => ({ ...p, matrices: this.matrices(p), probe: probe && i === this.probed?.pane ? probeArrows(probe) : undefined }));
+    const values = this.probe;
+    this.drawnProbe = values && { values, arrows: probeArrows(values), pane: this.probed!.pane };
+    const d = this.drawnProbe;
+    return panes.map((p, i) => ({ ...p, matrices: this.matrices(p), probe: d && i === d.pane ? d.arrows : undefined }));
   }
 
 
