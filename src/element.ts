@@ -71,9 +71,12 @@ export class ShadingViewerElement extends HTMLElement {
     if (name === 'controls') return;
     const key = name === 'src' ? 'model' : name;
     if (!isSettingKey(key)) return;
+    const before = this.badAttributes.get(name);
     const v = value === null ? undefined : this.parseAttribute(name, key, value);
     if (value === null) this.badAttributes.delete(name);
-    this.viewerImpl?.notice([...this.badAttributes.values()]);
+    // the note is the bad attributes' list again only when this one's verdict changed: a good value
+    // after a good one leaves a note from a script or a drop in place
+    if (this.badAttributes.get(name) !== before) this.viewerImpl?.notice([...this.badAttributes.values()]);
     if (v === undefined) return;
     if (this.viewerImpl) this.viewerImpl.set({ [key]: v });
     else this.pending = { ...this.pending, [key]: v };

@@ -397,7 +397,7 @@ export class Viewer extends EventTarget {
     if (!r.hasMesh && this.loading) return;
     // light frames go straight to the canvas, but not one that draws with a program for the first
     // time in software: that draw compiles its routines, and the page would wait for it
-    if (r.frameCost(views) < this.deferAbove && !(r.firstDraw && r.software)) return this.render();
+    if (r.frameCost(views) < this.deferAbove && !(r.firstDraw && r.software)) return this.drawDirect(r, views, width, height);
     if (this.sealedWait && r.software) {
       // a deferred first frame drawn in software: give the sealed verdict its moment (the ticks go on
       // meanwhile, and the first after it comes draws)
@@ -446,10 +446,15 @@ export class Viewer extends EventTarget {
     }
     const r = this.renderer;
     r.uploadStep(); // what is loaded is what is drawn: finish a pending upload now
+    const { width, height } = this.sizeCanvas();
+    this.drawDirect(r, this.paneViews(width, height), width, height);
+  }
+
+  /** Draws these views straight to the canvas (the tick's light frames come with theirs made). */
+  private drawDirect(r: Renderer, views: PaneView[], width: number, height: number): void {
     r.cancelDeferred(); // an older deferred image must not land over this one
     this.dirty = false;
-    const { width, height } = this.sizeCanvas();
-    this.drawing(() => r.drawPanes(this.paneViews(width, height), width, height, this.animationTime(), window.devicePixelRatio || 1));
+    this.drawing(() => r.drawPanes(views, width, height, this.animationTime(), window.devicePixelRatio || 1));
     this.frameShown();
   }
 

@@ -83,7 +83,7 @@ export class PointerControls {
     }
     // half a degree per pixel; dragging right turns the model right (the camera goes left)
     const f = this.pointers.size === 2 ? 0.25 : 0.5;
-    this.target.update({ cam: [round(yaw - dx * f), Math.max(-89, Math.min(89, round(pitch + dy * f))), round(d)] });
+    this.target.update({ cam: [round(wrapDegrees(yaw - dx * f)), Math.max(-89, Math.min(89, round(pitch + dy * f))), round(d)] });
   }
 
   private up(e: PointerEvent): void {
@@ -126,4 +126,10 @@ function clampDistance(d: number): number {
 
 function round(v: number): number {
   return Math.round(v * 100) / 100;
+}
+
+/** An angle in degrees brought into (−180, 180]: the same camera, and a link that does not grow as one orbits. */
+export function wrapDegrees(a: number): number {
+  const w = a - 360 * Math.floor(a / 360); // [0, 360)
+  return w > 180 ? w - 360 : w;
 }

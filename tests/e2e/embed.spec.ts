@@ -140,6 +140,10 @@ test('settings set from script with wrong values leave those settings as they we
   const note = page.locator('#v-phong .sl-notice');
   await expect(note).toContainText('A setting was ignored:');
   await expect(note).toContainText("light: '45' ignored; it takes 2 numbers separated by commas");
+  // an attribute set to a value its setting takes leaves the script's note in place
+  await page.evaluate(() => document.querySelector('#v-phong')!.setAttribute('shininess', '24'));
+  await expect(note).toBeVisible();
+  await expect(note).toContainText("light: '45' ignored");
   expect(pageErrors).toEqual([]);
   expect(problems).toEqual([]);
   // the view still draws: the ks change shows, and setting it back gives the first image again

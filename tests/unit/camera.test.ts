@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { vec3, vec4 } from 'gl-matrix';
 import { defaultSettings } from '../../src/settings';
 import { eyeRayMatrix, frameMatrices } from '../../src/camera/orbit';
+import { wrapDegrees } from '../../src/camera/controls';
 
 describe('eye ray (e per fragment from its pixel)', () => {
   // world points projected forward with viewProj to window coordinates: E·(x, y, 1) must point
@@ -84,4 +85,18 @@ describe('clip planes', () => {
       expect(nearest).toBeLessThan(0.05);
     });
   }
+});
+
+describe("the pointer orbit's yaw, wrapped", () => {
+  it('stays in (−180, 180] and gives the same camera as the angle it wraps', () => {
+    for (const a of [0, 180, -180, 181, -181, 359.5, 360, 725.25, -3601, 1e5 + 0.5]) {
+      const w = wrapDegrees(a);
+      expect(w).toBeGreaterThan(-180);
+      expect(w).toBeLessThanOrEqual(180);
+      expect(Math.abs(w - a) % 360).toBeCloseTo(0, 6);
+      const m = (yaw: number) => frameMatrices({ ...defaultSettings(), cam: [yaw, 20, 3] }, { center: [0, 0, 0], radius: 1 }, 1).view;
+      const [mw, ma] = [m(w), m(a)];
+      for (let i = 0; i < 16; i++) expect(mw[i]).toBeCloseTo(ma[i], 6);
+    }
+  });
 });
