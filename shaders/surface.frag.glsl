@@ -25,6 +25,7 @@ in vec3 vBary;
 flat in uint vSides;
 uniform vec3 uEdgeColor;
 uniform float uWireHalfWidth; // device pixels
+#include "lib/line-nudge.glsl"
 #endif
 
 #include "lib/scene.glsl"
@@ -91,8 +92,10 @@ void main() {
   // The wireframe in the surface pass: the distance to each side in pixels is the barycentric
   // coordinate of the opposite corner over its screen-space gradient. Only polygon sides count
   // (a quad's diagonal is not one); hidden edges are hidden by the surface's own depth test.
+  // The coordinates are taken at the pixel moved back by LINE_NUDGE, which puts the line where
+  // the quads put theirs; so a distance may be negative (the line moved inside this triangle).
   vec3 gx = dFdx(vBary), gy = dFdy(vBary);
-  vec3 px = vBary / max(sqrt(gx * gx + gy * gy), vec3(1e-8));
+  vec3 px = abs(vBary - LINE_NUDGE.x * gx - LINE_NUDGE.y * gy) / max(sqrt(gx * gx + gy * gy), vec3(1e-8));
   float d = 1e9;
   if ((vSides & 1u) != 0u) d = min(d, px.z); // side corner 0 → 1, opposite corner 2
   if ((vSides & 2u) != 0u) d = min(d, px.x); // side 1 → 2

@@ -8,6 +8,8 @@ int lineQuadCorner(int k) {
   return ids[k];
 }
 
+#include "lib/line-nudge.glsl"
+
 // corner c of the quad of the line from clip-space pa to pb, `width` device pixels wide in a
 // viewport of `viewport` device pixels
 vec4 lineCorner(vec4 pa, vec4 pb, int c, vec2 viewport, float width) {
@@ -17,7 +19,7 @@ vec4 lineCorner(vec4 pa, vec4 pb, int c, vec2 viewport, float width) {
   vec2 dir = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);
   vec2 across = vec2(-dir.y, dir.x);
   vec4 p = c < 2 ? pa : pb;
-  vec2 offset = (across * ((c % 2 == 0) ? -1.0 : 1.0) + dir * (c < 2 ? -1.0 : 1.0)) * (width * 0.5);
+  vec2 offset = (across * ((c % 2 == 0) ? -1.0 : 1.0) + dir * (c < 2 ? -1.0 : 1.0)) * (width * 0.5) + LINE_NUDGE;
   p.xy += offset / (viewport * 0.5) * p.w;
   return p;
 }

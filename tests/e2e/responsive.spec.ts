@@ -35,8 +35,9 @@ async function framePaths(page: Page, steps: Record<string, object>): Promise<Re
     const seen: string[] = [];
     const deferred = r.drawDeferred.bind(r);
     r.drawDeferred = (...a: unknown[]) => (seen.push('deferred'), deferred(...a));
-    const direct = v.render.bind(v);
-    v.render = () => (seen.push('direct'), direct());
+    // straight to the canvas: drawn with no framebuffer of its own (a deferred frame's is its back image)
+    const panes = r.drawPanes.bind(r);
+    r.drawPanes = (...a: unknown[]) => (a[5] ? null : seen.push('direct'), panes(...a));
     const out: Record<string, string | boolean> = { software: r.software };
     for (const [name, settings] of Object.entries(steps)) {
       seen.length = 0;

@@ -137,3 +137,39 @@ test("the overlay over a file's colours: the frame shown lights each face as the
   const w = worst(g, faces, (s) => phongShadingAt(rc, scene, mat, s.hit, undefined, interpolatedColor(mesh.fileColors!, scene, s.hit)));
   expect(w.max, w.at).toBeLessThanOrEqual(2);
 });
+
+// two quads sharing the edge y = 0, and two more sharing x = 0: edges through the view's centre,
+// which falls on a pixel corner, where a line 1 (or 3) pixels wide has pixel centres on its sides
+const GRID = `OFF\n9 4 0\n${[-1, 0, 1].flatMap((y) => [-1, 0, 1].map((x) => `${x} ${y} 0`)).join('\n')}\n4 0 1 4 3\n4 1 2 5 4\n4 3 4 7 6\n4 4 5 8 7\n`;
+
+for (const [wire, width] of ['overlay', 'only'].flatMap((w) => [1, 2, 3].map((n) => [w, n] as const))) {
+  test(`edges along the pixel grid through the view's centre are whole and ${width} pixel${width > 1 ? 's' : ''} thick (wire ${wire}, width ${width})`, async ({ page }) => {
+    // overlay: the edges drawn in the surface pass; only: as quads
+    await openApp(page, `model=cube&wire=${wire}&wirewidth=${width}&${STYLE}`);
+    await loadText(page, GRID, 'grid.off');
+    const g = await grab(page);
+    const [cx, cy] = project(g, [0, 0, 0]);
+    const [x0, y0] = project(g, [-1, -1, 0]);
+    const [x1, y1] = project(g, [1, 1, 0]);
+    const counts = (along: 'row' | 'column') => {
+      const out: number[] = [];
+      const [from, to] = along === 'row' ? [x0, x1] : [y0, y1];
+      for (let t = Math.ceil(from) + 4; t < Math.floor(to) - 4; t++) {
+        // the edge at the centre line; skip where the other centre line crosses it
+        if (Math.abs(t - (along === 'row' ? cx : cy)) < 4) continue;
+        let n = 0;
+        for (let d = -6; d <= 6; d++) {
+          const px = along === 'row' ? pixel(g, t, Math.floor(cy) + d) : pixel(g, Math.floor(cx) + d, t);
+          if (near(px, EDGE, 2)) n++;
+        }
+        out.push(n);
+      }
+      return out;
+    };
+    const horizontal = counts('row'), vertical = counts('column');
+    expect(horizontal.length).toBeGreaterThan(100);
+    expect(vertical.length).toBeGreaterThan(100);
+    expect(horizontal.filter((n) => n !== width), `columns across y = 0 not ${width} edge pixels`).toEqual([]);
+    expect(vertical.filter((n) => n !== width), `rows across x = 0 not ${width} edge pixels`).toEqual([]);
+  });
+}
