@@ -63,8 +63,9 @@ export interface MeshStats {
   /** See MeshData.volumeSign. */
   volumeSign: number;
   /**
-   * A sealed surface wound clockwise seen from outside (the volume it encloses is negative): its
-   * computed normals point inwards, so one-sided lighting lights the inside and it looks dark.
+   * A sealed surface wound clockwise seen from outside (the volume it encloses is negative), or an
+   * open one wound consistently whose faces mostly turn inwards (see windsInward): its computed
+   * normals point inwards, so one-sided lighting lights the inside and it looks dark from outside.
    */
   insideOut: boolean;
   /** See MeshData.flippedEdges (known with the edges). */
@@ -99,7 +100,9 @@ export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
   Object.assign(mesh, e);
   mesh.stats.edges = e.edges.length / 2;
   mesh.stats.sealed = e.sealed;
-  mesh.stats.insideOut = e.sealed && mesh.volumeSign < 0;
+  // a sealed surface by the sign of its volume; an open one, wound consistently, by its winding
+  // number at its middle (a gap or two does not hide which way its faces turn)
+  mesh.stats.insideOut = e.sealed ? mesh.volumeSign < 0 : e.flippedEdges === 0 && windsInward(mesh.positions, mesh.indices, mesh.center);
   mesh.stats.flippedEdges = e.flippedEdges;
   return mesh;
 }
@@ -315,6 +318,56 @@ export function volumeSign(p: Float32Array, indices: Uint32Array): number {
     v += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
   }
   return v > 0 ? 1 : v < 0 ? -1 : 0;
+}
+
+/**
+ * Whether an open surface's faces mostly turn inwards: its winding number (the solid angle its
+ * triangles subtend, signed by their winding, over 4π) is below −1/2 both at the centre of its
+ * box and at its area's centroid. A closed surface wound counter-clockwise from outside winds +1
+ * around a point inside it and inside out −1; one with a few holes still nearly so (Wuson, of the
+ * corpus: −1.05), while a sheet winds at most ±1/2 around any point, so it is never taken for
+ * one. Above 2^16 triangles every k-th is summed, k times (neighbouring triangles subtend about
+ * the same): it runs on the page's thread when the edges come, and its first run at 1M triangles
+ * took 165 ms summing 2^18 of them, 2^16 keep it well below the 100 ms of a long task.
+ */
+export function windsInward(p: Float32Array, indices: Uint32Array, center: ArrayLike<number>): boolean {
+  const triangles = indices.length / 3;
+  if (triangles === 0) return false;
+  const step = Math.max(1, Math.ceil(triangles / (1 << 16))) * 3;
+  // the area's centroid, over the same triangles
+  let area = 0, gx = 0, gy = 0, gz = 0;
+  for (let t = 0; t < indices.length; t += step) {
+    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
+    const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
+    const vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
+    const w = Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
+    area += w;
+    gx += w * (p[a] + p[b] + p[c]);
+    gy += w * (p[a + 1] + p[b + 1] + p[c + 1]);
+    gz += w * (p[a + 2] + p[b + 2] + p[c + 2]);
+  }
+  if (!(area > 0)) return false;
+  const centroid = [gx / (3 * area), gy / (3 * area), gz / (3 * area)];
+  return windingNumber(p, indices, center, step) < -0.5 && windingNumber(p, indices, centroid, step) < -0.5;
+}
+
+/** The winding number of triangles around q (Van Oosterom and Strackee's solid angle), every step/3-th triangle counted step/3 times. */
+export function windingNumber(p: Float32Array, indices: Uint32Array, q: ArrayLike<number>, step = 3): number {
+  const [qx, qy, qz] = [q[0], q[1], q[2]];
+  let sum = 0;
+  for (let t = 0; t < indices.length; t += step) {
+    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
+    const ax = p[a] - qx, ay = p[a + 1] - qy, az = p[a + 2] - qz;
+    const bx = p[b] - qx, by = p[b + 1] - qy, bz = p[b + 2] - qz;
+    const cx = p[c] - qx, cy = p[c + 1] - qy, cz = p[c + 2] - qz;
+    const la = Math.sqrt(ax * ax + ay * ay + az * az);
+    const lb = Math.sqrt(bx * bx + by * by + bz * bz);
+    const lc = Math.sqrt(cx * cx + cy * cy + cz * cz);
+    const det = ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+    const den = la * lb * lc + (ax * bx + ay * by + az * bz) * lc + (bx * cx + by * cy + bz * cz) * la + (cx * ax + cy * ay + cz * az) * lb;
+    sum += Math.atan2(det, den); // half the triangle's signed solid angle
+  }
+  return (sum * 2 * (step / 3)) / (4 * Math.PI);
 }
 
 /** Bounding-box centre and the largest distance from it (the base code's centre + radius normalisation). */

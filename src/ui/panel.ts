@@ -72,15 +72,20 @@ const GROUPS: [string, Control[]][] = [
 ];
 
 /**
- * What the stats say of the surface: faces wound against their neighbours (some look dark), or a
- * sealed surface: whether its hidden faces are culled in the view as set (see autoCullSide), and,
- * wound inside out, why it looks dark.
+ * What the stats say of the surface: faces wound against their neighbours (some look dark), an
+ * open surface wound inside out (why it looks dark), or a sealed surface: whether its hidden faces
+ * are culled in the view as set (see autoCullSide), and, wound inside out, why it looks dark.
  */
 function surfaceNote(s: ViewerStats, v: Settings): string {
   if (s.flippedEdges > 0) {
     return `; ${s.flippedEdges.toLocaleString('en')} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
   }
-  if (!s.sealed) return '';
+  if (!s.sealed) {
+    // an open surface: no culling of its own; the lab's culling takes the near side of one wound inside out
+    if (!s.insideOut) return '';
+    const why = s.normalsFromFile ? '' : ' (seen from outside they are lit from behind and look dark: two-sided lighting, key t, lights them)';
+    return `; open surface, its faces mostly turned inwards${why}${v.cull ? ': back-face culling takes its near side away' : ''}`;
+  }
   const drawn = whyHiddenFacesDrawn(v, s, showsTranslucent(v, s));
   // the lab's culling of the faces wound clockwise on screen takes the near side of one wound inside out
   const culled = v.cull && s.insideOut ? ': back-face culling takes its near side away' : drawn ? `: hidden faces drawn (${drawn})` : ': hidden faces culled';

@@ -199,6 +199,29 @@ test('two-sided lighting (twoside=1): a face seen from behind is lit with its no
   }
 });
 
+test("an open surface whose faces turn inwards (the corpus's Wuson): the panel says why it looks dark, and two-sided lighting lights it", async ({ page }) => {
+  const wuson = readFileSync(new URL('../../../shared/off/corpus/assimp_Wuson.off', import.meta.url), 'latin1');
+  await openApp(page, `model=cube&${BASE}`);
+  await loadText(page, wuson, 'Wuson.off');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats)).toMatchObject({ sealed: false, flippedEdges: 0, insideOut: true });
+  await expect(page.locator('.sl-stats')).toContainText('open surface, its faces mostly turned inwards (seen from outside they are lit from behind and look dark: two-sided lighting, key t, lights them)');
+  // what the note says: seen from outside, its faces are lit from behind (dark); lit from the eye's side, far brighter
+  const mean = (g: Grab) => {
+    let sum = 0, n = 0;
+    for (let i = 0; i < g.data.length; i += 4) {
+      if (g.data[i] + g.data[i + 1] + g.data[i + 2] === 0) continue; // the background
+      sum += g.data[i];
+      n++;
+    }
+    return { mean: sum / n, n };
+  };
+  const dark = mean(await grab(page));
+  await set(page, { twoside: true });
+  const lit = mean(await grab(page));
+  expect(dark.n).toBeGreaterThan(5000);
+  expect(lit.mean, `${dark.mean} against ${lit.mean}`).toBeGreaterThan(2 * dark.mean);
+});
+
 test('Blinn-Phong matches the CPU reference, and its highlight covers more pixels than Phong at equal s', async ({ page }) => {
   await openApp(page, `model=sphere&shading=phong&specular=blinn&${BASE}`);
   const g = await grab(page);

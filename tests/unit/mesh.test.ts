@@ -5,7 +5,7 @@ import { earClip, polygon, triangulate } from '../../src/mesh/triangulate';
 import { vertexNormals } from '../../src/mesh/normals';
 import { polygonEdges } from '../../src/mesh/edges';
 import { Arena } from '../../src/mem/arena';
-import { copyFaces, facesOf, findEdges, meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
+import { copyFaces, facesOf, findEdges, meshNoise, prepareMesh, windingNumber, windsInward } from '../../src/mesh/mesh-data';
 import { parseOff } from '../../src/off/parse-off';
 
 /** Signed area of a 2D triangle. */
@@ -440,14 +440,19 @@ describe('sealed surfaces (what lets the renderer cull the faces turned away)', 
     expect(edgeSets(reversed.starts, reversed.idx).sealed).toBe(true);
     const tri = triangulate(m.positions, reversed.starts, reversed.idx);
     expect(volumeSign(m.positions, tri.indices)).toBe(-1);
-    // what the stats tell the panel: the reversed cube is wound inside out, the cube and an open box are not
+    // what the stats tell the panel: the reversed cube is wound inside out, and so is the open box
+    // it makes without one face; the cube and the open box wound as the cube is are not
     const text = readFileSync(join(__dirname, '../../public/models/cube.off'), 'utf8');
     const reversedText = text.replace(/^4 (\d+) (\d+) (\d+) (\d+)$/gm, '4 $4 $3 $2 $1');
     expect(reversedText).not.toBe(text);
     expect(m.stats).toMatchObject({ sealed: true, insideOut: false });
     expect(prepareMesh(parseOff(new TextEncoder().encode(reversedText))).stats).toMatchObject({ sealed: true, insideOut: true });
     const openBox = reversedText.replace('8 6 0', '8 5 0').replace('4 3 7 4 0', ''); // its last face left out
-    expect(prepareMesh(parseOff(new TextEncoder().encode(openBox))).stats).toMatchObject({ sealed: false, insideOut: false });
+    expect(openBox).not.toBe(reversedText.replace('8 6 0', '8 5 0'));
+    expect(prepareMesh(parseOff(new TextEncoder().encode(openBox))).stats).toMatchObject({ sealed: false, flippedEdges: 0, insideOut: true });
+    const openRightBox = text.replace('8 6 0', '8 5 0').replace('4 0 4 7 3', '');
+    expect(openRightBox).not.toBe(text.replace('8 6 0', '8 5 0'));
+    expect(prepareMesh(parseOff(new TextEncoder().encode(openRightBox))).stats).toMatchObject({ sealed: false, flippedEdges: 0, insideOut: false });
   });
 
   it('not sealed: one face flipped, one face missing, two separate cubes, a lone triangle', async () => {
@@ -534,5 +539,77 @@ describe('sealed surfaces (what lets the renderer cull the faces turned away)', 
     expect(checked).toBeGreaterThan(10);
     expect(sealed).toBeGreaterThan(2); // both verdicts occur
     expect(sealed).toBeLessThan(checked);
+  });
+});
+
+describe('open surfaces wound inside out (what tells the panel why one looks dark)', () => {
+  const load = (text: string | Buffer) => prepareMesh(parseOff(typeof text === 'string' ? new TextEncoder().encode(text) : new Uint8Array(text)));
+  const cubeText = readFileSync(join(__dirname, '../../public/models/cube.off'), 'utf8');
+
+  it('the winding number: each face of the cube subtends a sixth of the sphere from its centre (4·asin(a²/(a²+4d²)) for a square), the cube 1 inside, 0 outside, −1 reversed', () => {
+    const m = load(cubeText);
+    const face = m.indices.subarray(0, 6); // the first quad's two triangles
+    expect(windingNumber(m.positions, face, [0, 0, 0])).toBeCloseTo((4 * Math.asin(4 / 8)) / (4 * Math.PI), 9);
+    // seen from farther along its axis (d = 3 from the face at z = −1): smaller, by the same formula
+    expect(Math.abs(windingNumber(m.positions, face, [0, 0, 2]))).toBeCloseTo((4 * Math.asin(4 / (4 + 36))) / (4 * Math.PI), 9);
+    expect(windingNumber(m.positions, m.indices, [0.3, -0.2, 0.5])).toBeCloseTo(1, 9);
+    expect(windingNumber(m.positions, m.indices, [3, 0.5, 0])).toBeCloseTo(0, 9);
+    const reversed = load(cubeText.replace(/^4 (\d+) (\d+) (\d+) (\d+)$/gm, '4 $4 $3 $2 $1'));
+    expect(windingNumber(reversed.positions, reversed.indices, [0.3, -0.2, 0.5])).toBeCloseTo(-1, 9);
+  });
+
+  it('a sheet is never taken for one, wound either way; a bowl is when its faces turn into it, not when they turn out', () => {
+    // a 2x2 grid of quads in z = 0, wound counter-clockwise seen from above, and bent up into a bowl
+    const grid = (z: (x: number, y: number) => number, reverse: boolean) => {
+      const v = [-1, 0, 1].flatMap((y) => [-1, 0, 1].map((x) => `${x} ${y} ${z(x, y)}`));
+      const f = [[0, 1, 4, 3], [1, 2, 5, 4], [3, 4, 7, 6], [4, 5, 8, 7]].map((q) => (reverse ? [...q].reverse() : q));
+      return `OFF\n9 4 0\n${v.join('\n')}\n${f.map((q) => `4 ${q.join(' ')}`).join('\n')}\n`;
+    };
+    for (const reverse of [false, true]) expect(load(grid(() => 0, reverse)).stats.insideOut).toBe(false);
+    const bowl = (x: number, y: number) => 1.5 * (x * x + y * y);
+    // wound counter-clockwise from above, its faces turn into the bowl: from below (outside) they
+    // are seen from behind. It winds between −1 and −1/2 around its box's centre
+    const inward = load(grid(bowl, false));
+    const w = windingNumber(inward.positions, inward.indices, inward.center);
+    expect(w).toBeLessThan(-0.5);
+    expect(w).toBeGreaterThan(-1);
+    expect(inward.stats).toMatchObject({ sealed: false, flippedEdges: 0, insideOut: true });
+    expect(load(grid(bowl, true)).stats).toMatchObject({ sealed: false, insideOut: false });
+  });
+
+  it('of the corpus, Wuson (open, its faces turned inwards) is; the 70k bunny (open, turned outwards) is not', () => {
+    const corpus = (f: string) => load(readFileSync(join(__dirname, '../../../shared/off/corpus', f)));
+    const wuson = corpus('assimp_Wuson.off');
+    expect(wuson.stats).toMatchObject({ sealed: false, flippedEdges: 0, insideOut: true });
+    expect(windingNumber(wuson.positions, wuson.indices, wuson.center)).toBeLessThan(-0.9);
+    const bunny = corpus('meshlabjs_bunny70k_asc.off');
+    expect(bunny.stats).toMatchObject({ sealed: false, insideOut: false });
+    expect(windingNumber(bunny.positions, bunny.indices, bunny.center)).toBeGreaterThan(0.9);
+  });
+
+  it('above 2^16 triangles every k-th is counted k times: the estimate stays near the whole sum', () => {
+    // a finely cut sphere (a latitude-longitude grid of 2^19 triangles), wound inside out, with a cap cut off
+    const rings = 512, segs = 512;
+    const pos: number[] = [];
+    for (let i = 0; i <= rings; i++) {
+      const th = (Math.PI * i) / rings;
+      for (let j = 0; j < segs; j++) pos.push(Math.sin(th) * Math.cos((2 * Math.PI * j) / segs), Math.cos(th), Math.sin(th) * Math.sin((2 * Math.PI * j) / segs));
+    }
+    const idx: number[] = [];
+    for (let i = 20; i < rings; i++) {
+      for (let j = 0; j < segs; j++) {
+        const a = i * segs + j, b = i * segs + ((j + 1) % segs), c = a + segs, d = b + segs;
+        idx.push(a, d, b, a, c, d); // clockwise seen from outside
+      }
+    }
+    const p = Float32Array.from(pos), ix = Uint32Array.from(idx);
+    expect(ix.length / 3).toBeGreaterThan(1 << 18);
+    const step = Math.ceil(ix.length / 3 / (1 << 16)) * 3;
+    expect(step).toBe(24); // every 8th triangle
+    const whole = windingNumber(p, ix, [0, 0, 0]);
+    const sampled = windingNumber(p, ix, [0, 0, 0], step);
+    expect(whole).toBeLessThan(-0.9);
+    expect(Math.abs(sampled - whole)).toBeLessThan(0.01);
+    expect(windsInward(p, ix, [0, 0, 0])).toBe(true);
   });
 });
