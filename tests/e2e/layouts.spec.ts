@@ -1,4 +1,4 @@
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Locator, type Page } from '@playwright/test';
 import { grab, openApp, type Grab } from './helpers';
 
 const STYLE = 'model=sphere-low&bg=000000&colors=none&light=-40,35&shininess=24&ka=0.1&kd=0.6&ks=0.6';
@@ -140,4 +140,22 @@ test("the probe's box leaves the pane probed in sight, in any pane of the grid, 
     expect(r.x >= 0 && r.y >= 0 && r.x + r.w <= canvas.width && r.y + r.h <= canvas.height, `${p.label} inside`).toBe(true);
     if (i === 1) await page.screenshot({ path: test.info().outputPath('probe-in-grid.png') });
   }
+});
+
+test("in a narrow viewer the collapsed panel leaves every pane's label in sight; opened, it is its full width", async ({ page }) => {
+  await page.setViewportSize({ width: 390, height: 800 });
+  await openApp(page, 'model=sphere-low&layout=compare');
+  const rect = (l: Locator) => l.evaluate((e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
+  const panel = page.locator('.sl-panel');
+  await expect(panel).toHaveClass(/sl-collapsed/); // it starts collapsed in a small viewer
+  const p = await rect(panel);
+  const labels = page.locator('.sl-pane-label');
+  expect(await labels.count()).toBe(5);
+  for (let i = 0; i < 5; i++) {
+    const l = await rect(labels.nth(i));
+    const overlaps = l.x < p.x + p.w && p.x < l.x + l.w && l.y < p.y + p.h && p.y < l.y + l.h;
+    expect(overlaps, `label ${i} at ${JSON.stringify(l)}, the panel at ${JSON.stringify(p)}`).toBe(false);
+  }
+  await page.locator('.sl-panel-toggle').click();
+  expect((await rect(panel)).w).toBeGreaterThanOrEqual(270);
 });
