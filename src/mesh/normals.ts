@@ -9,6 +9,10 @@ import { zeroed } from '../mem/zeroed';
 export function vertexNormals(positions: Float32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): { normals: Float32Array; degenerate: number } {
   const n = zeroed(Float32Array, positions.length);
   let degenerate = 0;
+  // every face's normal is summed relative to the first one's length, so that the sums stay far
+  // from float32's limits whatever the file's units: coordinates of 1e30 (or 1e-30) give areas
+  // of 1e60 (1e-60), which a float32 sum holds as Infinity (0), and every normal came out +Z
+  let k = 0;
   const p = positions;
   for (let f = 0; f + 1 < faceStarts.length; f++) {
     const s = faceStarts[f], e = faceStarts[f + 1];
@@ -24,6 +28,8 @@ export function vertexNormals(positions: Float32Array, faceStarts: Uint32Array, 
       degenerate++;
       continue;
     }
+    if (k === 0) k = 1 / Math.sqrt(nx * nx + ny * ny + nz * nz);
+    nx *= k; ny *= k; nz *= k;
     for (let i = s; i < e; i++) {
       const v = faceIndices[i] * 3;
       n[v] += nx; n[v + 1] += ny; n[v + 2] += nz;

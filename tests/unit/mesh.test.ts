@@ -204,6 +204,28 @@ describe('normals', () => {
     expect(Array.from(normals.subarray(12))).toEqual([0, 0, 1]); // unused by any real face: +Z
   });
 
+  it('the same whatever the units: coordinates of 1e30 or 1e-30 (areas beyond float32) give the normals of the same mesh at 1', () => {
+    // a tetrahedron-like fan of unequal faces (area weights matter), and a quad (Newell's normal)
+    const base = [0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 3, 1, 1, 0.5];
+    const starts = Uint32Array.of(0, 3, 6, 9, 13);
+    const idx = Uint32Array.of(0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 4, 2, 3);
+    const at = (scale: number) => vertexNormals(Float32Array.from(base, (x) => x * scale), starts, idx).normals;
+    const one = at(1);
+    // the expected normals from float64 sums of the faces' cross products (independent of the code's float32 sums)
+    const cross = (a: number, b: number, c: number) => {
+      const P = (i: number) => base.slice(i * 3, i * 3 + 3);
+      const [pa, pb, pc] = [P(a), P(b), P(c)];
+      const u = pb.map((x, i) => x - pa[i]), v = pc.map((x, i) => x - pa[i]);
+      return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    };
+    expect(Array.from(one.subarray(0, 3)).map((x) => +x.toFixed(6))).toEqual(((s) => s.map((x) => +(x / Math.hypot(...s)).toFixed(6)))(
+      [cross(0, 2, 1), cross(0, 1, 3), cross(0, 3, 2)].reduce((a, b) => a.map((x, i) => x + b[i]))));
+    for (const scale of [1e30, 1e-30, 1e19, 1e-19]) {
+      const n = at(scale);
+      for (let i = 0; i < n.length; i++) expect(n[i], `scale ${scale}, component ${i}`).toBeCloseTo(one[i], 6);
+    }
+  });
+
   it('a quad counts once, whatever its triangulation: a cube corner normal is the diagonal', () => {
     const off = parseOff(readFileSync(join(__dirname, '../../public/models/cube.off')));
     const m = prepareMesh(off);
