@@ -118,6 +118,22 @@ test('an attribute with a value its setting does not take is ignored, and the vi
   expect(await page.evaluate(() => (document.querySelector('#v-gouraud') as any).settings.shading)).toBe('phong');
 });
 
+test("an attribute that is not one of the element's is told, with the one it most likely meant; a page's own attributes are not", async ({ page }) => {
+  await openEmbed(page);
+  const r = await page.evaluate(async () => {
+    const el = document.createElement('shading-viewer') as any;
+    const attrs: Record<string, string> = { src: 'models/cube.off', shadng: 'gouraud', model: 'bunny', toon: '3', id: 'extra', class: 'wide', style: 'height: 200px', 'data-lesson': '4', 'aria-label': 'a cube', height: '200' };
+    for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+    document.body.prepend(el);
+    await el.ready;
+    const note = el.shadowRoot.querySelector('.sl-notice');
+    return { hidden: note.hidden, text: note.textContent, toon: el.settings.toon, shading: el.settings.shading };
+  });
+  expect(r.hidden).toBe(false);
+  expect(r.text).toBe("2 settings were ignored:\n• 'shadng' is not an attribute of shading-viewer: ignored (did you mean 'shading'?)\n• 'model' is not an attribute of shading-viewer: ignored (did you mean 'src'?)×");
+  expect(r.toon).toBe(3); // the rest applies
+});
+
 test('settings set from script with wrong values leave those settings as they were, say why, and break nothing', async ({ page }) => {
   const problems = await openEmbed(page);
   const pageErrors: string[] = [];
