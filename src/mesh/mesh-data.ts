@@ -327,8 +327,8 @@ export function volumeSign(p: Float32Array, indices: Uint32Array): number {
  * around a point inside it and inside out −1; one with a few holes still nearly so (Wuson, of the
  * corpus: −1.05), while a sheet winds at most ±1/2 around any point, so it is never taken for
  * one. Above 2^16 triangles every k-th is summed, k times (neighbouring triangles subtend about
- * the same): it runs on the page's thread when the edges come, and its first run at 1M triangles
- * took 165 ms summing 2^18 of them, 2^16 keep it well below the 100 ms of a long task.
+ * the same): it runs on the page's thread when the edges come, and its first run on 1M triangles
+ * took 165 ms summing 2^18 of them, 55 ms summing 2^16 (a long task is 100).
  */
 export function windsInward(p: Float32Array, indices: Uint32Array, center: ArrayLike<number>): boolean {
   const triangles = indices.length / 3;
