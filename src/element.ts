@@ -1,5 +1,5 @@
 import viewerCss from './ui/viewer.css?inline';
-import { isSettingKey, nearestKey, parseSetting, SETTING_KEYS, type Settings } from './settings';
+import { isSettingKey, parseSetting, SETTING_KEYS, unknownSetting, type Settings } from './settings';
 import { Viewer, type ViewerStats } from './viewer';
 import { Panel } from './ui/panel';
 import type { MeshSource } from './load/load-mesh';
@@ -10,15 +10,6 @@ const ATTRIBUTES = [...SETTING_KEYS.filter((k) => k !== 'model'), 'src', 'contro
 /** The attributes any element may carry (HTML's global ones, and width and height, which pages put on embeds). */
 const PAGE_ATTRIBUTES = /^(id|class|style|title|lang|dir|hidden|tabindex|slot|part|role|is|inert|autofocus|accesskey|draggable|translate|spellcheck|contenteditable|enterkeyhint|inputmode|popover|nonce|width|height|name|data-.*|aria-.*|on.*)$/;
 
-/**
- * What a page's attribute that is neither one of the element's nor a page's own is told: not an
- * attribute, with the one it most likely meant (a setting's name, or `src` for the model).
- */
-export function unknownAttribute(name: string): string {
-  const near = nearestKey(name);
-  const meant = near === 'model' ? 'src' : near;
-  return `'${name}' is not an attribute of shading-viewer: ignored${meant && meant !== name ? ` (did you mean '${meant}'?)` : ''}`;
-}
 
 let sheet: CSSStyleSheet | null = null;
 
@@ -54,7 +45,9 @@ export class ShadingViewerElement extends HTMLElement {
     // a mistyped attribute (shadng="phong") would be silently ignored: it is told, as a mistyped
     // link's key is (only here: the browser reports changes of the element's own attributes alone)
     for (const { name } of this.attributes) {
-      if (!ATTRIBUTES.includes(name) && !PAGE_ATTRIBUTES.test(name)) this.badAttributes.set(name, unknownAttribute(name));
+      if (ATTRIBUTES.includes(name) || PAGE_ATTRIBUTES.test(name)) continue;
+      // the one it most likely meant: a setting's name, or `src` for the model
+      this.badAttributes.set(name, unknownSetting(name, 'an attribute of shading-viewer', (k) => (k === 'model' ? 'src' : k)));
     }
     const initial: Partial<Settings> = { ...this.fromAttributes(), ...this.pending };
     this.pending = {};

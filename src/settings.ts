@@ -284,9 +284,9 @@ function report(problems: string[] | undefined, line: string): void {
 }
 
 /** "'shadng' is not a setting (did you mean 'shading'?)": the nearest key by spelling, if one is near. */
-export function unknownSetting(key: string): string {
+export function unknownSetting(key: string, what = 'a setting', spell: (k: Key) => string = (k) => k): string {
   const near = nearestKey(key);
-  return `'${key}' is not a setting: ignored${near ? ` (did you mean '${near}'?)` : ''}`;
+  return `'${key}' is not ${what}: ignored${near ? ` (did you mean '${spell(near)}'?)` : ''}`;
 }
 
 /** Names users reach for that are settings under another name. */
