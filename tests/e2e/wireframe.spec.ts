@@ -149,6 +149,8 @@ for (const [wire, width] of ['overlay', 'only'].flatMap((w) => [1, 2, 3].map((n)
     await loadText(page, GRID, 'grid.off');
     const g = await grab(page);
     const [cx, cy] = project(g, [0, 0, 0]);
+    // the case in question: the centre lines on pixel boundaries
+    for (const c of [cx, cy]) expect(Math.abs(c - Math.round(c))).toBeLessThan(1e-3);
     const [x0, y0] = project(g, [-1, -1, 0]);
     const [x1, y1] = project(g, [1, 1, 0]);
     const counts = (along: 'row' | 'column') => {
