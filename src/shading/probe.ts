@@ -38,78 +38,78 @@ export interface ProbePoint {
 
 type ProbeSettings = Pick<Settings, 'shading' | 'specular' | 'toon' | 'term' | 'ka' | 'kd' | 'ks' | 'la' | 'ld' | 'ls' | 'shininess' | 'colors' | 'twoside' | 'cull' | 'anim' | 'amp' | 'speed' | 'scale'>;
 
-/** Where the surface, as drawn (the wave included), puts vertex i, in world space. */
-function worldVertex(mesh: MeshData, m: FrameMatrices, s: ProbeSettings, time: number, i: number): V3 {
+/**
+ * Where the surface, as drawn (the wave included: shaders/lib/wave.glsl), puts vertex i, in model
+ * space: written at out[o..o+3) (the pick writes every vertex, with nothing made for each).
+ */
+function modelVertex(mesh: MeshData, s: ProbeSettings, time: number, i: number, out: Float32Array | V3, o = 0): void {
   const p = mesh.positions;
-  let x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-  if (s.anim) {
-    // shaders/lib/wave.glsl
-    const n = unit([mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]]);
-    const phase = 2 * Math.PI * (s.speed * time + (2 * y) / mesh.radius);
-    const d = s.amp * mesh.radius * Math.sin(phase);
-    [x, y, z] = [x + n[0] * d, y + n[1] * d, z + n[2] * d];
+  const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+  if (!s.anim) {
+    out[o] = x; out[o + 1] = y; out[o + 2] = z;
+    return;
   }
-  const w = vec4.transformMat4(vec4.create(), [x, y, z, 1], m.model);
+  const nx = mesh.normals[3 * i], ny = mesh.normals[3 * i + 1], nz = mesh.normals[3 * i + 2];
+  // along the unit normal (see unit)
+  const d = (s.amp * mesh.radius * Math.sin(2 * Math.PI * (s.speed * time + (2 * y) / mesh.radius))) / (Math.hypot(nx, ny, nz) || 1);
+  out[o] = x + nx * d; out[o + 1] = y + ny * d; out[o + 2] = z + nz * d;
+}
+
+/** Where the surface, as drawn, puts vertex i, in world space. */
+function worldVertex(mesh: MeshData, m: FrameMatrices, s: ProbeSettings, time: number, i: number): V3 {
+  const v: V3 = [0, 0, 0];
+  modelVertex(mesh, s, time, i, v);
+  const w = vec4.transformMat4(vec4.create(), [...v, 1], m.model);
   return [w[0], w[1], w[2]];
 }
 
 /**
  * The triangle drawn nearest the eye at a point of the view (nx, ny in −1..1, y up), and where on
  * it: a ray from the eye through that point, against every triangle (what the lab's back-face
- * culling hides left out). Null where the ray meets none. Without the animation the ray is taken
- * into the model's space (the model matrix is a translation and a positive scale: the order of the
- * hits along the ray, their barycentric weights and their winding are the same there), so that a
- * million triangles cost one pass over the positions.
+ * culling hides left out). The ray is taken into the model's space (the model matrix is a
+ * translation and a positive scale: the order of the hits along the ray, their barycentric weights
+ * and their winding are the same there), and the animation's wave is applied to each vertex once,
+ * not at each of its triangles: a million triangles cost one pass over the positions, with nothing
+ * made in it (1M triangles in Node here: 8–37 ms, 53–59 animated; 54–68 and about 800 with a
+ * vector made for each step and, animated, the wave applied at each corner in world space).
  */
 export function pickPoint(mesh: MeshData, m: FrameMatrices, s: ProbeSettings, time: number, nx: number, ny: number): ProbePoint | null {
   const inv = mat4.invert(mat4.create(), m.viewProj);
-  if (!inv) return null;
+  const toModel = mat4.invert(mat4.create(), m.model);
+  if (!inv || !toModel) return null;
   const far = vec4.transformMat4(vec4.create(), [nx, ny, 1, 1], inv);
-  let o: V3 = [m.cameraPos[0], m.cameraPos[1], m.cameraPos[2]];
-  let d: V3 = [far[0] / far[3] - o[0], far[1] / far[3] - o[1], far[2] / far[3] - o[2]];
-  const p = mesh.positions;
-  let corner: (i: number, out: V3) => void;
+  const o = vec4.transformMat4(vec4.create(), [m.cameraPos[0], m.cameraPos[1], m.cameraPos[2], 1], toModel);
+  const d = vec4.transformMat4(vec4.create(), [far[0] / far[3] - m.cameraPos[0], far[1] / far[3] - m.cameraPos[1], far[2] / far[3] - m.cameraPos[2], 0], toModel);
+  const [ox, oy, oz] = [o[0], o[1], o[2]];
+  const [dx, dy, dz] = [d[0], d[1], d[2]];
+  let p = mesh.positions;
   if (s.anim) {
-    corner = (i, out) => {
-      const w = worldVertex(mesh, m, s, time, i);
-      [out[0], out[1], out[2]] = w;
-    };
-  } else {
-    const toModel = mat4.invert(mat4.create(), m.model);
-    if (!toModel) return null;
-    const om = vec4.transformMat4(vec4.create(), [...o, 1], toModel);
-    const dm = vec4.transformMat4(vec4.create(), [...d, 0], toModel);
-    o = [om[0], om[1], om[2]];
-    d = [dm[0], dm[1], dm[2]];
-    corner = (i, out) => {
-      out[0] = p[3 * i];
-      out[1] = p[3 * i + 1];
-      out[2] = p[3 * i + 2];
-    };
+    const waved = new Float32Array(mesh.positions.length); // (as the positions are: one kind of array in the loop below)
+    for (let i = 0; i * 3 < waved.length; i++) modelVertex(mesh, s, time, i, waved, i * 3);
+    p = waved;
   }
   const idx = mesh.indices;
-  const a: V3 = [0, 0, 0], b: V3 = [0, 0, 0], c: V3 = [0, 0, 0];
   let best: ProbePoint | null = null;
   let bestT = Infinity;
   for (let t = 0; t < idx.length; t += 3) {
-    corner(idx[t], a);
-    corner(idx[t + 1], b);
-    corner(idx[t + 2], c);
+    const a = idx[t] * 3, b = idx[t + 1] * 3, c = idx[t + 2] * 3;
+    const ax = p[a], ay = p[a + 1], az = p[a + 2];
     // Möller–Trumbore
-    const e1 = sub(b, a), e2 = sub(c, a);
-    const pv = cross(d, e2);
-    const det = dot(e1, pv);
+    const e1x = p[b] - ax, e1y = p[b + 1] - ay, e1z = p[b + 2] - az;
+    const e2x = p[c] - ax, e2y = p[c + 1] - ay, e2z = p[c + 2] - az;
+    const pvx = dy * e2z - dz * e2y, pvy = dz * e2x - dx * e2z, pvz = dx * e2y - dy * e2x;
+    const det = e1x * pvx + e1y * pvy + e1z * pvz;
     if (Math.abs(det) < 1e-20) continue;
     // det = −d·(e1 × e2): negative for a triangle wound clockwise on the screen, seen from
     // behind, which the lab's culling hides
     if (s.cull && det < 0) continue;
-    const tv = sub(o, a);
-    const u = dot(tv, pv) / det;
+    const tx = ox - ax, ty = oy - ay, tz = oz - az;
+    const u = (tx * pvx + ty * pvy + tz * pvz) / det;
     if (u < 0 || u > 1) continue;
-    const qv = cross(tv, e1);
-    const v = dot(d, qv) / det;
+    const qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;
+    const v = (dx * qx + dy * qy + dz * qz) / det;
     if (v < 0 || u + v > 1) continue;
-    const dist = dot(e2, qv) / det;
+    const dist = (e2x * qx + e2y * qy + e2z * qz) / det;
     if (dist > 0 && dist < bestT) {
       bestT = dist;
       best = { triangle: t / 3, bary: [1 - u - v, u, v] };

@@ -5,6 +5,9 @@ import { frameMatrices } from '../../src/camera/orbit';
 import { defaultSettings, type Settings } from '../../src/settings';
 import { pickPoint, probeValues } from '../../src/shading/probe';
 import { probeBoxCorner, probeText } from '../../src/ui/probe-box';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { RayCaster } from '../reference/cpu-phong';
 
 // one triangle in the z = 0 plane, wound counter-clockwise seen from +z (where the camera starts)
 const triangle = (order: string) => prepareMesh(parseOff(new TextEncoder().encode(`OFF\n3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 ${order}\n`)));
@@ -22,6 +25,38 @@ describe('the probe', () => {
     expect(pickPoint(back, m, s(), 0, 0, 0)).not.toBeNull();
     expect(pickPoint(back, m, s({ cull: true }), 0, 0, 0)).toBeNull();
     expect(pickPoint(front, m, s({ cull: true }), 0, 0, 0)).not.toBeNull();
+  });
+
+  it('animated: picks the triangle the waved surface puts under the pointer, as a ray against the waved triangles does (the test reference)', () => {
+    const mesh = prepareMesh(parseOff(readFileSync(join(__dirname, '../../public/models/sphere.off'))));
+    const set = s({ anim: true, amp: 0.2, speed: 0.5, scale: [1.3, 0.8, 1] });
+    const time = 0.7;
+    const [W, H] = [200, 150];
+    const m = frameMatrices(set, mesh, W / H);
+    // the wave of shaders/lib/wave.glsl, written out here: along the unit normal, amp radii, by sin(2π(speed·t + 2y/radius))
+    const waved = Float64Array.from(mesh.positions);
+    for (let i = 0; i < mesh.positions.length; i += 3) {
+      const n = [mesh.normals[i], mesh.normals[i + 1], mesh.normals[i + 2]];
+      const l = Math.hypot(n[0], n[1], n[2]);
+      const d = set.amp * mesh.radius * Math.sin(2 * Math.PI * (set.speed * time + (2 * mesh.positions[i + 1]) / mesh.radius));
+      for (let c = 0; c < 3; c++) waved[i + c] += (n[c] / l) * d;
+    }
+    const scene = (positions: ArrayLike<number>) => ({ positions, normals: mesh.normals, indices: mesh.indices, model: m.model, normalMatrix: m.normalMatrix, viewProj: m.viewProj, cameraPos: [m.cameraPos[0], m.cameraPos[1], m.cameraPos[2]] as [number, number, number], lightDir: [0, 0, -1] as [number, number, number], width: W, height: H });
+    const rc = new RayCaster(scene(waved)), still = new RayCaster(scene(mesh.positions));
+    let hits = 0, moved = 0;
+    for (let y = 5; y < H; y += 13) {
+      for (let x = 5; x < W; x += 17) {
+        const want = rc.cast(x, y);
+        const got = pickPoint(mesh, m, set, time, ((x + 0.5) / W) * 2 - 1, ((y + 0.5) / H) * 2 - 1);
+        expect(got?.triangle, `pixel ${x},${y}`).toBe(want?.triangle);
+        if (!want || !got) continue;
+        hits++;
+        for (let k = 0; k < 3; k++) expect(got.bary[k]).toBeCloseTo(want.bary[k], 4);
+        if (still.cast(x, y)?.triangle !== want.triangle) moved++;
+      }
+    }
+    expect(hits).toBeGreaterThan(40);
+    expect(moved).toBeGreaterThan(10); // the wave moves what is under the pointer: the test can tell
   });
 
   it('evaluates the formula with the light and eye straight in front: ambient + diffuse + the full highlight', () => {
