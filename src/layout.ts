@@ -6,6 +6,8 @@ export const PANE_NAMES: PaneName[] = ['gouraud', 'phong', 'flat', 'facet', 'unl
 
 export interface Pane {
   label: string;
+  /** The label's first words, what a narrow viewer shows of it (the rest, a formula or a note, is left out there). */
+  name: string;
   /** The shared settings with this pane's technique on top (camera and light are the same for all). */
   settings: Settings;
   /** In drawing-buffer pixels, bottom-left origin (gl.viewport's convention). */
@@ -15,8 +17,9 @@ export interface Pane {
   h: number;
 }
 
-const PANE_LABELS: Record<PaneName, string> = {
-  gouraud: 'Gouraud', phong: 'Phong', flat: 'flat (flat qualifier)', facet: 'flat (face normal)', unlit: 'unlit', blinn: 'Blinn-Phong', toon: 'toon',
+/** Each pane's label: its name, then what a narrow viewer leaves out. */
+const PANE_LABELS: Record<PaneName, [string, string]> = {
+  gouraud: ['Gouraud', ''], phong: ['Phong', ''], flat: ['flat', ' (flat qualifier)'], facet: ['facet', ' (face normal)'], unlit: ['unlit', ''], blinn: ['Blinn-Phong', ''], toon: ['toon', ''],
 };
 
 /** What a pane changes: only the technique, never the camera, the light or the material. */
@@ -32,11 +35,11 @@ function technique(name: PaneName, s: Settings): Partial<Settings> {
 }
 
 /** The lab's Figure 2: the three terms and their sum, each labelled with its part of the formula. */
-const TERM_PANES: [Settings['term'], string][] = [
-  ['ambient', 'ambient ρa·La'],
-  ['diffuse', 'diffuse ρd·Ld·max(−n·l, 0)'],
-  ['specular', 'specular ρs·Ls·max(r·e, 0)^s'],
-  ['total', 'total Lf'],
+const TERM_PANES: [Settings['term'], [string, string]][] = [
+  ['ambient', ['ambient', ' ρa·La']],
+  ['diffuse', ['diffuse', ' ρd·Ld·max(−n·l, 0)']],
+  ['specular', ['specular', ' ρs·Ls·max(r·e, 0)^s']],
+  ['total', ['total', ' Lf']],
 ];
 
 /**
@@ -44,21 +47,21 @@ const TERM_PANES: [Settings['term'], string][] = [
  * that size): up to 3 in a row, then 2 rows; a tall canvas stacks them instead.
  */
 export function paneLayout(s: Settings, width: number, height: number): Pane[] {
-  const list: [string, Partial<Settings>][] =
+  const list: [[string, string], Partial<Settings>][] =
     s.layout === 'terms'
       ? TERM_PANES.map(([term, label]) => [label, { term }])
       : s.layout === 'compare'
         ? s.panes.map((p) => [PANE_LABELS[p], technique(p, s)])
-        : [['', {}]];
+        : [[['', ''], {}]];
   const n = list.length;
   let cols = n <= 3 ? n : Math.ceil(n / 2);
   if (height > width * 1.2) cols = n <= 3 ? 1 : 2;
   const rows = Math.ceil(n / cols);
   const w = Math.floor(width / cols);
   const h = Math.floor(height / rows);
-  return list.map(([label, over], i) => {
+  return list.map(([[name, more], over], i) => {
     const col = i % cols;
     const row = Math.floor(i / cols);
-    return { label, settings: { ...s, ...over }, x: col * w, y: height - (row + 1) * h, w, h };
+    return { label: name + more, name, settings: { ...s, ...over }, x: col * w, y: height - (row + 1) * h, w, h };
   });
 }

@@ -18,7 +18,12 @@ export class PaneLabels {
         this.root.append(el);
         this.els.push(el);
       }
-      el.textContent = p.label;
+      // the name, then the rest, which a narrow viewer hides (viewer.css): the text is the label
+      // either way (made again only when it changes: this runs every frame)
+      if (el.textContent !== p.label) {
+        const rest = p.label.slice(p.name.length);
+        el.replaceChildren(p.name, ...(rest ? [Object.assign(document.createElement('span'), { className: 'sl-pane-more', textContent: rest })] : []));
+      }
       el.style.left = `${(p.x / width) * 100}%`;
       el.style.top = `${((height - p.y - p.h) / height) * 100}%`;
     });

@@ -20,7 +20,7 @@ type Control =
 const GROUPS: [string, Control[]][] = [
   ['Shading', [
     { key: 'shading', label: 'Shading', type: 'select', options: [
-      ['gouraud', 'Gouraud (per vertex)'], ['phong', 'Phong (per fragment)'], ['flat', 'flat (flat qualifier)'], ['facet', 'flat (face normal)'], ['unlit', 'unlit (no lighting)']] },
+      ['gouraud', 'Gouraud (per vertex)'], ['phong', 'Phong (per fragment)'], ['flat', 'flat (flat qualifier)'], ['facet', 'facet (face normal)'], ['unlit', 'unlit (no lighting)']] },
     { key: 'specular', label: 'Specular', type: 'select', options: [['phong', 'Phong: max(r·e,0)^s'], ['blinn', 'Blinn-Phong: max(n·h,0)^s']] },
     { key: 'toon', label: 'Toon levels', type: 'select', options: [['0', 'off'], ...[2, 3, 4, 5, 6, 7, 8].map((n): [string, string] => [String(n), String(n)])] },
     { key: 'term', label: 'Terms', type: 'select', options: [

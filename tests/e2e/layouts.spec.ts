@@ -142,16 +142,20 @@ test("the probe's box leaves the pane probed in sight, in any pane of the grid, 
   }
 });
 
-test("in a narrow viewer the collapsed panel leaves every pane's label in sight; opened, it is its full width", async ({ page }) => {
+for (const layout of ['compare', 'terms']) test(`in a narrow viewer the collapsed panel leaves every pane's label in sight (${layout}); opened, it is its full width`, async ({ page }) => {
   await page.setViewportSize({ width: 390, height: 800 });
-  await openApp(page, 'model=sphere-low&layout=compare');
+  await openApp(page, `model=sphere-low&layout=${layout}&panes=gouraud,phong,flat,facet,blinn`);
   const rect = (l: Locator) => l.evaluate((e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
   const panel = page.locator('.sl-panel');
   await expect(panel).toHaveClass(/sl-collapsed/); // it starts collapsed in a small viewer
   const p = await rect(panel);
   const labels = page.locator('.sl-pane-label');
-  expect(await labels.count()).toBe(5);
-  for (let i = 0; i < 5; i++) {
+  const n = layout === 'terms' ? 4 : 5;
+  expect(await labels.count()).toBe(n);
+  // what each shows: its name alone (the formula or note after it is left out here)
+  const shown = await labels.evaluateAll((els) => els.map((e) => (e as HTMLElement).innerText));
+  expect(shown).toEqual(layout === 'terms' ? ['ambient', 'diffuse', 'specular', 'total'] : ['Gouraud', 'Phong', 'flat', 'facet', 'Blinn-Phong']);
+  for (let i = 0; i < n; i++) {
     const l = await rect(labels.nth(i));
     const overlaps = l.x < p.x + p.w && p.x < l.x + l.w && l.y < p.y + p.h && p.y < l.y + l.h;
     expect(overlaps, `label ${i} at ${JSON.stringify(l)}, the panel at ${JSON.stringify(p)}`).toBe(false);

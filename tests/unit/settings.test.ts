@@ -150,6 +150,11 @@ describe('layouts', () => {
     expect(p[4].settings.toon).toBe(3);
     const t = paneLayout({ ...s, layout: 'terms' }, 800, 600);
     expect(t.map((q) => q.settings.term)).toEqual(['ambient', 'diffuse', 'specular', 'total']);
-    expect(paneLayout(defaultSettings(), 640, 480)).toEqual([{ label: '', settings: defaultSettings(), x: 0, y: 0, w: 640, h: 480 }]);
+    // each label starts with its name, which is what a narrow viewer shows: distinct in each layout
+    for (const list of [p, t, paneLayout({ ...s, panes: ['flat', 'facet', 'gouraud'] }, 900, 300)]) {
+      expect(list.every((q) => q.label.startsWith(q.name) && q.name.length > 0)).toBe(true);
+      expect(new Set(list.map((q) => q.name)).size).toBe(list.length);
+    }
+    expect(paneLayout(defaultSettings(), 640, 480)).toEqual([{ label: '', name: '', settings: defaultSettings(), x: 0, y: 0, w: 640, h: 480 }]);
   });
 });
