@@ -462,7 +462,7 @@ export class Viewer extends EventTarget {
   /** The point the probe shows (probe mode), in the pane it was picked in. */
   private probed: { pane: number; point: ProbePoint } | null = null;
   /** The probe as the frame last drawn has it (its vectors drawn), for the box shown with that frame: evaluated once. */
-  private drawnProbe: { values: ProbeValues; arrows: ProbeArrows; pane: number } | null = null;
+  private drawnProbe: { values: ProbeValues; arrows: ProbeArrows; view: Pane & PaneView } | null = null;
 
   /** Probe mode: picks the surface point under the pointer (−1..1 over the canvas), or none off the model. */
   private probeAt(nx: number, ny: number): void {
@@ -476,9 +476,14 @@ export class Viewer extends EventTarget {
 
   /** The probe's values at its point for the view as set and drawn; null without a point (or with probe mode off). */
   get probe(): ProbeValues | null {
-    const pane = this.probed && this.state.probe && this.meshData ? this.panes()[this.probed.pane] : undefined;
-    if (!pane) return null;
-    return probeValues(this.meshData!, pane.settings, this.matrices(pane), this.probed!.point, this.animationTime());
+    return this.probeIn(this.panes(), (p) => this.matrices(p))?.values ?? null;
+  }
+
+  /** The probe's values in the pane of these it was picked in, with that pane's matrices; null without a point. */
+  private probeIn<P extends Pane>(panes: P[], matrices: (p: P) => FrameMatrices): { values: ProbeValues; pane: P } | null {
+    const pane = this.probed && this.state.probe && this.meshData ? panes[this.probed.pane] : undefined;
+    const values = pane && probeValues(this.meshData!, pane.settings, matrices(pane), this.probed!.point, this.animationTime());
+    return values ? { values, pane: pane! } : null;
   }
 
   /** The probe's box and marker, for the frame shown. */
@@ -488,8 +493,8 @@ export class Viewer extends EventTarget {
     const drawn = this.drawnProbe;
     if (!drawn) return this.probeBox.show('hint', labelled);
     const v = drawn.values;
-    const pane = this.panes()[drawn.pane];
-    const viewProj = this.matrices(pane).viewProj;
+    const pane = drawn.view; // the pane as that frame drew it, with its matrices
+    const viewProj = pane.matrices.viewProj;
     const scale = this.canvas.clientWidth / Math.max(1, this.canvas.width); // CSS px per drawing-buffer px
     // a world point on the screen, in CSS px from the view's top left
     const onScreen = (p: ArrayLike<number>) => {
@@ -562,10 +567,12 @@ export class Viewer extends EventTarget {
   private paneViews(width: number, height: number): PaneView[] {
     const panes = this.panes(width, height);
     this.labels.place(panes, width, height);
-    const values = this.probe;
-    this.drawnProbe = values && { values, arrows: probeArrows(values), pane: this.probed!.pane };
-    const d = this.drawnProbe;
-    return panes.map((p, i) => ({ ...p, matrices: this.matrices(p), probe: d && i === d.pane ? d.arrows : undefined }));
+    const views: (Pane & PaneView)[] = panes.map((p) => ({ ...p, matrices: this.matrices(p) }));
+    // the probe, evaluated with the matrices the frame draws with
+    const at = this.probeIn(views, (v) => v.matrices);
+    this.drawnProbe = at && { values: at.values, arrows: probeArrows(at.values), view: at.pane };
+    if (at) at.pane.probe = this.drawnProbe!.arrows;
+    return views;
   }
 
 
