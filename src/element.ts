@@ -10,7 +10,6 @@ const ATTRIBUTES = [...SETTING_KEYS.filter((k) => k !== 'model'), 'src', 'contro
 /** The attributes any element may carry (HTML's global ones, and width and height, which pages put on embeds). */
 const PAGE_ATTRIBUTES = /^(id|class|style|title|lang|dir|hidden|tabindex|slot|part|role|is|inert|autofocus|accesskey|draggable|translate|spellcheck|contenteditable|enterkeyhint|inputmode|popover|nonce|width|height|name|data-.*|aria-.*|on.*)$/;
 
-
 let sheet: CSSStyleSheet | null = null;
 
 /**

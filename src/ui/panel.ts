@@ -80,15 +80,16 @@ function surfaceNote(s: ViewerStats, v: Settings): string {
   if (s.flippedEdges > 0) {
     return `; ${s.flippedEdges.toLocaleString('en')} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
   }
+  // the lab's culling of the faces wound clockwise on screen takes the near side of one wound inside out
+  const nearSideCulled = v.cull && s.insideOut ? ': back-face culling takes its near side away' : '';
   if (!s.sealed) {
-    // an open surface: no culling of its own; the lab's culling takes the near side of one wound inside out
+    // an open surface: no culling of its own
     if (!s.insideOut) return '';
     const why = s.normalsFromFile ? '' : ' (seen from outside they are lit from behind and look dark: two-sided lighting, key t, lights them)';
-    return `; open surface, its faces mostly turned inwards${why}${v.cull ? ': back-face culling takes its near side away' : ''}`;
+    return `; open surface, its faces mostly turned inwards${why}${nearSideCulled}`;
   }
   const drawn = whyHiddenFacesDrawn(v, s, showsTranslucent(v, s));
-  // the lab's culling of the faces wound clockwise on screen takes the near side of one wound inside out
-  const culled = v.cull && s.insideOut ? ': back-face culling takes its near side away' : drawn ? `: hidden faces drawn (${drawn})` : ': hidden faces culled';
+  const culled = nearSideCulled || (drawn ? `: hidden faces drawn (${drawn})` : ': hidden faces culled');
   if (!s.insideOut) return `; closed surface${culled}`;
   // normals from the file may point outwards all the same: then the lighting is right
   return `; closed surface wound inside out${s.normalsFromFile ? '' : ' (its normals point inwards: two-sided lighting, key t, lights it)'}${culled}`;
