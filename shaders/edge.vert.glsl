@@ -6,15 +6,27 @@
 
 uniform highp usampler2D uEdges;    // RG32UI: the two vertex indices of edge e at texel e
 uniform highp sampler2D uPositions; // RGB32F: model-space position of vertex i at texel i
+uniform highp sampler2D uNormals;   // RGB32F: its normal (ANIMATE: the wave moves it along it)
 uniform mat4 uModelViewProj;
 uniform vec2 uViewport; // device pixels
 uniform float uWidth;   // device pixels
+uniform float uTime;    // the animation's (lib/wave.glsl)
+uniform vec3 uWave;
 
 #include "lib/data-texel.glsl"
 #include "lib/screen-line.glsl"
+#if ANIMATE
+#include "lib/wave.glsl"
+#endif
 
+// vertex i in model space, where the surface draws it
 vec3 fetchPosition(uint i) {
-  return texelFetch(uPositions, dataTexel(int(i)), 0).xyz;
+  ivec2 at = dataTexel(int(i));
+  vec3 position = texelFetch(uPositions, at, 0).xyz;
+#if ANIMATE
+  position = waved(position, texelFetch(uNormals, at, 0).xyz);
+#endif
+  return position;
 }
 
 void main() {

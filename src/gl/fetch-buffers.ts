@@ -14,11 +14,15 @@ export class FetchBuffers {
     this.vao = gl.createVertexArray()!; // empty: WebGL2 still wants one bound
   }
 
-  /** The polygon edges: positions on unit 0, the edges' vertex pairs on unit 1 (shaders/edge.vert.glsl). */
-  static edges(gl: WebGL2RenderingContext, positions: Float32Array, edges: Uint32Array): FetchBuffers {
+  /**
+   * The polygon edges: positions on unit 0, the edges' vertex pairs on unit 1, the normals (which
+   * the animation's wave moves the vertices along) on unit 2 (shaders/edge.vert.glsl).
+   */
+  static edges(gl: WebGL2RenderingContext, positions: Float32Array, normals: Float32Array, edges: Uint32Array): FetchBuffers {
     return new FetchBuffers(gl, edges.length / 2, [
       dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
       dataTexture(gl, edges, 2, gl.RG32UI, gl.RG_INTEGER, gl.UNSIGNED_INT),
+      dataTexture(gl, normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
     ]);
   }
 

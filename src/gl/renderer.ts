@@ -161,11 +161,11 @@ export class Renderer {
   compileAll(): number {
     const all: Defines[] = allSurfaceVariants();
     for (const d of all) this.cache.get(VERT, FRAG, d);
-    this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
+    for (const ANIMATE of [0, 1] as const) this.cache.get('edge.vert.glsl', 'edge.frag.glsl', { ANIMATE });
     this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});
     this.cache.get('probe.vert.glsl', 'probe.frag.glsl', {});
     for (const ANIMATE of [0, 1] as const) for (const FACES of [0, 1] as const) this.cache.get(NORMALS_VERT, 'edge.frag.glsl', { ANIMATE, FACES });
-    return all.length + 7;
+    return all.length + 8;
   }
 
   /**
@@ -197,9 +197,7 @@ export class Renderer {
     for (const p of panes) {
       const colors = this.mesh ? [!!this.mesh.fileColors] : [true, false];
       for (const c of colors) programs.push(this.cache.prepare(VERT, FRAG, surfaceDefines(p.settings, c, this.fileAlpha())));
-      if (p.settings.wire === 'only' || (p.settings.wire === 'overlay' && (this.mesh?.boundaryEdges.length ?? 0) > 0)) {
-        programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', {}));
-      }
+      if (this.edgeQuads(p.settings)) programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', edgeDefines(p.settings)));
       if (this.translucent(p.settings)) programs.push(this.cache.prepare('composite.vert.glsl', 'composite.frag.glsl', {}));
       if (p.probe) programs.push(this.cache.prepare('probe.vert.glsl', 'probe.frag.glsl', {}));
       if (p.settings.normallines) programs.push(this.cache.prepare(NORMALS_VERT, 'edge.frag.glsl', normalLineDefines(p.settings, (this.mesh?.indices.length ?? 1) > 0)));
@@ -466,11 +464,10 @@ export class Renderer {
     gl.cullFace(auto ?? gl.BACK);
     if (auto !== null) this.autoCulled++;
     const wire = this.buffers!.edgeCount > 0 ? s.wire : 'off';
-    // The overlay draws interior edges inside the surface pass (WIRE variant); only the border of an
-    // open mesh, which has a face on one side alone, is drawn as quads on top, over faces pushed
-    // back by a slope-scaled depth offset so a visible edge always wins the depth test.
-    const quads = wire === 'only' ? 'all' : wire === 'overlay' && mesh.boundaryEdges.length > 0 ? 'boundary' : null;
-    if (quads) {
+    // Edges alone, drawn as quads, hide behind the surface's depth pushed back by a slope-scaled
+    // offset, so that a visible edge always wins the depth test. The overlay needs none: see edgeQuads.
+    const quads = wire === 'off' ? null : this.edgeQuads(s);
+    if (wire === 'only') {
       gl.enable(gl.POLYGON_OFFSET_FILL);
       gl.polygonOffset(1, 1);
     }
@@ -484,7 +481,7 @@ export class Renderer {
     gl.disable(gl.POLYGON_OFFSET_FILL);
     if (quads) {
       if (wire === 'only' && s.backedges) gl.disable(gl.DEPTH_TEST);
-      this.drawEdges(s, m, width, height, dpr, quads);
+      this.drawEdges(s, m, width, height, time, dpr, quads);
     }
     // over the surface, hidden by it where it is in front (with the back edges, like them, not)
     if (s.normallines) this.drawNormalLines(s, m, width, height, time, dpr);
@@ -548,6 +545,33 @@ export class Renderer {
   private fileAlpha(): boolean {
     return (this.mesh?.stats.minAlpha ?? 1) < 1;
   }
+
+  /**
+   * Which polygon edges a view draws as screen-space quads (shaders/edge.vert.glsl), centred on
+   * each edge and `wirewidth` wide: all of them for edges alone. The overlay draws its edges in the
+   * surface pass (the WIRE variant), which marks the pixels of a face within half the width of its
+   * sides: where no face is drawn beyond a side (the border of an open mesh, and the silhouette,
+   * where the face beyond is turned away) that half is all, and at 1 pixel it breaks into dashes.
+   * So the overlay also draws quads, with the plain depth test, for their half beyond the face: the
+   * border's, and for a mesh of at most `overlayQuadEdges` edges that is not translucent every
+   * edge's, as it cannot tell the silhouette's. Under a software GPU quads cost about 1.5–2 µs an
+   * edge at 1024x768 (the bunny's 10k edges 13 ms, the sphere's 31k 57 ms, against 11 and 27 for
+   * their whole overlay frame without), and for a million triangles several times the surface; a
+   * translucent mesh's edges go into its peeled layers. Over the face a quad meets the surface's depth and may or may not win, but the surface
+   * pass paints those pixels the edge's colour already (lib/line-nudge.glsl puts both on the same
+   * pixels); an edge hidden behind a face stays hidden, with no depth offset to let it through
+   * where faces are seen at a grazing angle.
+   */
+  private edgeQuads(s: Settings): 'all' | 'boundary' | null {
+    if (s.wire === 'only') return 'all';
+    const mesh = this.mesh;
+    if (s.wire !== 'overlay' || !mesh) return null;
+    if (mesh.edges.length / 2 <= this.overlayQuadEdges && !this.translucent(s)) return 'all';
+    return mesh.boundaryEdges.length > 0 ? 'boundary' : null;
+  }
+
+  /** The most edges an overlay draws as quads (see edgeQuads); settable, for tests of both ways. */
+  overlayQuadEdges = 1 << 15;
 
   /** Whether this view blends the faces by their alpha (see blendsAlpha). */
   private translucent(s: Settings): boolean {
@@ -654,14 +678,14 @@ export class Renderer {
     else gl.drawArrays(gl.POINTS, 0, buffers.vertexCount); // a point cloud
   }
 
-  private drawEdges(s: Settings, m: FrameMatrices, width: number, height: number, dpr: number, which: 'all' | 'boundary'): void {
+  private drawEdges(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number, which: 'all' | 'boundary'): void {
     const gl = this.gl;
     const mesh = this.mesh!;
     // built on first use: a viewer that never shows the wireframe pays nothing
     const edges = which === 'all'
-      ? (this.edges ??= FetchBuffers.edges(gl, mesh.positions, mesh.edges))
-      : (this.boundary ??= FetchBuffers.edges(gl, mesh.positions, mesh.boundaryEdges));
-    const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', {});
+      ? (this.edges ??= FetchBuffers.edges(gl, mesh.positions, mesh.normals, mesh.edges))
+      : (this.boundary ??= FetchBuffers.edges(gl, mesh.positions, mesh.normals, mesh.boundaryEdges));
+    const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', edgeDefines(s));
     gl.useProgram(p.program);
     p.drawn = true;
     gl.uniformMatrix4fv(p.uniform('uModelViewProj'), false, m.modelViewProj);
@@ -670,6 +694,9 @@ export class Renderer {
     gl.uniform3fv(p.uniform('uEdgeColor'), edgeColor(s));
     gl.uniform1i(p.uniform('uPositions'), 0);
     gl.uniform1i(p.uniform('uEdges'), 1);
+    gl.uniform1i(p.uniform('uNormals'), 2);
+    gl.uniform1f(p.uniform('uTime'), time);
+    gl.uniform3f(p.uniform('uWave'), s.amp, s.speed, mesh.radius);
     edges.bind();
     gl.disable(gl.CULL_FACE);
     gl.drawArrays(gl.TRIANGLES, 0, 6 * edges.count);
@@ -799,6 +826,11 @@ const NORMALS_VERT = 'normals.vert.glsl';
 const NORMAL_LINE_CSS_PX = 1.5;
 /** The probe's vectors: their width, in CSS pixels. */
 const PROBE_LINE_CSS_PX = 2.5;
+
+/** The edge quads' variant: waved with the surface (shaders/edge.vert.glsl). */
+function edgeDefines(s: Settings): Defines {
+  return { ANIMATE: s.anim ? 1 : 0 };
+}
 
 function normalLineDefines(s: Settings, triangles: boolean): Defines {
   return { ANIMATE: s.anim ? 1 : 0, FACES: s.shading === 'facet' && triangles ? 1 : 0 };

@@ -142,11 +142,20 @@ test("the overlay over a file's colours: the frame shown lights each face as the
 // which falls on a pixel corner, where a line 1 (or 3) pixels wide has pixel centres on its sides
 const GRID = `OFF\n9 4 0\n${[-1, 0, 1].flatMap((y) => [-1, 0, 1].map((x) => `${x} ${y} 0`)).join('\n')}\n4 0 1 4 3\n4 1 2 5 4\n4 3 4 7 6\n4 4 5 8 7\n`;
 
-for (const [wire, width] of ['overlay', 'only'].flatMap((w) => [1, 2, 3].map((n) => [w, n] as const))) {
-  test(`edges along the pixel grid through the view's centre are whole and ${width} pixel${width > 1 ? 's' : ''} thick (wire ${wire}, width ${width})`, async ({ page }) => {
-    // overlay: the edges drawn in the surface pass; only: as quads
+/** Lets the overlay draw every edge as a quad over the surface pass's, or the border's alone (see Renderer.edgeQuads). */
+const overlayQuadEdges = (page: Page, n: number) => page.evaluate((k) => {
+  const v = (window as any).shadingLab.viewer;
+  v.renderer.overlayQuadEdges = k;
+  v.render();
+}, n);
+
+const ways = [['overlay', 'surface pass'], ['overlay', 'surface pass and quads'], ['only', 'quads']] as const;
+for (const [[wire, way], width] of ways.flatMap((w) => [1, 2, 3].map((n) => [w, n] as const))) {
+  test(`edges along the pixel grid through the view's centre are whole and ${width} pixel${width > 1 ? 's' : ''} thick (wire ${wire}, ${way}, width ${width})`, async ({ page }) => {
     await openApp(page, `model=cube&wire=${wire}&wirewidth=${width}&${STYLE}`);
     await loadText(page, GRID, 'grid.off');
+    // the grid's interior edges: in the surface pass alone, or with quads too (a small mesh's default)
+    if (way === 'surface pass') await overlayQuadEdges(page, 0);
     const g = await grab(page);
     const [cx, cy] = project(g, [0, 0, 0]);
     // the case in question: the centre lines on pixel boundaries
@@ -175,3 +184,52 @@ for (const [wire, width] of ['overlay', 'only'].flatMap((w) => [1, 2, 3].map((n)
     expect(vertical.filter((n) => n !== width), `rows across x = 0 not ${width} edge pixels`).toEqual([]);
   });
 }
+
+// A face-on cube: its front face's four sides are the silhouette, with no face drawn beyond them.
+for (const width of [1, 2, 3]) {
+  test(`a face-on cube in overlay has its whole outline, ${width} pixel${width > 1 ? 's' : ''} thick, like its interior edges (width ${width})`, async ({ page }) => {
+    await openApp(page, `model=cube&wire=overlay&wirewidth=${width}&${STYLE}`);
+    const g = await grab(page);
+    const [x0, y0] = project(g, [-1, -1, 1]);
+    const [x1, y1] = project(g, [1, 1, 1]);
+    expect(x1 - x0).toBeGreaterThan(200);
+    // edge pixels across each side, along the rows (left and right sides) and columns (top and bottom)
+    const across = (c: number, along: 'row' | 'column') => {
+      const out: number[] = [];
+      const [from, to] = along === 'row' ? [y0, y1] : [x0, x1];
+      for (let t = Math.ceil(from) + 6; t < Math.floor(to) - 6; t++) {
+        let n = 0;
+        for (let d = -6; d <= 6; d++) if (near(along === 'row' ? pixel(g, Math.floor(c) + d, t) : pixel(g, t, Math.floor(c) + d), EDGE, 2)) n++;
+        out.push(n);
+      }
+      return out;
+    };
+    for (const [name, c, along] of [['left', x0, 'row'], ['right', x1, 'row'], ['bottom', y0, 'column'], ['top', y1, 'column']] as const) {
+      const counts = across(c, along);
+      expect(counts.length).toBeGreaterThan(200);
+      expect(counts.filter((n) => n !== width), `${name} side: not ${width} edge pixels`).toEqual([]);
+    }
+  });
+}
+
+test('edges alone move with the animated surface: each edge is drawn between its waved vertices', async ({ page }) => {
+  const [time, amp, speed] = [0.3, 0.2, 0.5];
+  await openApp(page, `model=sphere-low&wire=only&backedges=1&wirewidth=3&anim=1&time=${time}&amp=${amp}&speed=${speed}&${STYLE}`);
+  const g = await grab(page);
+  const m = bundledMesh('sphere-low');
+  // the wave of shaders/lib/wave.glsl, along each vertex's unit normal
+  const waved = (v: number) => {
+    const p = Array.from(m.positions.subarray(v * 3, v * 3 + 3));
+    const n = Array.from(m.normals.subarray(v * 3, v * 3 + 3));
+    const len = Math.hypot(...n);
+    const d = amp * m.radius * Math.sin(2 * Math.PI * (speed * time + (2 * p[1]) / m.radius));
+    return p.map((x, i) => x + (n[i] / len) * d);
+  };
+  const still = (v: number) => Array.from(m.positions.subarray(v * 3, v * 3 + 3));
+  const edges = Array.from({ length: m.edges.length / 2 }, (_, e) => [m.edges[2 * e], m.edges[2 * e + 1]]);
+  const onEdge = (pos: (v: number) => number[]) => edges.filter(([a, b]) => near(at(g, project(g, mid(pos(a), pos(b)))), EDGE, 2)).length;
+  expect(edges.length).toBe(120);
+  // every waved edge's middle is an edge pixel; the still edges' middles mostly are not (the test can tell)
+  expect(onEdge(waved)).toBe(edges.length);
+  expect(onEdge(still)).toBeLessThan(0.6 * edges.length);
+});
