@@ -23,6 +23,8 @@ export class ShadingViewerElement extends HTMLElement {
   static observedAttributes = ATTRIBUTES;
   private viewerImpl: Viewer | null = null;
   private visibility: IntersectionObserver | null = null;
+  /** Watches the attributes no setting observes, for mistyped names (see checkName). */
+  private unknownNames: MutationObserver | null = null;
   private pending: Partial<Settings> = {};
   /** Each attribute whose value is not one its setting takes, and why (shown by the viewer's note). */
   private readonly badAttributes = new Map<string, string>();
@@ -42,12 +44,15 @@ export class ShadingViewerElement extends HTMLElement {
     host.className = 'sl-host';
     root.append(host);
     // a mistyped attribute (shadng="phong") would be silently ignored: it is told, as a mistyped
-    // link's key is (only here: the browser reports changes of the element's own attributes alone)
-    for (const { name } of this.attributes) {
-      if (ATTRIBUTES.includes(name) || PAGE_ATTRIBUTES.test(name)) continue;
-      // the one it most likely meant: a setting's name, or `src` for the model
-      this.badAttributes.set(name, unknownSetting(name, 'an attribute of shading-viewer', (k) => (k === 'model' ? 'src' : k)));
-    }
+    // link's key is, whether it is there from the start or set later (the browser reports changes
+    // of the observed attributes alone: the others are watched)
+    for (const { name } of this.attributes) this.checkName(name);
+    this.unknownNames = new MutationObserver((records) => {
+      let changed = false;
+      for (const { attributeName } of records) if (attributeName && this.checkName(attributeName)) changed = true;
+      if (changed) this.viewerImpl?.notice([...this.badAttributes.values()]);
+    });
+    this.unknownNames.observe(this, { attributes: true });
     const initial: Partial<Settings> = { ...this.fromAttributes(), ...this.pending };
     this.pending = {};
     const v = (this.viewerImpl = new Viewer(host, initial));
@@ -70,6 +75,18 @@ export class ShadingViewerElement extends HTMLElement {
       }
     });
     this.visibility.observe(this);
+  }
+
+  /**
+   * Keeps `name` in the bad attributes' list while it is set and is no attribute of this element
+   * (with the one it most likely meant: a setting's name, or `src` for the model); true if the list changed.
+   */
+  private checkName(name: string): boolean {
+    if (ATTRIBUTES.includes(name) || PAGE_ATTRIBUTES.test(name)) return false;
+    const before = this.badAttributes.get(name);
+    if (this.hasAttribute(name)) this.badAttributes.set(name, unknownSetting(name, 'an attribute of shading-viewer', (k) => (k === 'model' ? 'src' : k)));
+    else this.badAttributes.delete(name);
+    return this.badAttributes.get(name) !== before;
   }
 
   disconnectedCallback(): void {
@@ -148,6 +165,8 @@ export class ShadingViewerElement extends HTMLElement {
     clearTimeout(this.hideTimer);
     this.visibility?.disconnect();
     this.visibility = null;
+    this.unknownNames?.disconnect();
+    this.unknownNames = null;
     this.viewerImpl?.dispose();
     this.viewerImpl = null;
     this.shadowRoot?.replaceChildren();

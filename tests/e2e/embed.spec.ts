@@ -132,6 +132,28 @@ test("an attribute that is not one of the element's is told, with the one it mos
   expect(r.hidden).toBe(false);
   expect(r.text).toBe("2 settings were ignored:\n• 'shadng' is not an attribute of shading-viewer: ignored (did you mean 'shading'?)\n• 'model' is not an attribute of shading-viewer: ignored (did you mean 'src'?)×");
   expect(r.toon).toBe(3); // the rest applies
+
+  // set later, one is told too (the browser reports the element's own attributes' changes alone);
+  // a page's own attribute set later is not, and a mistyped one taken away leaves the list
+  const later = await page.evaluate(async () => {
+    const el = document.querySelector('shading-viewer') as any;
+    const note = el.shadowRoot.querySelector('.sl-notice');
+    const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    el.removeAttribute('shadng');
+    el.removeAttribute('model');
+    await frame();
+    const cleared = note.hidden;
+    el.setAttribute('wirecolour', 'ff0000');
+    el.setAttribute('class', 'narrow');
+    await frame();
+    const told = note.hidden ? null : note.textContent;
+    el.removeAttribute('wirecolour');
+    await frame();
+    return { cleared, told, after: note.hidden };
+  });
+  expect(later.cleared).toBe(true);
+  expect(later.told).toBe("A setting was ignored:\n• 'wirecolour' is not an attribute of shading-viewer: ignored (did you mean 'wirecolor'?)×");
+  expect(later.after).toBe(true);
 });
 
 test('settings set from script with wrong values leave those settings as they were, say why, and break nothing', async ({ page }) => {
