@@ -8,22 +8,32 @@ import { dataTexture } from './data-texture';
  */
 export class FetchBuffers {
   private readonly vao: WebGLVertexArrayObject;
-  private disposed = false;
+  private gone = false;
 
   private constructor(private readonly gl: WebGL2RenderingContext, readonly count: number, private readonly textures: WebGLTexture[]) {
     this.vao = gl.createVertexArray()!; // empty: WebGL2 still wants one bound
   }
 
   /**
-   * The polygon edges: positions on unit 0, the edges' vertex pairs on unit 1, the normals (which
-   * the animation's wave moves the vertices along) on unit 2 (shaders/edge.vert.glsl).
+   * The polygon edges: positions on unit 0, the edges' vertex pairs on unit 1, and where given the
+   * normals, which the animation's wave moves the vertices along, on unit 2 (shaders/edge.vert.glsl).
    */
-  static edges(gl: WebGL2RenderingContext, positions: Float32Array, normals: Float32Array, edges: Uint32Array): FetchBuffers {
+  static edges(gl: WebGL2RenderingContext, positions: Float32Array, edges: Uint32Array, normals?: Float32Array): FetchBuffers {
     return new FetchBuffers(gl, edges.length / 2, [
       dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
       dataTexture(gl, edges, 2, gl.RG32UI, gl.RG_INTEGER, gl.UNSIGNED_INT),
-      dataTexture(gl, normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
+      ...(normals ? [dataTexture(gl, normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT)] : []),
     ]);
+  }
+
+  /** Edges built with their normals (see edges), which can be drawn animated. */
+  get waves(): boolean {
+    return this.textures.length > 2;
+  }
+
+  /** Its GL objects are deleted. */
+  get disposed(): boolean {
+    return this.gone;
   }
 
   /** The vertex normals as lines: positions on unit 0, normals on unit 1 (shaders/normals.vert.glsl). */
@@ -55,8 +65,8 @@ export class FetchBuffers {
   }
 
   dispose(): void {
-    if (this.disposed) return;
-    this.disposed = true;
+    if (this.gone) return;
+    this.gone = true;
     for (const t of this.textures) this.gl.deleteTexture(t);
     this.gl.deleteVertexArray(this.vao);
   }

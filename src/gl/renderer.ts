@@ -681,10 +681,15 @@ export class Renderer {
   private drawEdges(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number, which: 'all' | 'boundary'): void {
     const gl = this.gl;
     const mesh = this.mesh!;
-    // built on first use: a viewer that never shows the wireframe pays nothing
-    const edges = which === 'all'
-      ? (this.edges ??= FetchBuffers.edges(gl, mesh.positions, mesh.normals, mesh.edges))
-      : (this.boundary ??= FetchBuffers.edges(gl, mesh.positions, mesh.normals, mesh.boundaryEdges));
+    // built on first use: a viewer that never shows the wireframe pays nothing, and one that does
+    // not animate it holds no normals for it (they are added the first time it is animated)
+    const built = which === 'all' ? this.edges : this.boundary;
+    if (built && s.anim && !built.waves) built.dispose();
+    const edges = built && !built.disposed
+      ? built
+      : FetchBuffers.edges(gl, mesh.positions, which === 'all' ? mesh.edges : mesh.boundaryEdges, s.anim ? mesh.normals : undefined);
+    if (which === 'all') this.edges = edges;
+    else this.boundary = edges;
     const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', edgeDefines(s));
     gl.useProgram(p.program);
     p.drawn = true;

@@ -214,7 +214,9 @@ for (const width of [1, 2, 3]) {
 
 test('edges alone move with the animated surface: each edge is drawn between its waved vertices', async ({ page }) => {
   const [time, amp, speed] = [0.3, 0.2, 0.5];
-  await openApp(page, `model=sphere-low&wire=only&backedges=1&wirewidth=3&anim=1&time=${time}&amp=${amp}&speed=${speed}&${STYLE}`);
+  // drawn still first: the edges' buffers are built without the normals, which the wave then adds
+  await openApp(page, `model=sphere-low&wire=only&backedges=1&wirewidth=3&anim=0&time=${time}&amp=${amp}&speed=${speed}&${STYLE}`);
+  await set(page, { anim: true });
   const g = await grab(page);
   const m = bundledMesh('sphere-low');
   // the wave of shaders/lib/wave.glsl, along each vertex's unit normal
