@@ -554,13 +554,14 @@ export class Renderer {
    * where the face beyond is turned away) that half is all, and at 1 pixel it breaks into dashes.
    * So the overlay also draws quads, with the plain depth test, for their half beyond the face: the
    * border's, and for a mesh of at most `overlayQuadEdges` edges that is not translucent every
-   * edge's, as it cannot tell the silhouette's. Under a software GPU quads cost about 1.5–2 µs an
-   * edge at 1024x768 (the bunny's 10k edges 13 ms, the sphere's 31k 57 ms, against 11 and 27 for
-   * their whole overlay frame without), and for a million triangles several times the surface; a
-   * translucent mesh's edges go into its peeled layers. Over the face a quad meets the surface's depth and may or may not win, but the surface
-   * pass paints those pixels the edge's colour already (lib/line-nudge.glsl puts both on the same
-   * pixels); an edge hidden behind a face stays hidden, with no depth offset to let it through
-   * where faces are seen at a grazing angle.
+   * edge's, as it cannot tell the silhouette's. Over the face a quad meets the surface's depth and
+   * may or may not win, but the surface pass paints those pixels the edge's colour already
+   * (lib/line-nudge.glsl puts both on the same pixels); an edge hidden behind a face stays hidden,
+   * with no depth offset to let it through where faces are seen at a grazing angle.
+   * Why a limit: under a software GPU quads cost about 1.5–2 µs an edge at 1024x768 (the bunny's
+   * 10k edges 13 ms, the sphere's 31k 57 ms, against 11 and 27 for their whole overlay frame
+   * without them), and for a million triangles several times the surface. A translucent mesh's
+   * edges go into its peeled layers.
    */
   private edgeQuads(s: Settings): 'all' | 'boundary' | null {
     if (s.wire === 'only') return 'all';
