@@ -80,6 +80,12 @@ export interface Settings {
   /** A debug view: the normal, the direction towards the light or the view vector e as a colour. */
   debug: DebugView;
   bg: Rgb;
+  /**
+   * Antialiasing: each pixel covered by 4 samples (multisampling, resolved into the image), so an
+   * edge's pixels take the share of each side that covers them. Off, a pixel is all one side, as in
+   * the lab and in the pixel tests.
+   */
+  aa: boolean;
   /** One view, the shadings side by side, or the terms side by side (one camera and light for all). */
   layout: Layout;
   /** The panes of `compare`, 2 to 6. */
@@ -216,6 +222,7 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   amp: num(0, 0.5),
   debug: oneOf('none', 'normal', 'light', 'view'),
   bg: hex,
+  aa: bool,
   layout: oneOf('single', 'compare', 'terms'),
   panes: paneList,
 };
@@ -258,6 +265,7 @@ export function defaultSettings(): Settings {
     amp: 0.05,
     debug: 'none',
     bg: [0.106, 0.122, 0.153],
+    aa: false,
     layout: 'single',
     panes: ['gouraud', 'phong', 'flat', 'blinn', 'toon'],
   };

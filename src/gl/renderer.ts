@@ -413,6 +413,23 @@ export class Renderer {
    * (null: the canvas), which a translucent view's passes bind again after drawing elsewhere.
    */
   drawPanes(panes: PaneView[], width: number, height: number, time = 0, dpr = 1, target: WebGLFramebuffer | null = null): void {
+    // antialiased: drawn into a multisampled image of the same size, then resolved into the target
+    const ms = panes[0].settings.aa ? this.multisampled(width, height) : null;
+    if (!ms) return this.drawInto(panes, width, height, time, dpr, target);
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, ms.fb);
+    this.drawInto(panes, width, height, time, dpr, ms.fb);
+    // The resolve needs the same colour format on both sides: the image targets are RGBA8, but the
+    // canvas's own buffer (no alpha) may not be, so it gets the resolved image by a plain copy.
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, ms.fb);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, target ?? this.backBuffer(width, height).fb);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    if (!target) this.blitBack();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+  }
+
+  /** drawPanes into the framebuffer bound, `target`. */
+  private drawInto(panes: PaneView[], width: number, height: number, time: number, dpr: number, target: WebGLFramebuffer | null): void {
     const gl = this.gl;
     this.target = { fb: target, width, height };
     const bg = panes[0].settings.bg;
@@ -434,6 +451,40 @@ export class Renderer {
     }
     gl.disable(gl.SCISSOR_TEST);
     gl.bindVertexArray(null);
+  }
+
+  /**
+   * The multisampled image an antialiased frame is drawn into (RGBA8 colour and 24-bit depth, 4
+   * samples or the most the GPU has), made for this size the first time.
+   */
+  private multisampled(width: number, height: number): { fb: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } {
+    const gl = this.gl;
+    const m = this.ms;
+    if (m && m.width === width && m.height === height) return m;
+    this.disposeMultisampled();
+    const samples = Math.min(4, gl.getParameter(gl.MAX_SAMPLES) as number);
+    const fb = gl.createFramebuffer()!;
+    const color = gl.createRenderbuffer()!;
+    const depth = gl.createRenderbuffer()!;
+    gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.RGBA8, width, height);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.DEPTH_COMPONENT24, width, height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    return (this.ms = { fb, color, depth, width, height });
+  }
+
+  private ms: { fb: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } | null = null;
+
+  private disposeMultisampled(): void {
+    if (!this.ms) return;
+    const gl = this.gl;
+    gl.deleteFramebuffer(this.ms.fb);
+    gl.deleteRenderbuffer(this.ms.color);
+    gl.deleteRenderbuffer(this.ms.depth);
+    this.ms = null;
   }
 
   /** The framebuffer drawPanes draws into, and its size. */
@@ -715,8 +766,12 @@ export class Renderer {
     if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
     const { fb, color, depth } = colorDepthTarget(gl, width, height);
     const peel = this.peel;
+    const ms = this.ms;
+    // antialiased, except where the multisampled image would take more than 256 MB (4 samples of
+    // 8 bytes: 4x a 1024x768 canvas would take 384 MB), which is drawn without
+    const aa = panes[0].settings.aa && width * height * 4 * 8 <= 1 << 28;
     try {
-      this.drawPanes(panes, width, height, time, dpr, fb);
+      this.drawPanes(aa ? panes : panes.map((p) => ({ ...p, settings: { ...p.settings, aa: false } })), width, height, time, dpr, fb);
       return this.readPixels(width, height);
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -726,6 +781,7 @@ export class Renderer {
       // depth peeling's textures made for this image's size (at 4x, 16 bytes a pixel: about 200 MB
       // at 4096x3072) go with it; the next translucent frame on screen makes its own again
       if (this.peel !== peel) this.disposePeel();
+      if (this.ms !== ms) this.disposeMultisampled(); // (likewise)
     }
   }
 
@@ -756,7 +812,7 @@ export class Renderer {
   /** After webglcontextrestored: every GPU object is rebuilt from the kept mesh data and sources. */
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
-    this.back = this.peel = this.emptyVao = null; // their objects and the fences went with the old context
+    this.back = this.ms = this.peel = this.emptyVao = null; // their objects and the fences went with the old context
     for (const f of FENCES) this[f] = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
@@ -788,6 +844,7 @@ export class Renderer {
     this.dropReservedBuffers();
     this.disposeWire();
     this.disposeBack();
+    this.disposeMultisampled();
     this.disposePeel();
     if (this.emptyVao) this.gl.deleteVertexArray(this.emptyVao);
     this.emptyVao = null;

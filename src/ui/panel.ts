@@ -68,6 +68,7 @@ const GROUPS: [string, Control[]][] = [
     { key: 'normals', label: 'Normal matrix', type: 'select', options: [['correct', 'inverse-transpose (correct)'], ['naive', 'model matrix (naive)']] },
     { key: 'normallines', label: 'Normals as lines', type: 'checkbox' },
     { key: 'bg', label: 'Background', type: 'color' },
+    { key: 'aa', label: 'Antialiasing (4 samples)', type: 'checkbox' },
   ]],
 ];
 

@@ -836,3 +836,58 @@ test('a face wound against its neighbours (Geomview\'s unitcube): the panel coun
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'sphere-low');
   await expect(page.locator('.sl-stats')).not.toContainText('wound opposite ways');
 });
+
+test('antialiasing: the inside of each face is unchanged, and a silhouette pixel mixes face and background by a multiple of 1/4 (4 samples)', async ({ page }) => {
+  // faces of one colour each (facet, no highlight) on black: a mixed pixel is f × its face's colour
+  await openApp(page, 'model=cube&cam=25,20,3&shading=facet&ks=0&colors=none&bg=000000&light=40,30');
+  const plain = await grab(page);
+  await set(page, { aa: true });
+  const aa = await grab(page);
+  // the same frame again is the same image (SwiftShader's samples are deterministic)
+  await page.evaluate(() => (window as any).shadingLab.viewer.render());
+  expect(Buffer.from((await grab(page)).data).equals(Buffer.from(aa.data))).toBe(true);
+  const w = plain.width, h = plain.height;
+  const around = (x: number, y: number) => [[-1, -1], [0, -1], [1, -1], [-1, 0], [1, 0], [-1, 1], [0, 1], [1, 1]].map(([dx, dy]) => pixel(plain, x + dx, y + dy));
+  const same = (a: number[], b: number[], tol = 0) => a.every((v, i) => Math.abs(v - b[i]) <= tol);
+  const black = (p: number[]) => p[0] + p[1] + p[2] === 0;
+  let inside = 0, changedInside = 0;
+  const fractions: number[] = [];
+  for (let y = 1; y < h - 1; y++) {
+    for (let x = 1; x < w - 1; x++) {
+      const p = pixel(plain, x, y), q = pixel(aa, x, y), ring = around(x, y);
+      if (ring.every((r) => same(r, p))) {
+        // a pixel with its neighbours all alike: whole in a face (or the background), in both images
+        inside++;
+        if (!same(p, q, 1)) changedInside++;
+        continue;
+      }
+      // on the silhouette: next to the background and to one face colour only
+      const faces = [p, ...ring].filter((r) => !black(r));
+      if (!faces.length || faces.length === 9 || !faces.every((r) => same(r, faces[0], 1))) continue;
+      const face = faces[0];
+      if (Math.min(...face) < 40) continue; // (a dark face makes a coarse ratio)
+      if (black(q) || same(q, face, 1)) continue; // this pixel's samples all on one side
+      const f = face.map((c, i) => q[i] / c);
+      expect(Math.max(...f) - Math.min(...f), `pixel ${x},${y}: ${q} is not a share of ${face}`).toBeLessThan(0.03);
+      fractions.push(f[0]);
+    }
+  }
+  expect(inside).toBeGreaterThan(0.9 * w * h);
+  expect(changedInside).toBe(0);
+  // the silhouette's mixed pixels: many, each a multiple of 1/4 (what 4 samples can show)
+  expect(fractions.length).toBeGreaterThan(300);
+  const off = fractions.map((f) => Math.abs(f * 4 - Math.round(f * 4)) / 4);
+  expect(Math.max(...off)).toBeLessThan(0.02);
+  for (const k of [1, 2, 3]) expect(fractions.filter((f) => Math.round(f * 4) === k).length, `pixels ${k}/4 covered`).toBeGreaterThan(20);
+  // Save PNG at 2x draws antialiased too (into an image of its own size)
+  const png = await page.evaluate(async () => {
+    const b: Blob = await (window as any).shadingLab.viewer.toBlob(2);
+    const v = new DataView(await b.arrayBuffer());
+    return [v.getUint32(16), v.getUint32(20)];
+  });
+  expect(png).toEqual([2 * w, 2 * h]);
+  // off again: no pixel mixes
+  await set(page, { aa: false });
+  const again = await grab(page);
+  expect(Buffer.from(again.data).equals(Buffer.from(plain.data))).toBe(true);
+});
