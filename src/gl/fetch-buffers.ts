@@ -8,7 +8,7 @@ import { dataTexture } from './data-texture';
  */
 export class FetchBuffers {
   private readonly vao: WebGLVertexArrayObject;
-  private gone = false;
+  private disposed = false;
 
   private constructor(private readonly gl: WebGL2RenderingContext, readonly count: number, private readonly textures: WebGLTexture[]) {
     this.vao = gl.createVertexArray()!; // empty: WebGL2 still wants one bound
@@ -29,11 +29,6 @@ export class FetchBuffers {
   /** Edges built with their normals (see edges), which can be drawn animated. */
   get waves(): boolean {
     return this.textures.length > 2;
-  }
-
-  /** Its GL objects are deleted. */
-  get disposed(): boolean {
-    return this.gone;
   }
 
   /** The vertex normals as lines: positions on unit 0, normals on unit 1 (shaders/normals.vert.glsl). */
@@ -65,8 +60,8 @@ export class FetchBuffers {
   }
 
   dispose(): void {
-    if (this.gone) return;
-    this.gone = true;
+    if (this.disposed) return;
+    this.disposed = true;
     for (const t of this.textures) this.gl.deleteTexture(t);
     this.gl.deleteVertexArray(this.vao);
   }

@@ -288,7 +288,7 @@ export class Renderer {
     return cost;
   }
 
-  private back: { fb: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } | null = null;
+  private back: ColorDepthTarget | null = null;
 
   /** A deferred frame is being drawn by the GPU and is not shown yet. */
   get inFlight(): boolean {
@@ -392,18 +392,14 @@ export class Renderer {
     const gl = this.gl;
     if (this.back && this.back.width === width && this.back.height === height) return this.back;
     this.disposeBack();
-    const target = colorDepthTarget(gl, width, height);
+    this.back = colorDepthTarget(gl, width, height);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    return (this.back = { ...target, width, height });
+    return this.back;
   }
 
   private disposeBack(): void {
-    const gl = this.gl;
     this.cancelSync('drawn');
-    if (!this.back) return;
-    gl.deleteFramebuffer(this.back.fb);
-    gl.deleteRenderbuffer(this.back.color);
-    gl.deleteRenderbuffer(this.back.depth);
+    if (this.back) deleteTarget(this.gl, this.back);
     this.back = null;
   }
 
@@ -411,10 +407,11 @@ export class Renderer {
    * Draws several views of the same mesh into one context (viewport + scissor per pane): the
    * compare and terms layouts, and the single view as one pane. `target`: the framebuffer bound
    * (null: the canvas), which a translucent view's passes bind again after drawing elsewhere.
+   * `aa`: antialiased (the panes' setting, unless the caller says otherwise).
    */
-  drawPanes(panes: PaneView[], width: number, height: number, time = 0, dpr = 1, target: WebGLFramebuffer | null = null): void {
+  drawPanes(panes: PaneView[], width: number, height: number, time = 0, dpr = 1, target: WebGLFramebuffer | null = null, aa = panes[0].settings.aa): void {
     // antialiased: drawn into a multisampled image of the same size, then resolved into the target
-    const ms = panes[0].settings.aa ? this.multisampled(width, height) : null;
+    const ms = aa ? this.multisampled(width, height) : null;
     if (!ms) return this.drawInto(panes, width, height, time, dpr, target);
     const gl = this.gl;
     gl.bindFramebuffer(gl.FRAMEBUFFER, ms.fb);
@@ -457,33 +454,17 @@ export class Renderer {
    * The multisampled image an antialiased frame is drawn into (RGBA8 colour and 24-bit depth, 4
    * samples or the most the GPU has), made for this size the first time.
    */
-  private multisampled(width: number, height: number): { fb: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } {
+  private multisampled(width: number, height: number): ColorDepthTarget {
     const gl = this.gl;
-    const m = this.ms;
-    if (m && m.width === width && m.height === height) return m;
+    if (this.ms && this.ms.width === width && this.ms.height === height) return this.ms;
     this.disposeMultisampled();
-    const samples = Math.min(4, gl.getParameter(gl.MAX_SAMPLES) as number);
-    const fb = gl.createFramebuffer()!;
-    const color = gl.createRenderbuffer()!;
-    const depth = gl.createRenderbuffer()!;
-    gl.bindRenderbuffer(gl.RENDERBUFFER, color);
-    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.RGBA8, width, height);
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.DEPTH_COMPONENT24, width, height);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    return (this.ms = { fb, color, depth, width, height });
+    return (this.ms = colorDepthTarget(gl, width, height, Math.min(4, gl.getParameter(gl.MAX_SAMPLES) as number)));
   }
 
-  private ms: { fb: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } | null = null;
+  private ms: ColorDepthTarget | null = null;
 
   private disposeMultisampled(): void {
-    if (!this.ms) return;
-    const gl = this.gl;
-    gl.deleteFramebuffer(this.ms.fb);
-    gl.deleteRenderbuffer(this.ms.color);
-    gl.deleteRenderbuffer(this.ms.depth);
+    if (this.ms) deleteTarget(this.gl, this.ms);
     this.ms = null;
   }
 
@@ -735,13 +716,13 @@ export class Renderer {
     const mesh = this.mesh!;
     // built on first use: a viewer that never shows the wireframe pays nothing, and one that does
     // not animate it holds no normals for it (they are added the first time it is animated)
-    const built = which === 'all' ? this.edges : this.boundary;
-    if (built && s.anim && !built.waves) built.dispose();
-    const edges = built && !built.disposed
-      ? built
-      : FetchBuffers.edges(gl, mesh.positions, which === 'all' ? mesh.edges : mesh.boundaryEdges, s.anim ? mesh.normals : undefined);
-    if (which === 'all') this.edges = edges;
-    else this.boundary = edges;
+    let edges = which === 'all' ? this.edges : this.boundary;
+    if (!edges || (s.anim && !edges.waves)) {
+      edges?.dispose();
+      edges = FetchBuffers.edges(gl, mesh.positions, which === 'all' ? mesh.edges : mesh.boundaryEdges, s.anim ? mesh.normals : undefined);
+      if (which === 'all') this.edges = edges;
+      else this.boundary = edges;
+    }
     const p = this.cache.get('edge.vert.glsl', 'edge.frag.glsl', edgeDefines(s));
     gl.useProgram(p.program);
     p.drawn = true;
@@ -764,20 +745,18 @@ export class Renderer {
     const gl = this.gl;
     const max = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number;
     if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
-    const { fb, color, depth } = colorDepthTarget(gl, width, height);
+    const image = colorDepthTarget(gl, width, height);
     const peel = this.peel;
     const ms = this.ms;
     // antialiased, except where the multisampled image would take more than 256 MB (4 samples of
     // 8 bytes: 4x a 1024x768 canvas would take 384 MB), which is drawn without
     const aa = panes[0].settings.aa && width * height * 4 * 8 <= 1 << 28;
     try {
-      this.drawPanes(aa ? panes : panes.map((p) => ({ ...p, settings: { ...p.settings, aa: false } })), width, height, time, dpr, fb);
+      this.drawPanes(panes, width, height, time, dpr, image.fb, aa);
       return this.readPixels(width, height);
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.deleteFramebuffer(fb);
-      gl.deleteRenderbuffer(color);
-      gl.deleteRenderbuffer(depth);
+      deleteTarget(gl, image);
       // depth peeling's textures made for this image's size (at 4x, 16 bytes a pixel: about 200 MB
       // at 4096x3072) go with it; the next translucent frame on screen makes its own again
       if (this.peel !== peel) this.disposePeel();
@@ -858,19 +837,33 @@ export class Renderer {
 const FENCES = ['startup', 'queued', 'warm', 'drawn'] as const;
 type Fence = (typeof FENCES)[number];
 
-/** A framebuffer with RGBA8 colour and 24-bit depth renderbuffers, left bound. */
-function colorDepthTarget(gl: WebGL2RenderingContext, width: number, height: number) {
+/** A framebuffer with RGBA8 colour and 24-bit depth renderbuffers, multisampled if `samples` > 0, left bound. */
+function colorDepthTarget(gl: WebGL2RenderingContext, width: number, height: number, samples = 0): ColorDepthTarget {
   const fb = gl.createFramebuffer()!;
   const color = gl.createRenderbuffer()!;
   const depth = gl.createRenderbuffer()!;
   gl.bindRenderbuffer(gl.RENDERBUFFER, color);
-  gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+  gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.RGBA8, width, height);
   gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+  gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.DEPTH_COMPONENT24, width, height);
   gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
   gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
   gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-  return { fb, color, depth };
+  return { fb, color, depth, width, height };
+}
+
+interface ColorDepthTarget {
+  fb: WebGLFramebuffer;
+  color: WebGLRenderbuffer;
+  depth: WebGLRenderbuffer;
+  width: number;
+  height: number;
+}
+
+function deleteTarget(gl: WebGL2RenderingContext, t: ColorDepthTarget): void {
+  gl.deleteFramebuffer(t.fb);
+  gl.deleteRenderbuffer(t.color);
+  gl.deleteRenderbuffer(t.depth);
 }
 
 /** The edge colour: the default dark one reads on a lit surface, so edges alone take a light one. */
