@@ -80,6 +80,9 @@ function notANumberHint(tok: string): string {
   return '';
 }
 
+/** Counts (vertices and faces together) whose arrays are small enough to allocate before the file is known to hold them. */
+const SMALL_COUNTS = 1 << 16;
+
 /** NVertices NFaces [NEdges]: NEdges may be missing when the counts line holds exactly two integers. */
 export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSet): Counts {
   const nv = layout.gluedCount >= 0 ? layout.gluedCount : readCount(s, 'vertices');
@@ -91,9 +94,11 @@ export function readCounts(s: Scanner, layout: VertexLayout, warnings: WarningSe
   else readCount(s, 'edges');
   // Every vertex needs at least "0 0 0\n" (6 bytes) and every face "1 0\n" (4 bytes, though only
   // faces of 3 or more are drawn): refuse impossible counts before allocating anything (a 60-byte
-  // file may claim 2^64-1 vertices), so allocations stay within a few times the file size.
+  // file may claim 2^64-1 vertices), so allocations stay within a few times the file size. Small
+  // counts cost nothing to allocate: there the parse reads on and says where the file ends and how
+  // many records it found (SPEC row 28: "expected 1000 vertices, found 4").
   const left = s.bytes.length - s.pos + 1;
-  if (nv * 6 + nf * 4 > left) {
+  if (nv * 6 + nf * 4 > left && nv + nf > SMALL_COUNTS) {
     throw new OffParseError(line, `the counts ${nv} vertices and ${nf} faces cannot fit in the ${left - 1} bytes that follow (a vertex takes at least 6 bytes, a face 4): the file is truncated or the counts are wrong`);
   }
   return { nv, nf, line };
@@ -116,7 +121,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   let prevLine = -1;
 
   for (let i = 0; i < nv; i++) {
-    if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}`);
+    if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}${nf > 0 ? `, and no faces after them (is the vertex count on line ${counts.line} right?)` : ''}`);
     let n = -2;
     if (!stream && s.line !== prevLine) {
       const save = s.pos;

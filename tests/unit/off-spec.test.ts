@@ -204,6 +204,8 @@ describe('SPEC.md section 3: error rows (OffParseError with line and token)', ()
     ['27 absurd counts vs file size (2^64-1)', 'OFF\n18446744073709551615 1 0\n0 0 0\n', 2, /too large/],
     ['27 counts that cannot fit', 'OFF\n100000 1 0\n0 0 0\n', 2, /cannot fit/],
     ['28 fewer vertices than declared', `OFF\n4 0 0\n${TRI}${PAD}`, 6, /expected 4 vertices, found 3/],
+    // openscad_bogus-face-index.off: small counts are not refused up front, so the parse reaches the end
+    ['28 fewer vertices than declared, no padding', 'OFF\n1000 1 0\n0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.0\n3 0 1 999\n', 6, /unexpected end of file: expected 1000 vertices, found 4, and no faces after them \(is the vertex count on line 2 right\?\)/],
     ['28 fewer faces than declared', `OFF\n3 2 0\n${TRI}3 0 1 2\n`, 6, /expected 2 faces, found 1/],
     ['31 header only', 'OFF\n', 1, /end of file: expected the number of vertices/],
     ['31 empty file', '', 1, /empty file/],
