@@ -47,6 +47,7 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
   });
 
   // drop a .off file anywhere on the page
+  viewer.help.addGesture('drop a .off file on the page', 'open it (a broken one is named with its line; the mesh shown stays)');
   app.addEventListener('dragover', (e) => {
     e.preventDefault();
     app.classList.add('sl-drop');

@@ -93,9 +93,9 @@ export class Viewer extends EventTarget {
     this.help = new HelpOverlay(this.root);
     this.labels = new PaneLabels(this.root);
     this.probeBox = new ProbeBox(this.root);
-    // keys act only while this viewer has focus: an embedded viewer must not take a course page's keys
+    // keys act only while this viewer has focus (a press on it gives it: PointerControls): an
+    // embedded viewer must not take a course page's keys
     this.canvas.addEventListener('keydown', this.onKey);
-    this.canvas.addEventListener('pointerdown', () => this.canvas.focus({ preventScroll: true }));
     // Not displayed until its first frame is drawn: a software compositor reads a displayed
     // canvas back (a hidden one too) every frame it changes, a new context's first frame included,
     // and that read would wait for the GPU's set-up and compiles. The viewer's box, which the

@@ -14,7 +14,7 @@ export interface ControlTarget {
 
 /**
  * Pointer events on the canvas (mouse, touch, pen): a plain drag moves the light (in probe mode,
- * the probe's point); right-drag, or a
+ * the probe's point), a press too, except the mouse press that gives the view focus; right-drag, or a
  * drag with Shift/Ctrl/Alt, or two fingers, orbits the camera; the wheel or a pinch zooms.
  * The wheel is only taken over the canvas, so an embedding page still scrolls elsewhere.
  */
@@ -22,6 +22,8 @@ export class PointerControls {
   private readonly pointers = new Map<number, { x: number; y: number }>();
   private mode: 'light' | 'orbit' | 'probe' | null = null;
   private pinch = 0;
+  /** Where a mouse press that focused the view went down, until it drags FOCUS_SLOP pixels. */
+  private focusPress: { x: number; y: number } | null = null;
   private readonly off: (() => void)[] = [];
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly target: ControlTarget) {
@@ -44,20 +46,33 @@ export class PointerControls {
   }
 
   private down(e: PointerEvent): void {
+    const root = this.canvas.getRootNode() as Document | ShadowRoot;
+    const focusing = root.activeElement !== this.canvas;
+    // the view's keys act while it has focus; a press gives it
+    this.canvas.focus({ preventScroll: true });
     this.canvas.setPointerCapture?.(e.pointerId);
     this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
     if (this.pointers.size === 2) {
       this.mode = 'orbit';
       this.pinch = this.spread();
+      this.focusPress = null;
       this.target.dragging(false);
       return;
     }
     this.mode = e.button === 2 || e.shiftKey || e.ctrlKey || e.altKey || e.metaKey ? 'orbit' : this.target.settings().probe ? 'probe' : 'light';
     if (this.mode === 'probe') this.probe(e);
     if (this.mode === 'light') {
-      this.target.dragging(true);
-      this.light(e);
+      // A mouse press that gives the view focus (for its keys, as the help says: "click it") is
+      // not taken as a wish to move the light: the light follows only once that press drags.
+      if (e.pointerType === 'mouse' && focusing) this.focusPress = { x: e.clientX, y: e.clientY };
+      else this.startLight(e);
     }
+  }
+
+  private startLight(e: PointerEvent): void {
+    this.focusPress = null;
+    this.target.dragging(true);
+    this.light(e);
   }
 
   private move(e: PointerEvent): void {
@@ -67,7 +82,9 @@ export class PointerControls {
     p.x = e.clientX;
     p.y = e.clientY;
     if (this.mode === 'light') {
-      this.light(e);
+      const f = this.focusPress;
+      if (!f) this.light(e);
+      else if (Math.hypot(e.clientX - f.x, e.clientY - f.y) >= FOCUS_SLOP) this.startLight(e);
       return;
     }
     if (this.mode === 'probe') {
@@ -89,7 +106,8 @@ export class PointerControls {
   private up(e: PointerEvent): void {
     this.pointers.delete(e.pointerId);
     if (this.pointers.size === 0) {
-      if (this.mode === 'light') this.target.dragging(false);
+      if (this.mode === 'light' && !this.focusPress) this.target.dragging(false);
+      this.focusPress = null;
       this.mode = null;
     }
   }
@@ -119,6 +137,9 @@ export class PointerControls {
     for (const f of this.off.splice(0)) f();
   }
 }
+
+/** How far (CSS pixels) a focusing press must move before it moves the light: a click's jitter does not. */
+const FOCUS_SLOP = 4;
 
 function clampDistance(d: number): number {
   return Math.max(1.05, Math.min(50, d));

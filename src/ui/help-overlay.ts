@@ -1,30 +1,35 @@
 import { SHORTCUTS } from './keys';
 
+const GESTURES: [string, string][] = [
+  ['drag', 'move the light (the dot shows where it comes from)'],
+  ['right-drag, Shift/Ctrl/Alt + drag, two fingers', 'orbit the camera'],
+  ['wheel, pinch', 'zoom'],
+];
+
+function row(gesture: string, what: string): [HTMLElement, HTMLElement] {
+  const dt = document.createElement('dt');
+  dt.textContent = gesture;
+  const dd = document.createElement('dd');
+  dd.textContent = what;
+  return [dt, dd];
+}
+
 /** The `?` overlay: which gesture and which key does what. It lives inside the viewer, so embeds have it too. */
 export class HelpOverlay {
   readonly el: HTMLElement;
   readonly button: HTMLButtonElement;
+  private readonly list: HTMLDListElement;
+  private gestures = 0;
 
   constructor(parent: HTMLElement) {
     this.el = document.createElement('div');
     this.el.className = 'sl-help';
     this.el.hidden = true;
-    const rows: [string, string][] = [
-      ['drag', 'move the light (the dot shows where it comes from)'],
-      ['right-drag, Shift/Ctrl/Alt + drag, two fingers', 'orbit the camera'],
-      ['wheel, pinch', 'zoom'],
-      ...SHORTCUTS.map((s): [string, string] => [s.keys.join(' '), s.label]),
-    ];
     const h = document.createElement('h2');
     h.textContent = 'Controls';
-    const dl = document.createElement('dl');
-    for (const [k, v] of rows) {
-      const dt = document.createElement('dt');
-      dt.textContent = k;
-      const dd = document.createElement('dd');
-      dd.textContent = v;
-      dl.append(dt, dd);
-    }
+    const dl = (this.list = document.createElement('dl'));
+    for (const [k, v] of GESTURES) this.addGesture(k, v);
+    for (const s of SHORTCUTS) dl.append(...row(s.keys.join(' '), s.label));
     const note = document.createElement('p');
     note.textContent = 'Keys work while the view has focus (click it or Tab to it).';
     this.el.append(h, dl, note);
@@ -36,6 +41,13 @@ export class HelpOverlay {
     this.button.setAttribute('aria-label', 'Controls help');
     this.button.addEventListener('click', () => this.toggle());
     parent.append(this.el, this.button);
+  }
+
+  /** A gesture row after the others, before the keys: the app page adds its drop, which an embedded viewer does not take. */
+  addGesture(gesture: string, what: string): void {
+    const before = this.list.children[this.gestures * 2] ?? null;
+    for (const e of row(gesture, what)) this.list.insertBefore(e, before);
+    this.gestures++;
   }
 
   toggle(on = this.el.hidden): void {

@@ -45,6 +45,37 @@ test('dragging the light towards the viewer brightens the centre of a sphere, aw
   expect(centre(away)).toBeLessThan(centre(front) - 60);
 });
 
+test('the click that gives the view focus does not move the light; a click on the focused view, or a drag, does', async ({ page }) => {
+  await openApp(page, `${SPHERE}&light=90,0`);
+  const b = await canvasBox(page);
+  const focused = () => page.evaluate(() => { const c = (window as any).shadingLab.viewer.canvas as HTMLCanvasElement; return (c.getRootNode() as ShadowRoot).activeElement === c; });
+  expect(await focused()).toBe(false);
+  // a click with a pixel of jitter, as a hand makes
+  await page.mouse.move(b.cx, b.cy);
+  await page.mouse.down();
+  await page.mouse.move(b.cx + 2, b.cy + 1);
+  await page.mouse.up();
+  expect(await focused()).toBe(true);
+  expect((await viewer(page)).light).toEqual([90, 0]);
+  await expect(page.locator('.sl-gizmo')).toBeHidden();
+  // the same click again, now that the view has focus: the light comes from the pointer (the centre: the viewer's side)
+  await page.mouse.move(b.cx, b.cy);
+  await page.mouse.down();
+  await page.mouse.up();
+  let light = (await viewer(page)).light;
+  expect(Math.abs(light[0]) + Math.abs(light[1])).toBeLessThan(2);
+  // focus elsewhere, then a drag that starts as a focusing press: the light follows once it moves
+  await page.evaluate(() => ((window as any).shadingLab.viewer.canvas as HTMLCanvasElement).blur());
+  expect(await focused()).toBe(false);
+  await page.mouse.move(b.cx, b.cy);
+  await page.mouse.down();
+  await page.mouse.move(b.x + 2, b.cy, { steps: 6 });
+  await expect(page.locator('.sl-gizmo')).toBeVisible();
+  await page.mouse.up();
+  light = (await viewer(page)).light;
+  expect(light[0]).toBeLessThan(-80);
+});
+
 test('the light gizmo shows while dragging', async ({ page }) => {
   await openApp(page, SPHERE);
   const b = await canvasBox(page);
@@ -104,6 +135,9 @@ test('keys change the shininess (the highlight shrinks) and act only while the v
   await page.keyboard.press('?');
   await expect(page.locator('.sl-help')).toBeVisible();
   await expect(page.locator('.sl-help')).toContainText('orbit the camera');
+  // the app page takes dropped files, and its help says so, after the other gestures and before the keys
+  const terms = await page.locator('.sl-help dt').allTextContents();
+  expect(terms.slice(0, 5)).toEqual(['drag', 'right-drag, Shift/Ctrl/Alt + drag, two fingers', 'wheel, pinch', 'drop a .off file on the page', '+ =']);
 });
 
 test('reloading a copied URL gives a pixel-identical canvas', async ({ page, context }) => {

@@ -359,6 +359,10 @@ test('an embedded viewer does not take the page\'s keys without focus, and takes
   await page.locator('#v-phong canvas').focus();
   await page.keyboard.press('s');
   expect(await shading()).toBe('flat');
+  // a course page's viewer takes no drops, so its help does not offer one
+  await page.keyboard.press('?');
+  await expect(page.locator('#v-phong .sl-help')).toContainText('orbit the camera');
+  await expect(page.locator('#v-phong .sl-help')).not.toContainText('drop');
 });
 
 test('without WebGL2 the element shows a message, not a blank box', async ({ page }) => {
