@@ -1,6 +1,6 @@
 import { defaultSettings, parseHash, toHash, type Settings } from './settings';
 import { defineShadingViewer, type ShadingViewerElement } from './element';
-import { chooseDrop, OFF_NAME } from './ui/drop';
+import { chooseDrop, OFF_NAME, ZIP_NAME } from './ui/drop';
 
 /**
  * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless
@@ -63,7 +63,8 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
     if (choice && 'url' in choice) viewer.set({ model: choice.url });
     else if (choice) {
       if (choice.of > 1) {
-        const why = OFF_NAME.test(files[choice.file].name) ? 'the OFF file among them' : 'none is named .off: the first';
+        const name = files[choice.file].name;
+        const why = OFF_NAME.test(name) ? 'the OFF file among them' : ZIP_NAME.test(name) ? 'none is named .off: the first ZIP archive' : 'none is named .off: the first';
         viewer.notice([`showing ${files[choice.file].name} (${why}); drop one file to choose`], `${choice.of} files dropped:`);
       }
       void viewer.load(files[choice.file]);

@@ -5,7 +5,7 @@ import { faceTransferables, type WorkerReply, type WorkerRequest } from './worke
 import { fetchBytes } from './fetch-bytes';
 import { startWorker } from './start-worker';
 import { takeEarlyLoad, type EarlyLoad } from './early-load';
-import { gunzip, isGzip } from './gunzip';
+import { unpack } from './unpack';
 
 /** A loaded model: mesh data plus what the panel shows. */
 export interface LoadedMesh {
@@ -81,20 +81,19 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
   } else if (source instanceof ArrayBuffer) bytes = source.slice(0); // the worker takes its buffer: keep the caller's
   else if (source instanceof Uint8Array) bytes = source.slice().buffer as ArrayBuffer;
   else bytes = await source.arrayBuffer();
-  if (isGzip(new Uint8Array(bytes))) {
-    // decompressed here, so that its own size says where it is parsed
-    try {
-      bytes = await gunzip(new Uint8Array(bytes));
-    } catch (e) {
-      throw new LoadError(name, (e as Error).message);
-    }
+  // a gzip file or a ZIP archive is unpacked here, so that the unpacked size says where it is parsed
+  let notes: string[];
+  try {
+    ({ bytes, notes } = await unpack(bytes));
+  } catch (e) {
+    throw new LoadError(name, (e as Error).message);
   }
   const size = bytes.byteLength;
   if (signal?.aborted) throw new LoadError(name, 'loading cancelled');
   onProgress?.('parse', size, size);
   if (start && size > WORKER_BYTES) return inWorker(start, { bytes }, name, t0, opts);
   const { mesh, warnings } = onThisThread(bytes, name);
-  return { name, mesh, warnings, bytes: size, loadMs: performance.now() - t0, worker: false };
+  return { name, mesh, warnings: [...notes, ...warnings], bytes: size, loadMs: performance.now() - t0, worker: false };
 }
 
 function onThisThread(bytes: ArrayBuffer, name: string): { mesh: MeshData; warnings: string[] } {

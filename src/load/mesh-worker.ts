@@ -7,7 +7,7 @@ import { copyFaces, facesOf, findEdges, prepareMeshInStages, type FaceLists } fr
 import { fetchBytes, readBody, type OnProgress } from './fetch-bytes';
 import { reserveForFile } from './reserve-mesh';
 import { releaseReserved, type Prefault } from '../mem/zeroed';
-import { gunzip, isGzip } from './gunzip';
+import { unpack } from './unpack';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
 /**
@@ -76,8 +76,9 @@ function onPiece(): OnProgress {
 
 async function parse(bytes: ArrayBuffer): Promise<void> {
   try {
-    // a gzip file is decompressed first (its reservation, made from no counts, is none)
-    if (isGzip(new Uint8Array(bytes))) bytes = await gunzip(new Uint8Array(bytes));
+    // a gzip file or a ZIP archive is unpacked first (its reservation, made from no counts, is none)
+    let notes: string[];
+    ({ bytes, notes } = await unpack(bytes));
     const t0 = performance.now();
     const size = bytes.byteLength; // (the bytes may go to the second worker below)
     const off = parseOff(new Uint8Array(bytes));
@@ -90,7 +91,7 @@ async function parse(bytes: ArrayBuffer): Promise<void> {
     if (helped) post({ faces }, faceTransferables(faces));
     const { mesh } = prepareMeshInStages(off);
     releaseReserved(); // what the file's counts did not call for
-    post({ ok: true, mesh, warnings: off.warnings, bytes: size, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
+    post({ ok: true, mesh, warnings: [...notes, ...off.warnings], bytes: size, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
     // the page draws the mesh meanwhile; the wireframe's edges follow
     if (!helped) edges(faces);
   } catch (e) {

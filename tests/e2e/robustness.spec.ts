@@ -3,6 +3,7 @@ import { readFileSync, statSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { bundledMesh, grab, openApp } from './helpers';
 import { BINARY_HEAD, binaryFile, mutate, rng } from '../reference/mutate';
+import { zipOf } from '../reference/zip-writer';
 import { parseOff } from '../../src/off/parse-off';
 import { OffParseError } from '../../src/off/off-error';
 import { prepareMesh } from '../../src/mesh/mesh-data';
@@ -206,6 +207,54 @@ test('a gzip file (.off.gz) dropped on the page is decompressed and shows: a lar
   expect(r.ok).toMatchObject({ name: 'cube.off.gz', faces: 6, colors: 'face', worker: false });
   expect(r.error).toMatch(/^cut\.off\.gz: the file is gzip-compressed but could not be decompressed/);
   expect(r.shown).toBe('cube.off.gz');
+});
+
+test('a ZIP archive opened or dropped shows the first .off file inside: a large one in the worker, a small one on the page; one with none says what it holds', async ({ page }, info) => {
+  await openApp(page, 'model=cube');
+  // a large one: the armadillo, deflated, beside a readme
+  const plain = readFileSync(new URL('../../../shared/off/corpus/keeganl_armadillo.off', import.meta.url));
+  const expected = prepareMesh(parseOff(plain)).stats;
+  const big = info.outputPath('armadillo.zip');
+  writeFileSync(big, zipOf([{ name: 'README.txt', data: Buffer.from('the armadillo') }, { name: 'scans/armadillo.off', data: plain }]));
+  expect(statSync(big).size).toBeGreaterThan(1 << 20); // above the worker threshold
+  await page.locator('input[type=file]').setInputFiles(big);
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'armadillo.zip');
+  const stats = await page.evaluate(() => (window as any).shadingLab.viewer.stats);
+  expect(stats).toMatchObject({ vertices: expected.vertices, faces: expected.faces, triangles: expected.triangles, worker: true });
+  // a small one dropped, whose image is the image of the .off file it holds
+  const cube = Array.from(readFileSync(new URL('../fixtures/zip/cube-deflated.zip', import.meta.url)));
+  const off = Array.from(readFileSync(new URL('../../public/models/cube.off', import.meta.url)));
+  await page.evaluate(async (bytes) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new Uint8Array(bytes).buffer, 'cube.off');
+    await v.ready();
+  }, off);
+  const direct = await grab(page);
+  expect(direct.m.model[0]).toBeCloseTo(1 / Math.sqrt(3), 6); // the cube's radius, not the armadillo's
+  const dt = await page.evaluateHandle((bytes) => {
+    const d = new DataTransfer();
+    d.items.add(new File(['see the archive'], 'README.txt'));
+    d.items.add(new File([new Uint8Array(bytes)], 'tp4-cube.zip'));
+    return d;
+  }, cube);
+  await page.dispatchEvent('#app', 'drop', { dataTransfer: dt });
+  await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'tp4-cube.zip');
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  await expect(page.locator('.sl-notice')).toContainText('showing tp4-cube.zip (none is named .off: the first ZIP archive)');
+  expect((await page.evaluate(() => (window as any).shadingLab.viewer.stats)).worker).toBe(false);
+  const unzipped = await grab(page);
+  expect(Buffer.from(unzipped.data).equals(Buffer.from(direct.data))).toBe(true);
+  // an archive without an .off file: the error says what is in it, and the cube stays
+  const none = Array.from(readFileSync(new URL('../fixtures/zip/no-off.zip', import.meta.url)));
+  const r = await page.evaluate(async (bytes) => {
+    const v = (window as any).shadingLab.viewer;
+    let error = '';
+    v.addEventListener('error', (e: CustomEvent) => (error = e.detail.message), { once: true });
+    await v.load(new Uint8Array(bytes).buffer, 'obj-models.zip');
+    return { error, shown: v.stats.name };
+  }, none);
+  expect(r.error).toBe('obj-models.zip: the ZIP archive holds no .off file (it holds bunny.obj, bunny.mtl, README.md, LICENSE, a.txt, and 2 more)');
+  expect(r.shown).toBe('tp4-cube.zip');
 });
 
 test('drag and drop of a local .off file loads it', async ({ page }) => {
