@@ -1,6 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { checkSettings, defaultSettings, editDistance, lightDirection, nearestKey, parseHash, SETTING_KEYS, toHash, type Settings } from '../../src/settings';
 import { paneLayout } from '../../src/layout';
+import { exportFileName } from '../../src/ui/png-export';
 
 describe('settings ↔ hash', () => {
   it('defaults write an empty hash, and an empty hash reads as defaults', () => {
@@ -156,5 +157,15 @@ describe('layouts', () => {
       expect(new Set(list.map((q) => q.name)).size).toBe(list.length);
     }
     expect(paneLayout(defaultSettings(), 640, 480)).toEqual([{ label: '', name: '', settings: defaultSettings(), x: 0, y: 0, w: 640, h: 480 }]);
+  });
+});
+
+describe('Save PNG file names (exportFileName)', () => {
+  it('the model without its file extension (.off, .off.gz, .zip), then the mode', () => {
+    const s = defaultSettings();
+    expect(exportFileName({ ...s, specular: 'blinn', toon: 3 }, 'bunny', 2)).toBe('bunny-phong-blinn-toon3-2x.png');
+    expect(exportFileName(s, 'Bunny.OFF')).toBe('Bunny-phong.png');
+    expect(exportFileName(s, 'scan.off.gz')).toBe('scan-phong.png');
+    expect(exportFileName({ ...s, shading: 'gouraud' }, 'tp4 models.zip')).toBe('tp4_models-gouraud.png');
   });
 });
