@@ -47,7 +47,7 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
   });
 
   // drop a .off file anywhere on the page
-  viewer.help.addGesture('drop a .off file on the page', 'open it (a broken one is named with its line; the mesh shown stays)');
+  viewer.help.addGesture('drop a .off (or .zip) file on the page', 'open it (a broken one is named with its line; the mesh shown stays)');
   app.addEventListener('dragover', (e) => {
     e.preventDefault();
     app.classList.add('sl-drop');
@@ -65,7 +65,7 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
       if (choice.of > 1) {
         const name = files[choice.file].name;
         const why = OFF_NAME.test(name) ? 'the OFF file among them' : ZIP_NAME.test(name) ? 'none is named .off: the first ZIP archive' : 'none is named .off: the first';
-        viewer.notice([`showing ${files[choice.file].name} (${why}); drop one file to choose`], `${choice.of} files dropped:`);
+        viewer.notice([`showing ${name} (${why}); drop one file to choose`], `${choice.of} files dropped:`);
       }
       void viewer.load(files[choice.file]);
     }

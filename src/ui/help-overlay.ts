@@ -31,7 +31,7 @@ export class HelpOverlay {
     for (const [k, v] of GESTURES) this.addGesture(k, v);
     for (const s of SHORTCUTS) dl.append(...row(s.keys.join(' '), s.label));
     const note = document.createElement('p');
-    note.textContent = 'Keys work while the view has focus (click it or Tab to it).';
+    note.textContent = 'Keys work while the view has focus: click it (that click leaves the light where it is) or Tab to it.';
     this.el.append(h, dl, note);
     this.el.addEventListener('click', () => this.toggle(false));
     this.button = document.createElement('button');
