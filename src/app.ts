@@ -1,6 +1,6 @@
 import { defaultSettings, parseHash, toHash, type Settings } from './settings';
 import { defineShadingViewer, type ShadingViewerElement } from './element';
-import { chooseDrop, OFF_NAME, ZIP_NAME } from './ui/drop';
+import { ARCHIVE_NAME, chooseDrop, OFF_NAME } from './ui/drop';
 
 /**
  * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless
@@ -47,7 +47,7 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
   });
 
   // drop a .off file anywhere on the page
-  viewer.help.addGesture('drop a .off (or .zip) file on the page', 'open it (a broken one is named with its line; the mesh shown stays)');
+  viewer.help.addGesture('drop a .off file (or a .zip, .tar.gz) on the page', 'open it (a broken one is named with its line; the mesh shown stays)');
   app.addEventListener('dragover', (e) => {
     e.preventDefault();
     app.classList.add('sl-drop');
@@ -64,7 +64,7 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
     else if (choice) {
       if (choice.of > 1) {
         const name = files[choice.file].name;
-        const why = OFF_NAME.test(name) ? 'the OFF file among them' : ZIP_NAME.test(name) ? 'none is named .off: the first ZIP archive' : 'none is named .off: the first';
+        const why = OFF_NAME.test(name) ? 'the OFF file among them' : ARCHIVE_NAME.test(name) ? 'none is named .off: the first archive' : 'none is named .off: the first';
         viewer.notice([`showing ${name} (${why}); drop one file to choose`], `${choice.of} files dropped:`);
       }
       void viewer.load(files[choice.file]);

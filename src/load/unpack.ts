@@ -1,19 +1,28 @@
 import { gunzip, isGzip } from './gunzip';
 import { isZip, unzipOff } from './unzip';
+import { isTar, untarOff } from './untar';
+
+/** How many layers are unpacked: a .tar.gz holding an .off.gz is three. */
+const LAYERS = 3;
 
 /**
- * The bytes the parse reads: a gzip file decompressed, the first `.off` file of a ZIP archive
- * unpacked (and decompressed too when it is an `.off.gz`), any other bytes as they are. `notes`
- * says which file of an archive holding several was taken (a parse warning). Both load sites, the
- * page's and the worker's, call it before the parse; errors are Errors with plain messages.
+ * The bytes the parse reads: a gzip file decompressed; the first `.off` file of a ZIP or tar
+ * archive taken out; layer after layer (`models.tar.gz`, an `.off.gz` in a `.zip`); any other bytes
+ * as they are. `notes` says which file of an archive holding several was taken (a parse warning).
+ * Both load sites, the page's and the worker's, call it before the parse; errors are Errors with
+ * plain messages.
  */
 export async function unpack(bytes: ArrayBuffer): Promise<{ bytes: ArrayBuffer; notes: string[] }> {
   const notes: string[] = [];
-  if (isZip(new Uint8Array(bytes))) {
-    const z = await unzipOff(new Uint8Array(bytes));
-    bytes = z.bytes;
-    if (z.offFiles > 1) notes.push(`the ZIP archive holds ${z.offFiles} .off files: showing the first, ${z.name}`);
+  for (let layer = 0; layer < LAYERS; layer++) {
+    const b = new Uint8Array(bytes);
+    if (isGzip(b)) bytes = await gunzip(b);
+    else if (isZip(b) || isTar(b)) {
+      const kind = isZip(b) ? 'ZIP' : 'tar';
+      const inner = kind === 'ZIP' ? await unzipOff(b) : untarOff(b);
+      bytes = inner.bytes;
+      if (inner.offFiles > 1) notes.push(`the ${kind} archive holds ${inner.offFiles} .off files: showing the first, ${inner.name}`);
+    } else break;
   }
-  if (isGzip(new Uint8Array(bytes))) bytes = await gunzip(new Uint8Array(bytes));
   return { bytes, notes };
 }

@@ -16,6 +16,7 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   // (the loads unpack both first: load/unpack.ts)
   if (bytes[0] === 0x1f && bytes[1] === 0x8b) throw new OffParseError(1, 'the file is gzip-compressed (.gz): decompress it first (gunzip, or 7-Zip on Windows), then open the .off inside');
   if (bytes[0] === 0x50 && bytes[1] === 0x4b && bytes[2] < 9 && bytes[3] < 9) throw new OffParseError(1, 'the file is a ZIP archive: extract it first, then open the .off inside');
+  if (String.fromCharCode(...bytes.subarray(257, 262)) === 'ustar') throw new OffParseError(1, 'the file is a tar archive: extract it first, then open the .off inside');
   const utf16 = utf16Order(bytes);
   if (utf16) {
     // every character two bytes (Windows' Notepad saves "Unicode" so): the text, in UTF-8

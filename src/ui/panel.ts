@@ -149,7 +149,7 @@ export class Panel {
     });
     const file = document.createElement('input');
     file.type = 'file';
-    file.accept = '.off,.OFF,.gz,.zip'; // (.off.gz and .zip are unpacked: load/unpack.ts)
+    file.accept = '.off,.OFF,.gz,.tgz,.zip,.tar'; // (compressed files and archives are unpacked: load/unpack.ts)
     file.id = 'sl-file';
     file.addEventListener('change', () => file.files?.[0] && onFile(file.files[0]));
     model.append(this.row('Open .off', file));

@@ -137,7 +137,7 @@ test('keys change the shininess (the highlight shrinks) and act only while the v
   await expect(page.locator('.sl-help')).toContainText('orbit the camera');
   // the app page takes dropped files, and its help says so, after the other gestures and before the keys
   const terms = await page.locator('.sl-help dt').allTextContents();
-  expect(terms.slice(0, 5)).toEqual(['drag', 'right-drag, Shift/Ctrl/Alt + drag, two fingers', 'wheel, pinch', 'drop a .off (or .zip) file on the page', '+ =']);
+  expect(terms.slice(0, 5)).toEqual(['drag', 'right-drag, Shift/Ctrl/Alt + drag, two fingers', 'wheel, pinch', 'drop a .off file (or a .zip, .tar.gz) on the page', '+ =']);
 });
 
 test('reloading a copied URL gives a pixel-identical canvas', async ({ page, context }) => {

@@ -209,7 +209,7 @@ test('a gzip file (.off.gz) dropped on the page is decompressed and shows: a lar
   expect(r.shown).toBe('cube.off.gz');
 });
 
-test('a ZIP archive opened or dropped shows the first .off file inside: a large one in the worker, a small one on the page; one with none says what it holds', async ({ page }, info) => {
+test('a ZIP archive opened or dropped shows the first .off file inside: a large one in the worker, a small one on the page; one with none says what it holds; a .tar.gz too', async ({ page }, info) => {
   await openApp(page, 'model=cube');
   // a large one: the armadillo, deflated, beside a readme
   const plain = readFileSync(new URL('../../../shared/off/corpus/keeganl_armadillo.off', import.meta.url));
@@ -240,7 +240,7 @@ test('a ZIP archive opened or dropped shows the first .off file inside: a large 
   await page.dispatchEvent('#app', 'drop', { dataTransfer: dt });
   await page.waitForFunction(() => (window as any).shadingLab.viewer.stats.name === 'tp4-cube.zip');
   await page.evaluate(() => (window as any).shadingLab.viewer.ready());
-  await expect(page.locator('.sl-notice')).toContainText('showing tp4-cube.zip (none is named .off: the first ZIP archive)');
+  await expect(page.locator('.sl-notice')).toContainText('showing tp4-cube.zip (none is named .off: the first archive)');
   expect((await page.evaluate(() => (window as any).shadingLab.viewer.stats)).worker).toBe(false);
   const unzipped = await grab(page);
   expect(Buffer.from(unzipped.data).equals(Buffer.from(direct.data))).toBe(true);
@@ -255,6 +255,15 @@ test('a ZIP archive opened or dropped shows the first .off file inside: a large 
   }, none);
   expect(r.error).toBe('obj-models.zip: the ZIP archive holds no .off file (it holds bunny.obj, bunny.mtl, README.md, LICENSE, a.txt, and 2 more)');
   expect(r.shown).toBe('tp4-cube.zip');
+  // a .tar.gz: the first of its two models, and the panel says which
+  const tgz = Array.from(readFileSync(new URL('../fixtures/tar/tp4.tar.gz', import.meta.url)));
+  const t = await page.evaluate(async (bytes) => {
+    const v = (window as any).shadingLab.viewer;
+    await v.load(new Uint8Array(bytes).buffer, 'tp4.tar.gz');
+    return v.stats;
+  }, tgz);
+  expect(t).toMatchObject({ name: 'tp4.tar.gz', vertices: 8, faces: 6, warnings: ['the tar archive holds 2 .off files: showing the first, tp4/cube.off'] });
+  await expect(page.locator('.sl-panel')).toContainText('the tar archive holds 2 .off files: showing the first, tp4/cube.off');
 });
 
 test('drag and drop of a local .off file loads it', async ({ page }) => {

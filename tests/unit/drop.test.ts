@@ -2,13 +2,15 @@ import { describe, expect, it } from 'vitest';
 import { chooseDrop } from '../../src/ui/drop';
 
 describe('what a drop on the page loads (chooseDrop)', () => {
-  it('a file: the first named OFF (.off, .off.gz, any case), else the first ZIP archive, else the first, so that its error names its format', () => {
+  it('a file: the first named OFF (.off, .off.gz, any case), else the first archive, else the first, so that its error names its format', () => {
     expect(chooseDrop(['bunny.off'], '', '')).toEqual({ file: 0, of: 1 });
     expect(chooseDrop(['readme.txt', 'model.mtl', 'Bunny.OFF', 'cow.off'], '', '')).toEqual({ file: 2, of: 4 });
     expect(chooseDrop(['scan.ply', 'big.off.gz'], '', '')).toEqual({ file: 1, of: 2 });
     expect(chooseDrop(['scan.ply', 'scan.stl'], '', '')).toEqual({ file: 0, of: 2 });
-    // no OFF file: the first ZIP archive (the load takes the first .off inside it)
+    // no OFF file: the first archive (the load takes the first .off inside it)
     expect(chooseDrop(['readme.txt', 'models.ZIP', 'other.zip'], '', '')).toEqual({ file: 1, of: 3 });
+    expect(chooseDrop(['readme.txt', 'tp4.tar.gz'], '', '')).toEqual({ file: 1, of: 2 });
+    expect(chooseDrop(['notes.gz', 'tp4.tgz', 'tp4.tar'], '', '')).toEqual({ file: 1, of: 3 });
     expect(chooseDrop(['models.zip', 'cow.off'], '', '')).toEqual({ file: 1, of: 2 });
     // files win over the text a file manager adds beside them
     expect(chooseDrop(['a.off'], 'file:///home/a.off', '/home/a.off')).toEqual({ file: 0, of: 1 });

@@ -161,11 +161,13 @@ describe('layouts', () => {
 });
 
 describe('Save PNG file names (exportFileName)', () => {
-  it('the model without its file extension (.off, .off.gz, .zip), then the mode', () => {
+  it('the model without its file extension (.off, .off.gz, .zip, .tar.gz, .tgz), then the mode', () => {
     const s = defaultSettings();
     expect(exportFileName({ ...s, specular: 'blinn', toon: 3 }, 'bunny', 2)).toBe('bunny-phong-blinn-toon3-2x.png');
     expect(exportFileName(s, 'Bunny.OFF')).toBe('Bunny-phong.png');
     expect(exportFileName(s, 'scan.off.gz')).toBe('scan-phong.png');
     expect(exportFileName({ ...s, shading: 'gouraud' }, 'tp4 models.zip')).toBe('tp4_models-gouraud.png');
+    expect(exportFileName(s, 'tp4.tar.gz')).toBe('tp4-phong.png');
+    expect(exportFileName(s, 'tp4.tgz')).toBe('tp4-phong.png');
   });
 });
