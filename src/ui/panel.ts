@@ -1,4 +1,5 @@
 import { formatSetting, parseSetting, toHash, type Settings } from '../settings';
+import { durationText, sizeText } from './units';
 import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
 import { showsTranslucent } from '../shading/variants';
@@ -332,7 +333,7 @@ export class Panel {
     const lines = [
       `${s.name}: ${s.vertices.toLocaleString('en')} vertices, ${s.faces.toLocaleString('en')} faces,`,
       `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s, v),
-      `${(s.bytes / 1024).toFixed(1)} KiB loaded in ${s.loadMs.toFixed(0)} ms; colours: ${s.colors}${alphaNote(s, v)}`,
+      `${sizeText(s.bytes)} loaded in ${durationText(s.loadMs)}; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
     const text = lines.join('\n');
     if (s === this.statsShown && text === this.statsText) return;

@@ -2,6 +2,7 @@ import { describe, expect, it, vi } from 'vitest';
 import { checkSettings, defaultSettings, editDistance, lightDirection, nearestKey, parseHash, SETTING_KEYS, toHash, type Settings } from '../../src/settings';
 import { paneLayout } from '../../src/layout';
 import { exportFileName } from '../../src/ui/png-export';
+import { durationText, sizeText } from '../../src/ui/units';
 
 describe('settings ↔ hash', () => {
   it('defaults write an empty hash, and an empty hash reads as defaults', () => {
@@ -169,5 +170,12 @@ describe('Save PNG file names (exportFileName)', () => {
     expect(exportFileName({ ...s, shading: 'gouraud' }, 'tp4 models.zip')).toBe('tp4_models-gouraud.png');
     expect(exportFileName(s, 'tp4.tar.gz')).toBe('tp4-phong.png');
     expect(exportFileName(s, 'tp4.tgz')).toBe('tp4-phong.png');
+  });
+});
+
+describe("the panel's units (sizeText, durationText)", () => {
+  it('sizes in B, KiB, then MiB; durations in ms up to 10 s, then s', () => {
+    expect([0, 1023, 1024, 226202, 1048575, 1048576, 154158341].map(sizeText)).toEqual(['0 B', '1023 B', '1.0 KiB', '220.9 KiB', '1.0 MiB', '1.0 MiB', '147.0 MiB']);
+    expect([0.4, 467.2, 9999.4, 10000, 13155.1].map(durationText)).toEqual(['0 ms', '467 ms', '9999 ms', '10.0 s', '13.2 s']);
   });
 });
