@@ -4,10 +4,6 @@
  * (browsers, workers and Node 18+). parseOff itself stays synchronous, and tells a caller that
  * hands it such bytes to decompress them first.
  */
-export function isGzip(bytes: Uint8Array): boolean {
-  return bytes.length >= 2 && bytes[0] === 0x1f && bytes[1] === 0x8b;
-}
-
 /** The decompressed bytes of a gzip file; an Error with a plain message when they are broken. */
 export async function gunzip(bytes: Uint8Array): Promise<ArrayBuffer> {
   if (typeof DecompressionStream === 'undefined') throw new Error('the file is gzip-compressed, and this browser cannot decompress it: decompress it first');

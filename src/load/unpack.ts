@@ -1,6 +1,7 @@
-import { gunzip, isGzip } from './gunzip';
-import { isZip, unzipOff } from './unzip';
-import { isTar, untarOff } from './untar';
+import { packedKind } from '../off/packed';
+import { gunzip } from './gunzip';
+import { unzipOff } from './unzip';
+import { untarOff } from './untar';
 
 /** How many layers are unpacked: a .tar.gz holding an .off.gz is three. */
 const LAYERS = 3;
@@ -16,13 +17,15 @@ export async function unpack(bytes: ArrayBuffer): Promise<{ bytes: ArrayBuffer; 
   const notes: string[] = [];
   for (let layer = 0; layer < LAYERS; layer++) {
     const b = new Uint8Array(bytes);
-    if (isGzip(b)) bytes = await gunzip(b);
-    else if (isZip(b) || isTar(b)) {
-      const kind = isZip(b) ? 'ZIP' : 'tar';
-      const inner = kind === 'ZIP' ? await unzipOff(b) : untarOff(b);
-      bytes = inner.bytes;
-      if (inner.offFiles > 1) notes.push(`the ${kind} archive holds ${inner.offFiles} .off files: showing the first, ${inner.name}`);
-    } else break;
+    const kind = packedKind(b);
+    if (!kind) break;
+    if (kind === 'gzip') {
+      bytes = await gunzip(b);
+      continue;
+    }
+    const inner = kind === 'ZIP' ? await unzipOff(b) : untarOff(b);
+    bytes = inner.bytes;
+    if (inner.offFiles > 1) notes.push(`the ${kind} archive holds ${inner.offFiles} .off files: showing the first, ${inner.name}`);
   }
   return { bytes, notes };
 }

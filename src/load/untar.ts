@@ -6,12 +6,9 @@
  * garbage. Pure: runs in workers, pages and Node.
  */
 
-const BLOCK = 512;
+import { firstModel } from './archive-entry';
 
-/** POSIX's "ustar\0" or GNU's "ustar  \0" magic, at offset 257 of the first header. */
-export function isTar(bytes: Uint8Array): boolean {
-  return bytes.length >= BLOCK && text(bytes, 257, 5) === 'ustar';
-}
+const BLOCK = 512;
 
 /** One regular file of the archive, with its full name. */
 export interface TarEntry {
@@ -19,8 +16,6 @@ export interface TarEntry {
   start: number;
   size: number;
 }
-
-const OFF_ENTRY = /\.off(\.gz)?$/i;
 
 /** The archive's regular files, in order. Throws an Error with a plain message. */
 export function tarEntries(bytes: Uint8Array): TarEntry[] {
@@ -48,16 +43,10 @@ export function tarEntries(bytes: Uint8Array): TarEntry[] {
   return entries;
 }
 
-/** The first `.off` file of the archive: its bytes, its name, and how many `.off` files it holds (macOS's `._` copies left out). */
+/** The first `.off` file of the archive (see firstModel): its bytes, its name, and how many `.off` files it holds. */
 export function untarOff(bytes: Uint8Array): { bytes: ArrayBuffer; name: string; offFiles: number } {
-  const entries = tarEntries(bytes);
-  const models = entries.filter((e) => OFF_ENTRY.test(e.name) && !/(^|\/)\._/.test(e.name));
-  if (models.length === 0) {
-    const list = entries.slice(0, 5).map((e) => e.name).join(', ');
-    throw new Error(`the tar archive holds no .off file (${entries.length === 0 ? 'it holds no file' : `it holds ${list}${entries.length > 5 ? `, and ${entries.length - 5} more` : ''}`})`);
-  }
-  const e = models[0];
-  return { bytes: bytes.slice(e.start, e.start + e.size).buffer, name: e.name, offFiles: models.length };
+  const { entry: e, offFiles } = firstModel('tar', tarEntries(bytes));
+  return { bytes: bytes.slice(e.start, e.start + e.size).buffer, name: e.name, offFiles };
 }
 
 function damaged(why: string): Error {

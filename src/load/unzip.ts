@@ -7,16 +7,13 @@
  * runs in workers, pages and Node.
  */
 
+import { firstModel } from './archive-entry';
+
 const EOCD = 0x06054b50;
 const ZIP64_LOCATOR = 0x07064b50;
 const ZIP64_EOCD = 0x06064b50;
 const CENTRAL = 0x02014b50;
 const LOCAL = 0x04034b50;
-
-export function isZip(bytes: Uint8Array): boolean {
-  // a local file header first, or the end record of an empty archive
-  return bytes.length >= 4 && bytes[0] === 0x50 && bytes[1] === 0x4b && ((bytes[2] === 3 && bytes[3] === 4) || (bytes[2] === 5 && bytes[3] === 6));
-}
 
 /** One file of the archive, as its central directory describes it. */
 export interface ZipEntry {
@@ -27,8 +24,6 @@ export interface ZipEntry {
   size: number;
   localOffset: number;
 }
-
-const OFF_ENTRY = /\.off(\.gz)?$/i;
 
 /** The archive's files, in the central directory's order (folders left out). Throws an Error with a plain message. */
 export function zipEntries(bytes: Uint8Array): ZipEntry[] {
@@ -66,18 +61,9 @@ export function zipEntries(bytes: Uint8Array): ZipEntry[] {
   return entries;
 }
 
-/**
- * The first `.off` file in the archive, unpacked: its bytes, its name, and how many `.off` files
- * the archive holds. macOS's `__MACOSX/` copies and `._` files are not models.
- */
+/** The first `.off` file in the archive (see firstModel), unpacked: its bytes, its name, and how many `.off` files the archive holds. */
 export async function unzipOff(bytes: Uint8Array): Promise<{ bytes: ArrayBuffer; name: string; offFiles: number }> {
-  const entries = zipEntries(bytes);
-  const models = entries.filter((e) => OFF_ENTRY.test(e.name) && !/(^|\/)__MACOSX\//.test(e.name) && !/(^|\/)\._/.test(e.name));
-  if (models.length === 0) {
-    const list = entries.slice(0, 5).map((e) => e.name).join(', ');
-    throw new Error(`the ZIP archive holds no .off file (${entries.length === 0 ? 'it is empty' : `it holds ${list}${entries.length > 5 ? `, and ${entries.length - 5} more` : ''}`})`);
-  }
-  const e = models[0];
+  const { entry: e, offFiles } = firstModel('ZIP', zipEntries(bytes));
   if (e.encrypted) throw new Error(`${e.name} in the ZIP archive is encrypted: extract it with its password, then open the .off`);
   if (e.method !== 0 && e.method !== 8) throw new Error(`${e.name} in the ZIP archive is compressed with method ${e.method} (${METHODS[e.method] ?? 'not deflate'}), which a browser cannot read: extract it first, then open the .off`);
   const v = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
@@ -88,7 +74,7 @@ export async function unzipOff(bytes: Uint8Array): Promise<{ bytes: ArrayBuffer;
   const data = bytes.subarray(start, start + e.compressedSize);
   const out = e.method === 0 ? data.slice().buffer : await inflateRaw(data, e.name);
   if (out.byteLength !== e.size) throw damaged(`${e.name} unpacks to ${out.byteLength} bytes, not the ${e.size} its list of files says`);
-  return { bytes: out, name: e.name, offFiles: models.length };
+  return { bytes: out, name: e.name, offFiles };
 }
 
 const METHODS: Record<number, string> = { 9: 'Deflate64', 12: 'bzip2', 14: 'LZMA', 93: 'Zstandard', 95: 'XZ', 99: 'AES encryption' };

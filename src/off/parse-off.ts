@@ -1,4 +1,5 @@
 import { OffParseError } from './off-error';
+import { packedKind } from './packed';
 import { type OffMesh, WarningSet } from './off-mesh';
 import { Scanner } from './scanner';
 import { readHeader, type VertexLayout } from './header';
@@ -13,10 +14,10 @@ export function parseOff(input: string | ArrayBuffer | Uint8Array): OffMesh {
   let bytes: Uint8Array =
     typeof input === 'string' ? new TextEncoder().encode(input) : input instanceof Uint8Array ? input : new Uint8Array(input);
   const warnings = new WarningSet();
-  // (the loads unpack both first: load/unpack.ts)
-  if (bytes[0] === 0x1f && bytes[1] === 0x8b) throw new OffParseError(1, 'the file is gzip-compressed (.gz): decompress it first (gunzip, or 7-Zip on Windows), then open the .off inside');
-  if (bytes[0] === 0x50 && bytes[1] === 0x4b && bytes[2] < 9 && bytes[3] < 9) throw new OffParseError(1, 'the file is a ZIP archive: extract it first, then open the .off inside');
-  if (String.fromCharCode(...bytes.subarray(257, 262)) === 'ustar') throw new OffParseError(1, 'the file is a tar archive: extract it first, then open the .off inside');
+  // (the loads unpack these first: load/unpack.ts)
+  const packed = packedKind(bytes);
+  if (packed === 'gzip') throw new OffParseError(1, 'the file is gzip-compressed (.gz): decompress it first (gunzip, or 7-Zip on Windows), then open the .off inside');
+  if (packed) throw new OffParseError(1, `the file is a ${packed} archive: extract it first, then open the .off inside`);
   const utf16 = utf16Order(bytes);
   if (utf16) {
     // every character two bytes (Windows' Notepad saves "Unicode" so): the text, in UTF-8

@@ -1,13 +1,14 @@
+import { OFF_NAME } from '../load/archive-entry';
+
 /**
  * What a drop on the page loads. Files: the first whose name says OFF (`.off`, `.off.gz`, any
- * case), else the first archive (.zip, .tar, .tar.gz, .tgz), else the first (so that a PLY or an STL gets its own error,
- * which names the format).
+ * case), else the first archive (.zip, .tar, .tar.gz, .tgz), else the first (so that a PLY or an
+ * STL gets its own error, which names the format).
  * No file: a link dragged from another page (a course page's link to a model) is loaded as the
  * `model` URL, as `#model=` would; text that is not a single http(s) URL is not.
  */
 export type DropChoice = { file: number; of: number } | { url: string } | null;
 
-export const OFF_NAME = /\.off(\.gz)?$/i;
 /** An archive: the load takes the first .off file inside (load/unpack.ts). */
 export const ARCHIVE_NAME = /\.(zip|tar|tar\.gz|tgz)$/i;
 

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { gunzipSync } from 'node:zlib';
-import { isTar, tarEntries, untarOff } from '../../src/load/untar';
+import { tarEntries, untarOff } from '../../src/load/untar';
+import { packedKind } from '../../src/off/packed';
 import { unpack } from '../../src/load/unpack';
 import { parseOff } from '../../src/off/parse-off';
 
@@ -15,10 +16,11 @@ const same = (a: ArrayBuffer, b: Uint8Array) => expect(Buffer.from(a).equals(Buf
 const LONG = 'very-long-folder-name/'.repeat(6);
 
 describe('tar archives: the first .off file inside is read', () => {
-  it('knows an archive by its ustar magic, and an OFF file is none', () => {
-    expect(isTar(gunzipSync(fixture('tp4.tar.gz')))).toBe(true);
-    expect(isTar(fixture('gnu-long-name.tar'))).toBe(true); // GNU's "ustar  "
-    expect(isTar(CUBE)).toBe(false);
+  it('knows an archive by its ustar magic (after gunzip for a .tar.gz), and an OFF file is none', () => {
+    expect(packedKind(fixture('tp4.tar.gz'))).toBe('gzip');
+    expect(packedKind(gunzipSync(fixture('tp4.tar.gz')))).toBe('tar');
+    expect(packedKind(fixture('gnu-long-name.tar'))).toBe('tar'); // GNU's "ustar  "
+    expect(packedKind(CUBE)).toBeNull();
   });
 
   it('ustar, gzip-compressed: the folder and the readme are passed over, the first of two models taken, and the load says so', async () => {

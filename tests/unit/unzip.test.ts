@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { isZip, unzipOff, zipEntries } from '../../src/load/unzip';
+import { unzipOff, zipEntries } from '../../src/load/unzip';
+import { packedKind } from '../../src/off/packed';
 import { unpack } from '../../src/load/unpack';
 import { parseOff } from '../../src/off/parse-off';
 import { zipOf } from '../reference/zip-writer';
@@ -15,9 +16,10 @@ const same = (a: ArrayBuffer, b: Uint8Array) => expect(Buffer.from(a).equals(Buf
 
 describe('ZIP archives: the first .off file inside is read', () => {
   it('knows an archive by its first bytes, and nothing else for one', () => {
-    expect(isZip(fixture('cube-deflated.zip'))).toBe(true);
-    expect(isZip(CUBE)).toBe(false);
-    expect(isZip(new Uint8Array([0x50, 0x4b]))).toBe(false);
+    expect(packedKind(fixture('cube-deflated.zip'))).toBe('ZIP');
+    expect(packedKind(new Uint8Array([0x50, 0x4b, 5, 6, ...new Array(18).fill(0)]))).toBe('ZIP'); // an empty archive
+    expect(packedKind(CUBE)).toBeNull();
+    expect(packedKind(new Uint8Array([0x50, 0x4b]))).toBeNull();
   });
 
   it('a deflated entry, after a folder, a readme and macOS copies of it, unpacks to the file as it was', async () => {
@@ -76,7 +78,7 @@ describe('ZIP archives: the first .off file inside is read', () => {
     const at = Buffer.from(gap).lastIndexOf(Buffer.from([0x50, 0x4b, 3, 4]));
     gap.fill(0, at + 40, at + 60);
     await expect(unzipOff(gap)).rejects.toThrow(/damaged or cut short: models\/cube.off (could not be unpacked|unpacks to \d+ bytes, not the 188)/);
-    await expect(unzipOff(new Uint8Array([0x50, 0x4b, 5, 6, ...new Array(18).fill(0)]))).rejects.toThrow('the ZIP archive holds no .off file (it is empty)');
+    await expect(unzipOff(new Uint8Array([0x50, 0x4b, 5, 6, ...new Array(18).fill(0)]))).rejects.toThrow('the ZIP archive holds no .off file (it holds no file)');
   });
 
   it('a large deflated file unpacks whole (10 MB of text), in an archive written by the tests\' own writer', async () => {
