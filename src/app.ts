@@ -1,7 +1,7 @@
 import { defaultSettings, parseHash, toHash, type Settings } from './settings';
 import { defineShadingViewer, type ShadingViewerElement } from './element';
-import { ARCHIVE_NAME, chooseDrop } from './ui/drop';
-import { OFF_NAME } from './load/archive-entry';
+import { chooseDrop } from './ui/drop';
+import { ARCHIVE_NAME, OFF_NAME } from './load/archive-entry';
 
 /**
  * The app page: one <shading-viewer> (the same element course pages embed), with the panel unless

@@ -1,5 +1,7 @@
 /** A file name that says OFF: `.off` or `.off.gz`, any case (a drop's choice, an archive's model). */
 export const OFF_NAME = /\.off(\.gz)?$/i;
+/** An archive's file name: the load takes the first .off file inside (load/unpack.ts). */
+export const ARCHIVE_NAME = /\.(zip|tar|tar\.gz|tgz)$/i;
 
 /**
  * Of an archive's files (in its order), the first `.off` file and how many it holds; macOS's

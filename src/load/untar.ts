@@ -9,6 +9,7 @@
 import { firstModel } from './archive-entry';
 
 const BLOCK = 512;
+const utf8 = new TextDecoder();
 
 /** One regular file of the archive, with its full name. */
 export interface TarEntry {
@@ -57,7 +58,7 @@ function damaged(why: string): Error {
 function text(b: Uint8Array, at: number, len: number): string {
   let end = at;
   while (end < at + len && end < b.length && b[end] !== 0) end++;
-  return new TextDecoder().decode(b.subarray(at, end));
+  return utf8.decode(b.subarray(at, end));
 }
 
 function octal(b: Uint8Array, at: number, len: number): number {
@@ -90,7 +91,7 @@ function paxPath(data: Uint8Array): string | null {
     while (q < data.length && data[q] !== 0x20) q++;
     const len = parseInt(text(data, p, q - p), 10);
     if (!(len > 0)) break;
-    const record = new TextDecoder().decode(data.subarray(q + 1, p + len - 1));
+    const record = utf8.decode(data.subarray(q + 1, p + len - 1));
     const eq = record.indexOf('=');
     if (record.slice(0, eq) === 'path') path = record.slice(eq + 1);
     p += len;

@@ -1,4 +1,4 @@
-import { OFF_NAME } from '../load/archive-entry';
+import { ARCHIVE_NAME, OFF_NAME } from '../load/archive-entry';
 
 /**
  * What a drop on the page loads. Files: the first whose name says OFF (`.off`, `.off.gz`, any
@@ -8,9 +8,6 @@ import { OFF_NAME } from '../load/archive-entry';
  * `model` URL, as `#model=` would; text that is not a single http(s) URL is not.
  */
 export type DropChoice = { file: number; of: number } | { url: string } | null;
-
-/** An archive: the load takes the first .off file inside (load/unpack.ts). */
-export const ARCHIVE_NAME = /\.(zip|tar|tar\.gz|tgz)$/i;
 
 export function chooseDrop(fileNames: readonly string[], uriList: string, text: string): DropChoice {
   if (fileNames.length > 0) {

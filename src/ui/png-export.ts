@@ -1,4 +1,5 @@
 import type { Settings } from '../settings';
+import { ARCHIVE_NAME, OFF_NAME } from '../load/archive-entry';
 
 interface Labelled {
   label: string;
@@ -36,7 +37,7 @@ export function pixelsToPng(pixels: Uint8Array, w: number, h: number, labels: La
 
 /** A file name for Save PNG: model and mode, e.g. `bunny-phong-blinn-toon3-2x.png`. */
 export function exportFileName(s: Settings, modelName: string, scale = 1): string {
-  const model = modelName.replace(/\.(off(\.gz)?|zip|tar(\.gz)?|tgz)$/i, '').replace(/[^\w-]+/g, '_');
+  const model = modelName.replace(ARCHIVE_NAME, '').replace(OFF_NAME, '').replace(/[^\w-]+/g, '_');
   const parts = [model, s.shading];
   if (s.specular === 'blinn') parts.push('blinn');
   if (s.toon) parts.push(`toon${s.toon}`);
