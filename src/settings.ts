@@ -51,6 +51,13 @@ export interface Settings {
   cam: [yaw: number, pitch: number, distance: number];
   /** Model scale, possibly non-uniform (the normal matrix must handle it). */
   scale: [number, number, number];
+  /**
+   * Crease angle (degrees): at each corner a vertex normal averages only the faces within this
+   * angle of the corner's own, so sharper edges stay sharp (a cube's faces flat, a cylinder's side
+   * smooth and its caps flat). 180, the default, averages every face around a vertex, as the lab
+   * does. A file's own normals are kept whatever it is.
+   */
+  crease: number;
   /** `naive` uses the model matrix for normals: the artefact the lab warns about. */
   normals: 'correct' | 'naive';
   /** The vertex normals drawn as short lines, turned by the normal matrix `normals` says (a hedgehog). */
@@ -207,6 +214,7 @@ const FIELDS: { [K in Key]: Field<Settings[K]> } = {
   light: tuple(2, [-360, -90], [360, 90]) as unknown as Field<[number, number]>,
   cam: tuple(3, [-3600, -89, 1.05], [3600, 89, 50]) as unknown as Field<[number, number, number]>,
   scale: tuple(3, [0.05, 0.05, 0.05], [20, 20, 20]) as unknown as Field<[number, number, number]>,
+  crease: num(0, 180),
   normals: oneOf('correct', 'naive'),
   normallines: bool,
   probe: bool,
@@ -250,6 +258,7 @@ export function defaultSettings(): Settings {
     light: [35, 30],
     cam: [0, 0, 3],
     scale: [1, 1, 1],
+    crease: 180,
     normals: 'correct',
     normallines: false,
     probe: false,

@@ -10,7 +10,8 @@ import { SHADER_SOURCES } from './shading/sources';
 import { showsTranslucent } from './shading/variants';
 import { loadMesh, LoadError, type MeshSource } from './load/load-mesh';
 import { modelUrl } from './load/model-url';
-import type { MeshData, MeshSizes, MeshStats } from './mesh/mesh-data';
+import type { EdgeData, MeshData, MeshSizes, MeshStats } from './mesh/mesh-data';
+import { creaseJob } from './load/crease-job';
 import { MessageBox } from './ui/message-box';
 import { ProgressBox } from './ui/progress-box';
 import { HelpOverlay } from './ui/help-overlay';
@@ -35,7 +36,8 @@ export interface ViewerStats extends MeshStats {
 /**
  * The composition root: one canvas, its renderer, the settings, the pointer controls and the loader.
  * It draws on demand (a setting, a resize, input), never in a perpetual loop. Events: `change`
- * (settings), `load` (a model is shown), `error` (detail: LoadError or ShaderCompileError), `frame`.
+ * (settings), `load` (a model is shown), `mesh` (the mesh drawn changed: a crease angle's copy),
+ * `error` (detail: LoadError or ShaderCompileError), `frame`.
  */
 export class Viewer extends EventTarget {
   readonly canvas: HTMLCanvasElement;
@@ -138,9 +140,9 @@ export class Viewer extends EventTarget {
       this.message.show(e.message + ' Try a recent Chrome, Firefox or Safari, with hardware acceleration on.', 'fatal');
       return this.render(); // nothing will be drawn: release whoever waits for a frame
     }
-    if (this.meshData) {
+    if (this.shown) {
       // a model that loaded before there was a context
-      this.renderer.setMesh(this.meshData);
+      this.renderer.setMesh(this.shown);
       this.pumpUpload();
     }
     this.requestRender();
@@ -148,8 +150,53 @@ export class Viewer extends EventTarget {
 
   private suspended = false;
   private noWebGL = false;
-  /** The mesh of the last load that delivered one (kept for a renderer made after it). */
+  /** The mesh of the last load that delivered one (kept for a renderer made after it, and for another crease angle). */
   private meshData: MeshData | null = null;
+  /** That mesh as drawn: with the crease angle's normals (meshData itself at 180°). */
+  private shown: MeshData | null = null;
+
+  /** The vertices the crease angle split off (copies drawn with another normal). */
+  get creaseCopies(): number {
+    return ((this.shown?.positions.length ?? 0) - (this.meshData?.positions.length ?? 0)) / 3;
+  }
+
+  private creaseAbort: AbortController | null = null;
+  /** A large mesh's crease-angle normals on their way from a worker (ready() waits for them). */
+  private creasing: Promise<void> | null = null;
+
+  /**
+   * Shows the mesh loaded with the crease angle set: at once for a small mesh, and for a large one
+   * once a worker has computed it (the mesh as it was stays drawn meanwhile). Fires `mesh`.
+   */
+  private showCreased(): void {
+    const mesh = this.meshData;
+    if (!mesh) return;
+    this.creaseAbort?.abort();
+    const abort = (this.creaseAbort = new AbortController());
+    const job = creaseJob(mesh, this.state.crease, abort.signal);
+    if (!(job instanceof Promise)) return this.showMesh(job);
+    const tracked: Promise<void> = job.then(
+      (m) => {
+        if (!abort.signal.aborted && mesh === this.meshData) this.showMesh(m);
+      },
+      (e: unknown) => {
+        if (abort.signal.aborted) return;
+        this.message.show(`The crease angle's normals could not be computed: ${(e as Error)?.message ?? e}`, 'error');
+      },
+    ).finally(() => {
+      if (this.creasing === tracked) this.creasing = null;
+    });
+    this.creasing = tracked;
+  }
+
+  /** Draws this form of the mesh loaded (see shown). */
+  private showMesh(shown: MeshData): void {
+    if (shown === this.shown) return;
+    this.shown = shown;
+    this.renderer?.setMesh(shown);
+    this.pumpUpload();
+    this.dispatchEvent(new CustomEvent('mesh'));
+  }
 
   /** Whether a model is on the GPU (the first frame that shows one may already be on screen). */
   get showsMesh(): boolean {
@@ -185,6 +232,7 @@ export class Viewer extends EventTarget {
     const before = this.state;
     this.state = { ...this.state, ...partial };
     if (partial.model !== undefined && partial.model !== before.model) this.loadModel(partial.model);
+    if (partial.crease !== undefined && partial.crease !== before.crease) this.showCreased();
     this.placeGizmo();
     this.paintBackground();
     this.requestRender();
@@ -244,9 +292,11 @@ export class Viewer extends EventTarget {
       this.probed = null; // a point of the mesh before
       clearTimeout(timer);
       this.progress.hide();
-      this.renderer?.setMesh(mesh);
       this.bounds = { center: mesh.center, radius: mesh.radius };
-      this.pumpUpload();
+      // a small mesh creased at once, a large one drawn as it is until its creased copy comes
+      this.shown = null;
+      this.showCreased();
+      if (!this.shown) this.showMesh(mesh);
     };
     // a large file's GPU buffers are made while it downloads, from the sizes its counts announce
     const onSizes = (sizes: MeshSizes) => {
@@ -262,7 +312,11 @@ export class Viewer extends EventTarget {
         this.sealedWait = null;
         // a worker load's mesh is up already and its edges just came; any other load uploads now
         const edgesCame = early === r.mesh;
-        if (edgesCame) this.renderer?.edgesChanged();
+        if (edgesCame) {
+          // the creased copy indexes the same vertices first: the edges hold for it too
+          if (this.shown !== r.mesh) Object.assign(this.shown!, edgeData(r.mesh));
+          this.renderer?.edgesChanged();
+        }
         else onMesh(r.mesh);
         this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
         this.loadedModel = model ?? null;
@@ -304,7 +358,7 @@ export class Viewer extends EventTarget {
    * for a viewer without a context, e.g. off-screen: scroll it into view and await ready again).
    */
   async ready(): Promise<void> {
-    while (this.loading) await this.loading;
+    while (this.loading || this.creasing) await (this.loading ?? this.creasing);
     // the current state is on screen already: drawing it again would only cost time
     if (this.frame > 0 && !this.dirty && !this.renderer?.inFlight) return;
     await new Promise<void>((resolve) => {
@@ -313,7 +367,7 @@ export class Viewer extends EventTarget {
       if (this.dirty || this.renderer?.inFlight) this.schedule();
       else this.requestRender();
     });
-    if (this.loading) return this.ready();
+    if (this.loading || this.creasing) return this.ready();
   }
 
   /**
@@ -466,7 +520,7 @@ export class Viewer extends EventTarget {
 
   /** Probe mode: picks the surface point under the pointer (−1..1 over the canvas), or none off the model. */
   private probeAt(nx: number, ny: number): void {
-    const mesh = this.meshData;
+    const mesh = this.shown;
     if (!mesh) return;
     const { index, pane, x, y } = this.paneAt(nx, ny);
     const point = pickPoint(mesh, this.matrices(pane), pane.settings, this.animationTime(), x, y);
@@ -481,8 +535,8 @@ export class Viewer extends EventTarget {
 
   /** The probe's values in the pane of these it was picked in, with that pane's matrices; null without a point. */
   private probeIn<P extends Pane>(panes: P[], matrices: (p: P) => FrameMatrices): { values: ProbeValues; pane: P } | null {
-    const pane = this.probed && this.state.probe && this.meshData ? panes[this.probed.pane] : undefined;
-    const values = pane && probeValues(this.meshData!, pane.settings, matrices(pane), this.probed!.point, this.animationTime());
+    const pane = this.probed && this.state.probe && this.shown ? panes[this.probed.pane] : undefined;
+    const values = pane && probeValues(this.shown!, pane.settings, matrices(pane), this.probed!.point, this.animationTime());
     return values ? { values, pane: pane! } : null;
   }
 
@@ -710,6 +764,7 @@ export class Viewer extends EventTarget {
     this.resize.disconnect();
     this.controls?.dispose();
     this.abort?.abort();
+    this.creaseAbort?.abort();
     this.canvas.removeEventListener('keydown', this.onKey);
     this.canvas.removeEventListener('webglcontextlost', this.onLost);
     this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
@@ -719,4 +774,9 @@ export class Viewer extends EventTarget {
     for (const w of this.idleWaiters.splice(0)) w();
     this.root.remove();
   }
+}
+
+/** A mesh's polygon edges (see EdgeData). */
+function edgeData(m: MeshData): EdgeData {
+  return { edges: m.edges, boundaryEdges: m.boundaryEdges, sealed: m.sealed, flippedEdges: m.flippedEdges };
 }

@@ -182,7 +182,7 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
         return helper!.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
       }
       if ('edges' in r || 'sealed' in r) return onEdges(r);
-      if (!r.ok) return; // (failures go to `failed`)
+      if ('creased' in r || !r.ok) return; // (failures go to `failed`; crease replies go to crease-job.ts)
       mesh = { name, mesh: r.mesh, warnings: r.warnings, bytes: r.bytes, loadMs: performance.now() - t0, worker: true };
       // edges that came first are in the mesh before it is drawn (which is then culled at once, where it is closed)
       if (edges !== null && typeof edges !== 'string') addEdges(mesh.mesh, edges);

@@ -8,6 +8,7 @@ import { fetchBytes, readBody, type OnProgress } from './fetch-bytes';
 import { reserveForFile } from './reserve-mesh';
 import { releaseReserved, type Prefault } from '../mem/zeroed';
 import { unpack } from './unpack';
+import { creaseArrays } from '../mesh/crease';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
 /**
@@ -36,6 +37,11 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
     } catch (e) {
       return fail(String((e as Error)?.message ?? e));
     }
+  }
+  if ('crease' in req) {
+    const creased = creaseArrays(req.crease, req.degrees);
+    const moved = [creased.positions, creased.normals, creased.packedNormals, creased.indices, creased.fileColors].map((a) => a?.buffer);
+    return post({ creased }, moved.filter((b): b is ArrayBuffer => b instanceof ArrayBuffer));
   }
   if ('bytes' in req) return parse(req.bytes);
   let bytes: ArrayBuffer;

@@ -1,11 +1,13 @@
 import type { EdgeData, FaceLists, MeshData, MeshSizes } from '../mesh/mesh-data';
+import type { CreaseInput, CreaseOutput } from '../mesh/crease';
 
 /**
  * What the mesh worker is sent: the bytes (moved, not copied), a dropped File, or the URL of a large
  * download, which the worker fetches itself: a browser copies a response into the page on the
- * thread that reads it, and for tens of megabytes that alone is a long task.
+ * thread that reads it, and for tens of megabytes that alone is a long task. Or a mesh shown
+ * already, for its crease-angle normals (`crease`, see crease-job.ts).
  */
-export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string } | { edgesOf: FaceLists };
+export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string } | { edgesOf: FaceLists } | { crease: CreaseInput; degrees: number };
 
 /**
  * What the mesh worker sends back: download progress, then the mesh (enough to draw; its edges
@@ -23,6 +25,7 @@ export type WorkerReply =
   | { ok: true; mesh: MeshData; warnings: string[]; bytes: number; parseMs: number; prepareMs: number }
   | { sealed: boolean }
   | { edges: EdgeData; edgesMs: number }
+  | { creased: CreaseOutput }
   | { ok: false; line: number; column: number; detail: string; message: string };
 
 /** The buffers of face lists, to move them. */

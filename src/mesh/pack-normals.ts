@@ -24,3 +24,15 @@ export function packAndQuantizeNormals(n: Float32Array): Int32Array {
   }
   return out;
 }
+
+/** One unit normal's 10:10:10:2 word (the loop above, for one: that loop runs on every load, kept free of calls). */
+export function packNormal(x: number, y: number, z: number): number {
+  return (snorm(x) & 1023) | ((snorm(y) & 1023) << 10) | ((snorm(z) & 1023) << 20);
+}
+
+/** What the GPU decodes a 10:10:10:2 word to, written at `out[at..at+2]`. */
+export function unpackNormal(word: number, out: Float32Array, at: number): void {
+  out[at] = ((word << 22) >> 22) / S;
+  out[at + 1] = ((word << 12) >> 22) / S;
+  out[at + 2] = ((word << 2) >> 22) / S;
+}

@@ -22,6 +22,7 @@ const GROUPS: [string, Control[]][] = [
   ['Shading', [
     { key: 'shading', label: 'Shading', type: 'select', options: [
       ['gouraud', 'Gouraud (per vertex)'], ['phong', 'Phong (per fragment)'], ['flat', 'flat (flat qualifier)'], ['facet', 'facet (face normal)'], ['unlit', 'unlit (no lighting)']] },
+    { key: 'crease', label: 'Crease angle', type: 'range', min: 0, max: 180, step: 1 },
     { key: 'specular', label: 'Specular', type: 'select', options: [['phong', 'Phong: max(r·e,0)^s'], ['blinn', 'Blinn-Phong: max(n·h,0)^s']] },
     { key: 'toon', label: 'Toon levels', type: 'select', options: [['0', 'off'], ...[2, 3, 4, 5, 6, 7, 8].map((n): [string, string] => [String(n), String(n)])] },
     { key: 'term', label: 'Terms', type: 'select', options: [
@@ -104,6 +105,12 @@ function alphaNote(s: ViewerStats, v: Settings): string {
   return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}${how})`;
 }
 
+/** What the crease angle did: the vertices it split, or that the file's own normals are kept. */
+function creaseNote(s: ViewerStats, crease: number, copies: number): string {
+  if (s.normalsFromFile) return `crease angle ${crease}°: not used, the file gives its own normals`;
+  return `crease angle ${crease}°: ${copies === 0 ? 'no vertex split (no sharper edge)' : `${copies.toLocaleString('en')} vertex cop${copies === 1 ? 'y' : 'ies'} at creases`}`;
+}
+
 /** Plain HTML form controls, one per setting, grouped; every control writes the viewer's settings. */
 export class Panel {
   readonly el: HTMLElement;
@@ -173,6 +180,7 @@ export class Panel {
     }
     viewer.addEventListener('change', () => this.refresh());
     viewer.addEventListener('load', () => this.refresh());
+    viewer.addEventListener('mesh', () => this.refresh());
     this.refresh();
   }
 
@@ -335,6 +343,7 @@ export class Panel {
       `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s, v),
       `${sizeText(s.bytes)} loaded in ${durationText(s.loadMs)}; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
+    if (v.crease < 180) lines.push(creaseNote(s, v.crease, this.viewer.creaseCopies));
     const text = lines.join('\n');
     if (s === this.statsShown && text === this.statsText) return;
     this.statsShown = s;

@@ -1,9 +1,10 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { BASE, bundledMesh, grab, loadText, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
+import { BASE, bundledMesh, grab, interceptWorkers, loadText, materialOf, openApp, pixel, samples, setup, worst, type Grab, type Sample } from './helpers';
+import { latticeCubeOff, prismCreased, prismOff } from '../reference/crease-shapes';
 import { meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import {
-  corners, cross, dot, faceNormal, gouraudShadingAt, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
+  corners, cross, dot, faceNormal, gouraudShadingAt, RayCaster, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
   toByte, twoSided, type V3,
 } from '../reference/cpu-phong';
 import { parseOff } from '../../src/off/parse-off';
@@ -890,4 +891,64 @@ test('antialiasing: the inside of each face is unchanged, and a silhouette pixel
   await set(page, { aa: false });
   const again = await grab(page);
   expect(Buffer.from(again.data).equals(Buffer.from(plain.data))).toBe(true);
+});
+
+test('crease angle: a 16-sided prism at 40° has flat caps and a smooth side; Phong and Gouraud match the CPU over the prism built by hand', async ({ page }) => {
+  await openApp(page, `model=cube&${BASE}&cam=20,30,3.4&crease=40`);
+  await loadText(page, prismOff(16), 'prism.off');
+  // the reference: the side's vertices with radial normals, each cap with vertices of its own (±y)
+  const hand = prismCreased(16);
+  const cpu = async () => {
+    const g = await grab(page);
+    const scene = { ...hand, ...g.m, width: g.width, height: g.height };
+    const rc = new RayCaster(scene);
+    return { g, scene, rc, mat: materialOf(g.settings), list: samples(rc, g, 4) };
+  };
+  for (const shading of ['phong', 'gouraud'] as const) {
+    await set(page, { shading });
+    const { g, scene, rc, mat, list } = await cpu();
+    const cap = list.filter((s) => faceNormal(rc, scene, s.hit)[1] > 0.5).length;
+    expect(cap, 'samples on the top cap').toBeGreaterThan(200);
+    expect(list.length - cap, 'samples on the side').toBeGreaterThan(1000);
+    const shade = shading === 'phong' ? (s: Sample) => phongShadingAt(rc, scene, mat, s.hit) : (s: Sample) => gouraudShadingAt(rc, scene, mat, s.hit);
+    const w = worst(g, list, shade);
+    expect(w.max, `${shading} ${w.at}`).toBeLessThanOrEqual(3);
+  }
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  await expect(page.locator('.sl-stats')).toContainText('crease angle 40°: 32 vertex copies at creases');
+  // smooth everywhere (180°, the lab's normals): the rim's normals lean halfway to the cap, far from the reference
+  await set(page, { crease: 180, shading: 'phong' });
+  const { g, scene, rc, mat, list } = await cpu();
+  expect(worst(g, list, (s) => phongShadingAt(rc, scene, mat, s.hit)).max).toBeGreaterThan(40);
+  await expect(page.locator('.sl-stats')).not.toContainText('crease');
+});
+
+test('crease angle on a large mesh (67,500 triangles): computed by a worker while the mesh stays drawn, then its faces flat, as the CPU lights the cube', async ({ page }) => {
+  await interceptWorkers(page);
+  await openApp(page, `model=cube&${BASE}&cam=35,25,4&ks=0.4`);
+  await loadText(page, latticeCubeOff(75), 'lattice-cube.off');
+  const cube = bundledMesh('cube'); // the same surface in 12 triangles: lit by its face normals, what 30° should give
+  const check = async () => {
+    const g = await grab(page);
+    const { scene, rc, mat } = setup(g, cube);
+    const list = samples(rc, g, 4);
+    expect(list.length).toBeGreaterThan(1500);
+    return worst(g, list, (s) => phong(mat, faceNormal(rc, scene, s.hit), scene.lightDir, s.hit.worldPos, scene.cameraPos));
+  };
+  // smooth: the normals lean along the cube's edges
+  expect((await check()).max).toBeGreaterThan(20);
+  const before = await page.evaluate(() => (window as any).workersMade);
+  // the worker's normals held back: the page goes on drawing the mesh as it was
+  await page.evaluate(() => {
+    const w = window as any;
+    w.onWorkerReply = (data: object, deliver: () => void) => ('creased' in data ? (w.held = deliver) : deliver());
+  });
+  await set(page, { crease: 30 });
+  await page.waitForFunction(() => (window as any).held);
+  expect(await page.evaluate(() => (window as any).workersMade)).toBe(before + 1);
+  expect((await check()).max).toBeGreaterThan(20);
+  await page.evaluate(() => (window as any).held());
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  const w = await check();
+  expect(w.max, w.at).toBeLessThanOrEqual(3);
 });

@@ -16,7 +16,7 @@ describe('settings ↔ hash', () => {
       la: [1, 0, 0], ld: [0, 1, 0], ls: [0, 0, 1], shininess: 77, cull: true, light: [-20, 45],
       cam: [30, -10, 4.5], scale: [2, 1, 0.5], normals: 'naive', normallines: true, probe: true, colors: 'noise', alpha: true, bg: [1, 1, 1],
       specular: 'blinn', toon: 5, headlight: true, twoside: true, term: 'diffuse', anim: true, time: 2.5, speed: 1.5, amp: 0.1, debug: 'view',
-      wire: 'only', wirewidth: 3, wirecolor: [1, 0, 1], backedges: false, layout: 'terms', panes: ['facet', 'toon'], aa: true,
+      wire: 'only', wirewidth: 3, wirecolor: [1, 0, 1], backedges: false, layout: 'terms', panes: ['facet', 'toon'], aa: true, crease: 35,
     };
     // every key differs from its default, so every key is written and read back
     for (const k of Object.keys(s) as (keyof Settings)[]) expect(JSON.stringify(s[k]), k).not.toBe(JSON.stringify(defaultSettings()[k]));
