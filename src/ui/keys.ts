@@ -20,6 +20,7 @@ export const SHORTCUTS: Shortcut[] = [
   { keys: ['h'], label: 'headlight on/off', apply: (s) => ({ headlight: !s.headlight }) },
   { keys: ['t'], label: 'two-sided lighting on/off', apply: (s) => ({ twoside: !s.twoside }) },
   { keys: ['p'], label: 'probe on/off: click or drag on the model for the formula\'s numbers at a point', apply: (s) => ({ probe: !s.probe }) },
+  { keys: ['c'], label: 'crease angle 30° / off (180°): sharp edges shade sharp', apply: (s) => ({ crease: s.crease < 180 ? 180 : 30 }) },
   { keys: ['n'], label: 'vertex normals as lines on/off', apply: (s) => ({ normallines: !s.normallines }) },
   { keys: ['a'], label: 'transparency (the file\'s alpha) on/off', apply: (s) => ({ alpha: !s.alpha }) },
   { keys: ['r'], label: 'reset camera and light', apply: () => ({ cam: defaultSettings().cam, light: defaultSettings().light }) },
