@@ -55,7 +55,8 @@ export class MeshBuffers {
   private readonly buffers: WebGLBuffer[] = [];
   private readonly fileColors: WebGLBuffer | null;
   private noise: WebGLBuffer | null = null;
-  private readonly mesh: MeshData;
+  private mesh: MeshData;
+  private readonly normals: WebGLBuffer;
   /** Bytes uploaded for the surface (positions, normals, colours, indices), for the memory figure. */
   bytes = 0;
   /** How many of its buffers were made before the mesh came (ReservedBuffers). */
@@ -69,7 +70,7 @@ export class MeshBuffers {
     gl.bindVertexArray(this.vao);
     this.attribute(POSITION_LOCATION, mesh.positions, 3, gl.FLOAT, false);
     // 4 bytes a normal instead of 12: the surface fits in 20 bytes a triangle
-    this.attribute(NORMAL_LOCATION, mesh.packedNormals, 4, gl.INT_2_10_10_10_REV, true);
+    this.normals = this.attribute(NORMAL_LOCATION, mesh.packedNormals, 4, gl.INT_2_10_10_10_REV, true);
     this.fileColors = mesh.fileColors ? this.buffer(gl.ARRAY_BUFFER, mesh.fileColors) : null;
     this.mesh = mesh; // the noise colours are made and uploaded on first use: most views never show them
     this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.indices); // stays bound to the VAO
@@ -120,11 +121,29 @@ export class MeshBuffers {
     return this.queue.length === 0;
   }
 
-  private attribute(loc: number, data: ArrayBufferView, size: number, type: number, normalized: boolean): void {
+  private attribute(loc: number, data: ArrayBufferView, size: number, type: number, normalized: boolean): WebGLBuffer {
     const gl = this.gl;
-    this.buffer(gl.ARRAY_BUFFER, data);
+    const b = this.buffer(gl.ARRAY_BUFFER, data);
     gl.enableVertexAttribArray(loc);
     gl.vertexAttribPointer(loc, size, type, normalized, 0, 0);
+    return b;
+  }
+
+  /**
+   * Whether `mesh` differs from the one uploaded in its normals alone (the same vertex, colour and
+   * index arrays: a crease angle that split no vertex, or back to 180°), which replaceNormals sends.
+   */
+  sameButNormals(mesh: MeshData): boolean {
+    const m = this.mesh;
+    return this.queue.length === 0 && mesh.positions === m.positions && mesh.indices === m.indices && mesh.fileColors === m.fileColors && mesh.packedNormals.length === m.packedNormals.length;
+  }
+
+  /** Writes the normals of such a mesh over the ones on the GPU, in one go (4 bytes a vertex: 4 MB at a million). */
+  replaceNormals(mesh: MeshData): void {
+    const gl = this.gl;
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.normals);
+    gl.bufferSubData(gl.ARRAY_BUFFER, 0, mesh.packedNormals);
+    this.mesh = mesh;
   }
 
   /** Binds the VAO with attribute 2 fed by the chosen colour source (white when there is none). */

@@ -102,9 +102,18 @@ export class Renderer {
   /**
    * Starts uploading a mesh: its buffers are allocated now and filled by uploadStep() in slices,
    * while the old mesh (if any) is still the one drawn; the old one is released once the new one
-   * is on the GPU.
+   * is on the GPU. A mesh that differs from the one drawn in its normals alone has those written
+   * over at once (see MeshBuffers.sameButNormals).
    */
   setMesh(mesh: MeshData): void {
+    if (!this.pending && this.buffers?.sameButNormals(mesh)) {
+      // another crease angle's normals for the same vertices: no new buffers, no upload of the rest
+      this.buffers.replaceNormals(mesh);
+      this.mesh = mesh;
+      this.disposeWire(); // (the normal lines and the waved edges read the normals)
+      this.uploads++;
+      return;
+    }
     this.pending?.buffers.dispose();
     this.pending = { buffers: new MeshBuffers(this.gl, mesh, this.reserved), mesh };
     this.dropReservedBuffers();

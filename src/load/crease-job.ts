@@ -20,16 +20,28 @@ export function creaseJob(mesh: MeshData, degrees: number, signal: AbortSignal):
   if (!creases(mesh, degrees)) return mesh;
   const start = typeof Worker !== 'undefined' ? startWorker : null;
   if (!start || mesh.indices.length / 3 < WORKER_TRIANGLES) return creaseMesh(mesh, degrees);
+  return inWorker(start, mesh, degrees, signal);
+}
+
+/** Bytes copied per task (fresh memory: a few milliseconds a megabyte to write). */
+const COPY_SLICE = 4 << 20;
+
+async function inWorker(start: () => Worker, mesh: MeshData, degrees: number, signal: AbortSignal): Promise<MeshData> {
+  // copies, made a slice per task and then moved: the page draws from the arrays meanwhile, and
+  // postMessage would copy all of them in one task (for a million quads, 36 MB: 0.3 s)
+  const { positions, indices, packedNormals, fileColors } = mesh;
+  const crease = { positions: await copy(positions, signal), indices: await copy(indices, signal), packedNormals: await copy(packedNormals, signal), fileColors: fileColors && (await copy(fileColors, signal)) };
+  const worker = start();
   return new Promise<MeshData>((resolve, reject) => {
-    const worker = start();
     const done = () => {
       worker.terminate();
       signal.removeEventListener('abort', stop);
     };
     const stop = () => {
       done();
-      reject(new DOMException('crease angle superseded', 'AbortError'));
+      reject(aborted());
     };
+    if (signal.aborted) return stop();
     signal.addEventListener('abort', stop);
     worker.onmessage = (ev: MessageEvent<WorkerReply>) => {
       const r = ev.data;
@@ -41,9 +53,21 @@ export function creaseJob(mesh: MeshData, degrees: number, signal: AbortSignal):
       done();
       reject(new Error(ev.message || 'the crease worker failed'));
     };
-    // copied, not moved: the page draws from these meanwhile
-    const { positions, indices, packedNormals, fileColors } = mesh;
-    const req: WorkerRequest = { crease: { positions, indices, packedNormals, fileColors }, degrees };
-    worker.postMessage(req);
+    const req: WorkerRequest = { crease, degrees };
+    worker.postMessage(req, [crease.positions.buffer, crease.indices.buffer, crease.packedNormals.buffer, ...(crease.fileColors ? [crease.fileColors.buffer] : [])] as ArrayBuffer[]);
   });
+}
+
+const aborted = () => new DOMException('crease angle superseded', 'AbortError');
+
+/** A copy of a typed array, written a slice per task. */
+async function copy<T extends Float32Array | Uint32Array | Int32Array | Uint8Array>(a: T, signal: AbortSignal): Promise<T> {
+  const out = new (a.constructor as new (n: number) => T)(a.length);
+  const step = COPY_SLICE / a.BYTES_PER_ELEMENT;
+  for (let i = 0; i < a.length; i += step) {
+    out.set(a.subarray(i, i + step), i);
+    await new Promise((r) => setTimeout(r, 0));
+    if (signal.aborted) throw aborted();
+  }
+  return out;
 }

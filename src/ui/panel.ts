@@ -108,7 +108,9 @@ function alphaNote(s: ViewerStats, v: Settings): string {
 /** What the crease angle did: the vertices it split, or that the file's own normals are kept. */
 function creaseNote(s: ViewerStats, crease: number, copies: number): string {
   if (s.normalsFromFile) return `crease angle ${crease}°: not used, the file gives its own normals`;
-  return `crease angle ${crease}°: ${copies === 0 ? 'no vertex split (no sharper edge)' : `${copies.toLocaleString('en')} vertex cop${copies === 1 ? 'y' : 'ies'} at creases`}`;
+  if (copies > 0) return `crease angle ${crease}°: ${copies.toLocaleString('en')} vertex cop${copies === 1 ? 'y' : 'ies'} at creases`;
+  // face colours give every corner a vertex of its own already
+  return `crease angle ${crease}°: no vertex split (${s.colors === 'face' ? 'each face has vertices of its own, for its colour' : 'no edge is sharper'})`;
 }
 
 /** Plain HTML form controls, one per setting, grouped; every control writes the viewer's settings. */

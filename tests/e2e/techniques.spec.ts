@@ -952,3 +952,40 @@ test('crease angle on a large mesh (67,500 triangles): computed by a worker whil
   const w = await check();
   expect(w.max, w.at).toBeLessThanOrEqual(3);
 });
+
+test('a crease angle that splits no vertex writes the normals alone over the ones on the GPU: two faces over vertices of their own, folded 20°, shade as one surface at 30°', async ({ page }) => {
+  // the two triangles share an edge by position only; at 30° its points are welded for the sum
+  const s = Math.sin((20 * Math.PI) / 180), k = Math.cos((20 * Math.PI) / 180);
+  const text = `OFF\n6 2 0\n0 0 0\n0 1 0\n-1 0 0\n0 0 0\n${k} 0 ${s}\n0 1 0\n3 2 0 1\n3 3 4 5\n`;
+  await openApp(page, `model=cube&${BASE}&cam=0,0,2.2&light=-20,20`);
+  await loadText(page, text, 'fold.off');
+  // by hand: the shared edge's points get the normal halfway between the faces (each face's angle
+  // there is the same: 90° at the bottom, 45° at the top), the outer ones their own face's
+  const half = normalize([-s, 0, 1 + k]);
+  // (positions around the middle of their box, as the page holds them)
+  const middle = [(k - 1) / 2, 0.5, s / 2];
+  const hand = (welded: boolean) => ({
+    positions: [0, 0, 0, 0, 1, 0, -1, 0, 0, 0, 0, 0, k, 0, s, 0, 1, 0].map((x, i) => x - middle[i % 3]),
+    normals: [...(welded ? [...half, ...half] : [0, 0, 1, 0, 0, 1]), 0, 0, 1, ...(welded ? half : [-s, 0, k]), -s, 0, k, ...(welded ? half : [-s, 0, k])],
+    indices: [2, 0, 1, 3, 4, 5],
+  });
+  const against = async (welded: boolean) => {
+    const g = await grab(page);
+    const scene = { ...hand(welded), ...g.m, width: g.width, height: g.height };
+    const rc = new RayCaster(scene);
+    const list = samples(rc, g, 4);
+    expect(list.length).toBeGreaterThan(1000);
+    return worst(g, list, (x) => phongShadingAt(rc, scene, materialOf(g.settings), x.hit));
+  };
+  const smooth = await against(false);
+  expect(smooth.max, smooth.at).toBeLessThanOrEqual(3);
+  expect((await against(true)).max).toBeGreaterThan(6);
+  await page.evaluate(() => ((window as any).before = (window as any).shadingLab.viewer.renderer.buffers));
+  await set(page, { crease: 30 });
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  const w = await against(true);
+  expect(w.max, w.at).toBeLessThanOrEqual(3);
+  // the same GPU buffers, their normals written over (no vertex was split)
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.renderer.buffers === (window as any).before)).toBe(true);
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.creaseCopies)).toBe(0);
+});
