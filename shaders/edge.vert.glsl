@@ -6,7 +6,7 @@
 
 uniform highp usampler2D uEdges;    // RG32UI: the two vertex indices of edge e at texel e
 uniform highp sampler2D uPositions; // RGB32F: model-space position of vertex i at texel i
-uniform highp sampler2D uNormals;   // RGB32F: its normal (ANIMATE: the wave moves it along it)
+uniform highp sampler2D uNormals;   // RGB32F: the direction the wave moves it (ANIMATE: its normal, or its point's smooth one where a crease angle split it)
 uniform mat4 uModelViewProj;
 uniform vec2 uViewport; // device pixels
 uniform float uWidth;   // device pixels

@@ -7,9 +7,11 @@
 // from gl_VertexID, as the edges are.
 
 uniform highp sampler2D uPositions; // RGB32F: model-space position of vertex i at texel i
-uniform highp sampler2D uNormals;   // RGB32F: its unit normal
+uniform highp sampler2D uNormals;   // RGB32F: its unit normal (FACES: the direction the wave moves it, see uWaveNormals)
 #if FACES
 uniform highp usampler2D uTriangles; // RGB32UI: the three vertex indices of triangle t at texel t
+#elif ANIMATE
+uniform highp sampler2D uWaveNormals; // RGB32F: the direction the wave moves vertex i (its normal, or where a crease angle split it, its point's smooth one)
 #endif
 uniform mat4 uModel;
 uniform mat4 uViewProj;
@@ -29,8 +31,10 @@ uniform vec3 uWave;
 // vertex i in world space, where the surface draws it
 vec3 worldVertex(int i) {
   vec3 position = texelFetch(uPositions, dataTexel(i), 0).xyz;
-#if ANIMATE
+#if ANIMATE && FACES
   position = waved(position, texelFetch(uNormals, dataTexel(i), 0).xyz);
+#elif ANIMATE
+  position = waved(position, texelFetch(uWaveNormals, dataTexel(i), 0).xyz);
 #endif
   return (uModel * vec4(position, 1.0)).xyz;
 }

@@ -51,7 +51,7 @@ void main() {
 #endif
   vec3 position = aPosition;
 #if ANIMATE
-  position = waved(position, aNormal);
+  position = waved(position, aWave);
 #endif
 #if VERTEX_LIGHTING || NEEDS_WORLD_POS
   vec4 world = uModel * vec4(position, 1.0); // (only where it is used: e per vertex, the facet's derivatives)

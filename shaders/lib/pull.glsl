@@ -10,6 +10,10 @@ layout(location = 3) in uint aCorner;   // vertex index | k << 27 | side flags <
 uniform highp sampler2D uPullPositions; // RGB32F
 uniform highp sampler2D uPullNormals;   // RGB32F
 uniform lowp sampler2D uPullColors;     // RGBA8 (1 white texel when there is no colour source)
+#if ANIMATE
+uniform highp sampler2D uPullWave;      // RGB32F: the wave's direction (lib/attributes.glsl's aWave)
+vec3 aWave;
+#endif
 
 vec3 aPosition;
 vec3 aNormal;
@@ -20,6 +24,9 @@ uint pullVertex(out vec3 bary) {
   ivec2 at = dataTexel(int(aCorner & 0x7ffffffu));
   aPosition = texelFetch(uPullPositions, at, 0).xyz;
   aNormal = texelFetch(uPullNormals, at, 0).xyz;
+#if ANIMATE
+  aWave = texelFetch(uPullWave, at, 0).xyz;
+#endif
 #if VERTEX_COLOR
   ivec2 cs = textureSize(uPullColors, 0);
   aColor = texelFetch(uPullColors, cs.x * cs.y == 1 ? ivec2(0) : at, 0);

@@ -31,15 +31,16 @@ export class FetchBuffers {
     return this.textures.length > 2;
   }
 
-  /** The vertex normals as lines: positions on unit 0, normals on unit 1 (shaders/normals.vert.glsl). */
-  static normalLines(gl: WebGL2RenderingContext, positions: Float32Array, normals: Float32Array): FetchBuffers {
-    return new FetchBuffers(gl, positions.length / 3, [
-      dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
-      dataTexture(gl, normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
-    ]);
+  /**
+   * The vertex normals as lines: positions on unit 0, normals on unit 1, and on unit 2 the
+   * directions the wave moves the vertices, where they are not the normals (shaders/normals.vert.glsl).
+   */
+  static normalLines(gl: WebGL2RenderingContext, positions: Float32Array, normals: Float32Array, wave?: Float32Array): FetchBuffers {
+    const n = dataTexture(gl, normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
+    return new FetchBuffers(gl, positions.length / 3, [dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT), n, wave ? dataTexture(gl, wave, 3, gl.RGB32F, gl.RGB, gl.FLOAT) : n]);
   }
 
-  /** The faces' normals as lines: positions on unit 0, normals on unit 1, each triangle's three vertex indices on unit 2. */
+  /** The faces' normals as lines: positions on unit 0, the directions the wave moves the vertices on unit 1, each triangle's three vertex indices on unit 2. */
   static faceNormalLines(gl: WebGL2RenderingContext, positions: Float32Array, normals: Float32Array, indices: Uint32Array): FetchBuffers {
     return new FetchBuffers(gl, indices.length / 3, [
       dataTexture(gl, positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT),
@@ -62,7 +63,7 @@ export class FetchBuffers {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
-    for (const t of this.textures) this.gl.deleteTexture(t);
+    for (const t of new Set(this.textures)) this.gl.deleteTexture(t);
     this.gl.deleteVertexArray(this.vao);
   }
 }

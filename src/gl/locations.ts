@@ -6,3 +6,5 @@ export const POSITION_LOCATION = 0;
 export const NORMAL_LOCATION = 1;
 export const COLOR_LOCATION = 2;
 export const CORNER_LOCATION = 3;
+/** The direction the animation's wave moves a vertex (its normal but where a crease angle split it). */
+export const WAVE_LOCATION = 4;

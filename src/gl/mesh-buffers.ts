@@ -1,6 +1,6 @@
 import { greyToRgba, meshNoise, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import type { ColorSource } from '../settings';
-import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION } from './locations';
+import { COLOR_LOCATION, NORMAL_LOCATION, POSITION_LOCATION, WAVE_LOCATION } from './locations';
 
 /** A new buffer of `bytes` zeros (the GPU side clears it), left bound to `target`. */
 function emptyBuffer(gl: WebGL2RenderingContext, target: number, bytes: number): WebGLBuffer {
@@ -71,6 +71,12 @@ export class MeshBuffers {
     this.attribute(POSITION_LOCATION, mesh.positions, 3, gl.FLOAT, false);
     // 4 bytes a normal instead of 12: the surface fits in 20 bytes a triangle
     this.normals = this.attribute(NORMAL_LOCATION, mesh.packedNormals, 4, gl.INT_2_10_10_10_REV, true);
+    // the wave's directions: a buffer of their own where a crease angle split vertices, else the normals'
+    if (mesh.packedWaveNormals) this.attribute(WAVE_LOCATION, mesh.packedWaveNormals, 4, gl.INT_2_10_10_10_REV, true);
+    else {
+      gl.enableVertexAttribArray(WAVE_LOCATION);
+      gl.vertexAttribPointer(WAVE_LOCATION, 4, gl.INT_2_10_10_10_REV, true, 0, 0); // (the normals' buffer is bound)
+    }
     this.fileColors = mesh.fileColors ? this.buffer(gl.ARRAY_BUFFER, mesh.fileColors) : null;
     this.mesh = mesh; // the noise colours are made and uploaded on first use: most views never show them
     this.buffer(gl.ELEMENT_ARRAY_BUFFER, mesh.indices); // stays bound to the VAO
@@ -135,7 +141,8 @@ export class MeshBuffers {
    */
   sameButNormals(mesh: MeshData): boolean {
     const m = this.mesh;
-    return this.queue.length === 0 && mesh.positions === m.positions && mesh.indices === m.indices && mesh.fileColors === m.fileColors && mesh.packedNormals.length === m.packedNormals.length;
+    const same = mesh.positions === m.positions && mesh.indices === m.indices && mesh.fileColors === m.fileColors && mesh.packedNormals.length === m.packedNormals.length;
+    return same && this.queue.length === 0 && !mesh.packedWaveNormals && !m.packedWaveNormals;
   }
 
   /** Writes the normals of such a mesh over the ones on the GPU, in one go (4 bytes a vertex: 4 MB at a million). */

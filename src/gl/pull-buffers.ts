@@ -3,7 +3,7 @@ import { dataTexture } from './data-texture';
 import { CORNER_LOCATION } from './locations';
 
 /** Texture units of the wireframe-in-the-surface pass (shaders/lib/pull.glsl). */
-export const PULL_UNITS = { positions: 3, normals: 4, colors: 5 } as const;
+export const PULL_UNITS = { positions: 3, normals: 4, colors: 5, wave: 6 } as const;
 
 /** Vertex indices below this fit the corner word beside the other 5 bits (2^27: 134 million). */
 export const MAX_PULL_VERTICES = 1 << 27;
@@ -50,6 +50,9 @@ export class PullBuffers {
     gl.bindVertexArray(null);
     this.add(PULL_UNITS.positions, mesh.positions, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
     this.add(PULL_UNITS.normals, mesh.normals, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
+    // the wave's directions: the normals themselves, unless a crease angle split vertices
+    if (mesh.waveNormals) this.add(PULL_UNITS.wave, mesh.waveNormals, 3, gl.RGB32F, gl.RGB, gl.FLOAT);
+    else this.units.set(PULL_UNITS.wave, this.units.get(PULL_UNITS.normals)!);
     // no colour source: one white texel for every vertex (the shader reads index 0 modulo 1)
     this.white = dataTexture(gl, new Uint8Array([255, 255, 255, 255]), 4, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE);
     this.textures.push(this.white);

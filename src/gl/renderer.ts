@@ -537,8 +537,8 @@ export class Renderer {
     const mesh = this.mesh!;
     const defines = normalLineDefines(s, mesh.indices.length > 0);
     const lines = defines.FACES
-      ? (this.faceNormalLines ??= FetchBuffers.faceNormalLines(gl, mesh.positions, mesh.normals, mesh.indices))
-      : (this.normalLines ??= FetchBuffers.normalLines(gl, mesh.positions, mesh.normals));
+      ? (this.faceNormalLines ??= FetchBuffers.faceNormalLines(gl, mesh.positions, mesh.waveNormals ?? mesh.normals, mesh.indices))
+      : (this.normalLines ??= FetchBuffers.normalLines(gl, mesh.positions, mesh.normals, mesh.waveNormals));
     const p = this.cache.get(NORMALS_VERT, 'edge.frag.glsl', defines);
     gl.useProgram(p.program);
     p.drawn = true;
@@ -554,6 +554,7 @@ export class Renderer {
     gl.uniform1i(p.uniform('uPositions'), 0);
     gl.uniform1i(p.uniform('uNormals'), 1);
     gl.uniform1i(p.uniform('uTriangles'), 2);
+    gl.uniform1i(p.uniform('uWaveNormals'), 2);
     lines.bind();
     gl.disable(gl.CULL_FACE);
     gl.drawArrays(gl.TRIANGLES, 0, 6 * lines.count);
@@ -728,7 +729,7 @@ export class Renderer {
     let edges = which === 'all' ? this.edges : this.boundary;
     if (!edges || (s.anim && !edges.waves)) {
       edges?.dispose();
-      edges = FetchBuffers.edges(gl, mesh.positions, which === 'all' ? mesh.edges : mesh.boundaryEdges, s.anim ? mesh.normals : undefined);
+      edges = FetchBuffers.edges(gl, mesh.positions, which === 'all' ? mesh.edges : mesh.boundaryEdges, s.anim ? (mesh.waveNormals ?? mesh.normals) : undefined);
       if (which === 'all') this.edges = edges;
       else this.boundary = edges;
     }

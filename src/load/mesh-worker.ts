@@ -39,9 +39,9 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
     }
   }
   if ('crease' in req) {
-    const creased = creaseArrays(req.crease, req.degrees);
-    const moved = [creased.positions, creased.normals, creased.packedNormals, creased.indices, creased.fileColors].map((a) => a?.buffer);
-    return post({ creased }, moved.filter((b): b is ArrayBuffer => b instanceof ArrayBuffer));
+    const c = creaseArrays(req.crease, req.degrees);
+    const moved = [c.positions, c.normals, c.packedNormals, c.indices, c.fileColors, c.waveNormals, c.packedWaveNormals].map((a) => a?.buffer);
+    return post({ creased: c }, moved.filter((b): b is ArrayBuffer => b instanceof ArrayBuffer));
   }
   if ('bytes' in req) return parse(req.bytes);
   let bytes: ArrayBuffer;

@@ -35,7 +35,7 @@ export function creases(mesh: MeshData, degrees: number): boolean {
 export type CreaseInput = Pick<MeshData, 'positions' | 'indices' | 'packedNormals' | 'fileColors'>;
 
 /** The arrays creaseArrays makes: positions, colours and indices only where vertices were split. */
-export type CreaseOutput = Pick<MeshData, 'normals' | 'packedNormals'> & Partial<Pick<MeshData, 'positions' | 'indices' | 'fileColors'>>;
+export type CreaseOutput = Pick<MeshData, 'normals' | 'packedNormals'> & Partial<Pick<MeshData, 'positions' | 'indices' | 'fileColors' | 'waveNormals' | 'packedWaveNormals'>>;
 
 /** The mesh with the arrays creaseArrays made from it (its edges, bounds and stats shared). */
 export function withCreases(mesh: MeshData, out: CreaseOutput): MeshData {
@@ -78,14 +78,21 @@ export function creaseArrays(mesh: CreaseInput, degrees: number): CreaseOutput {
   // a point at a time: its corners' face directions and angles gathered side by side, so that the
   // sums (every corner there against every other) read memory already at hand
   let near = new Float64Array(4 * 32);
+  // and each point's normal over all its faces: what the animation's wave moves it along, so that
+  // the copies of a point split at a crease move together (see waveNormals)
+  const smooth = new Int32Array(nv);
   for (let g = 0; g < nv; g++) {
     const s0 = start[g], k = start[g + 1] - s0;
     if (k === 0) continue;
     if (k * 4 > near.length) near = new Float64Array(k * 8);
+    let ax = 0, ay = 0, az = 0;
     for (let j = 0; j < k; j++) {
       const d = around[s0 + j], u = ((d / 3) | 0) * 3;
       near[j * 4] = unit[u]; near[j * 4 + 1] = unit[u + 1]; near[j * 4 + 2] = unit[u + 2]; near[j * 4 + 3] = angle[d];
+      ax += unit[u] * angle[d]; ay += unit[u + 1] * angle[d]; az += unit[u + 2] * angle[d];
     }
+    const al = Math.sqrt(ax * ax + ay * ay + az * az);
+    smooth[g] = al > 0 ? packNormal(ax / al, ay / al, az / al) : mesh.packedNormals[g];
     for (let j = 0; j < k; j++) {
       const d = around[s0 + j];
       const tx = near[j * 4], ty = near[j * 4 + 1], tz = near[j * 4 + 2];
@@ -138,7 +145,15 @@ export function creaseArrays(mesh: CreaseInput, degrees: number): CreaseOutput {
   for (let e = 0; e < extraOf.length; e++) packedNormals[nv + e] = extraWord[e];
   const normals = new Float32Array(n2 * 3);
   for (let v = 0; v < n2; v++) unpackNormal(packedNormals[v], normals, v * 3);
-  if (extraOf.length === 0) return { normals, packedNormals };
+  if (extraOf.length === 0) return { normals, packedNormals }; // (no copies to keep together)
+  // the wave's direction: a vertex's point's over all its faces (a vertex no face uses keeps its own)
+  const packedWaveNormals = new Int32Array(n2);
+  for (let v = 0; v < n2; v++) {
+    const o = v < nv ? v : extraOf[v - nv];
+    packedWaveNormals[v] = first[o] ? smooth[at[o]] : mesh.packedNormals[o];
+  }
+  const waveNormals = new Float32Array(n2 * 3);
+  for (let v = 0; v < n2; v++) unpackNormal(packedWaveNormals[v], waveNormals, v * 3);
   const positions = new Float32Array(n2 * 3);
   positions.set(p);
   for (let e = 0; e < extraOf.length; e++) positions.copyWithin((nv + e) * 3, extraOf[e] * 3, extraOf[e] * 3 + 3);
@@ -148,7 +163,7 @@ export function creaseArrays(mesh: CreaseInput, degrees: number): CreaseOutput {
     fileColors.set(mesh.fileColors);
     for (let e = 0; e < extraOf.length; e++) fileColors.copyWithin((nv + e) * 4, extraOf[e] * 4, extraOf[e] * 4 + 4);
   }
-  return { positions, normals, packedNormals, fileColors, indices: out };
+  return { positions, normals, packedNormals, fileColors, indices: out, waveNormals, packedWaveNormals };
 }
 
 /**

@@ -16,6 +16,13 @@ export interface MeshData {
    * is prepared (a worker for large files), so the upload on the main thread is a copy and no more.
    */
   packedNormals: Int32Array;
+  /**
+   * Where a crease angle split vertices (see creaseMesh): the direction the animation's wave moves
+   * each vertex, its point's normal over all the faces there, which the copies of a point share,
+   * so that the surface does not open along its creases. Absent: the normals. Packed likewise.
+   */
+  waveNormals?: Float32Array;
+  packedWaveNormals?: Int32Array;
   /** RGBA 0..255 per vertex: the file's vertex colours, or its face colours spread per face. */
   fileColors?: Uint8Array;
   /** Grey 0..255 per vertex from fractal noise, once shown: read it through meshNoise(). */

@@ -49,7 +49,8 @@ function modelVertex(mesh: MeshData, s: ProbeSettings, time: number, i: number, 
     out[o] = x; out[o + 1] = y; out[o + 2] = z;
     return;
   }
-  const nx = mesh.normals[3 * i], ny = mesh.normals[3 * i + 1], nz = mesh.normals[3 * i + 2];
+  const w = mesh.waveNormals ?? mesh.normals; // (see MeshData.waveNormals)
+  const nx = w[3 * i], ny = w[3 * i + 1], nz = w[3 * i + 2];
   // along the unit normal (see unit)
   const d = (s.amp * mesh.radius * Math.sin(2 * Math.PI * (s.speed * time + (2 * y) / mesh.radius))) / (Math.hypot(nx, ny, nz) || 1);
   out[o] = x + nx * d; out[o + 1] = y + ny * d; out[o + 2] = z + nz * d;

@@ -989,3 +989,38 @@ test('a crease angle that splits no vertex writes the normals alone over the one
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.renderer.buffers === (window as any).before)).toBe(true);
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.creaseCopies)).toBe(0);
 });
+
+test("animated at a crease angle, the cube stays closed: a corner's copies move together, along its point's smooth normal, and each face is lit by its own", async ({ page }) => {
+  const [amp, speed, time] = [0.1, 0.5, 0.4];
+  await openApp(page, `model=cube&${BASE}&cam=35,25,4&crease=30&anim=1&amp=${amp}&speed=${speed}&time=${time}&wirecolor=ff0000`);
+  // by hand, from the cube as loaded: every corner of every triangle a vertex of its own, moved
+  // along its point's diagonal (the normal over its three faces) and lit by its face's normal
+  const cube = bundledMesh('cube');
+  const R = cube.radius; // (√3: the wave's phase runs over the model's radius)
+  const positions: number[] = [], normals: number[] = [], indices: number[] = [];
+  for (let t = 0; t < cube.indices.length / 3; t++) {
+    const [a, b, c] = [0, 1, 2].map((k) => Array.from(cube.positions.subarray(cube.indices[t * 3 + k] * 3, cube.indices[t * 3 + k] * 3 + 3)) as V3);
+    const face = normalize(cross([b[0] - a[0], b[1] - a[1], b[2] - a[2]], [c[0] - a[0], c[1] - a[1], c[2] - a[2]]));
+    for (const p of [a, b, c]) {
+      const d = amp * R * Math.sin(2 * Math.PI * (speed * time + (2 * p[1]) / R));
+      const diagonal = normalize(p);
+      positions.push(...p.map((x, i) => x + diagonal[i] * d));
+      normals.push(...face);
+      indices.push(indices.length);
+    }
+  }
+  for (const wire of ['off', 'overlay'] as const) {
+    await set(page, { wire });
+    const g = await grab(page);
+    const scene = { positions, normals, indices, ...g.m, width: g.width, height: g.height };
+    const rc = new RayCaster(scene);
+    // pixels whose neighbours are on the same face (a pixel centre on the line between two faces
+    // may go either way), and in overlay, the edges' pixels left out (red)
+    const face = (x: number, y: number) => Math.floor((rc.cast(x, y)?.triangle ?? -2) / 2); // (two triangles a face, in order)
+    const list = samples(rc, g, 4).filter((x) => [[1, 0], [-1, 0], [0, 1], [0, -1]].every(([dx, dy]) => face(x.x + dx, x.y + dy) === face(x.x, x.y)))
+      .filter((x) => !(wire === 'overlay' && pixel(g, x.x, x.y)[0] > 2 * pixel(g, x.x, x.y)[1] + 20));
+    expect(list.length).toBeGreaterThan(1500);
+    const w = worst(g, list, (x) => phongShadingAt(rc, scene, materialOf(g.settings), x.hit));
+    expect(w.max, `${wire}: ${w.at}`).toBeLessThanOrEqual(3);
+  }
+});

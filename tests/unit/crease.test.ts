@@ -45,6 +45,12 @@ describe('crease-angle normals', () => {
     for (let i = 0; i < c.indices.length; i++) expect(at(c.positions, c.indices[i])).toEqual(at(cube.positions, cube.indices[i]));
     // the first copy of each vertex keeps its index, so the polygon edges (over 0..7) still hold
     expect(c.positions.subarray(0, 24)).toEqual(cube.positions);
+    // the wave moves every copy of a corner along the corner's diagonal, together
+    for (let v = 0; v < 24; v++) {
+      const d = unit(at(c.positions, v)), w = at(c.waveNormals!, v);
+      expect(Math.hypot(w[0] - d[0], w[1] - d[1], w[2] - d[2])).toBeLessThan(0.003);
+    }
+    expect(cube.waveNormals).toBeUndefined();
     // packed words and floats say the same (the GPU's and the CPU's normals)
     for (let v = 0; v < 24; v++) {
       const w = c.packedNormals[v];
@@ -95,6 +101,7 @@ describe('crease-angle normals', () => {
     const sphere = bundled('sphere');
     const c = creaseMesh(sphere, 30);
     expect(c.positions).toBe(sphere.positions);
+    expect(c.waveNormals).toBeUndefined(); // no copies: the wave goes along the normals
     expect(c.indices).toBe(sphere.indices);
     let worst = 0;
     for (let v = 0; v < sphere.positions.length / 3; v++) {
