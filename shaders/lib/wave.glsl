@@ -1,5 +1,6 @@
 // The animation: a travelling wave along the normal (the normals are left as they are, an
-// approximation). Used by the surface and by the normals drawn as lines, so that they move together.
+// approximation; where a crease angle split a vertex, the callers pass its point's smooth normal,
+// aWave, so that its copies move together). Used by the surface and by the normals drawn as lines, so that they move together.
 // The including shader declares uTime (seconds) and uWave (amplitude in model radii, speed in
 // cycles per second, model radius): the surface declares them in every variant, as it always has.
 
