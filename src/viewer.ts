@@ -166,15 +166,16 @@ export class Viewer extends EventTarget {
 
   /**
    * Shows the mesh loaded with the crease angle set: at once for a small mesh, and for a large one
-   * once a worker has computed it (the mesh as it was stays drawn meanwhile). Fires `mesh`.
+   * once a worker has computed it (the mesh as it was stays drawn meanwhile). Fires `mesh`, but
+   * for the load's own (`announce` false: its `load` event follows).
    */
-  private showCreased(): void {
+  private showCreased(announce = true): void {
     const mesh = this.meshData;
     if (!mesh) return;
     this.creaseAbort?.abort();
     const abort = (this.creaseAbort = new AbortController());
     const job = creaseJob(mesh, this.state.crease, abort.signal);
-    if (!(job instanceof Promise)) return this.showMesh(job);
+    if (!(job instanceof Promise)) return this.showMesh(job, announce);
     const tracked: Promise<void> = job.then(
       (m) => {
         if (!abort.signal.aborted && mesh === this.meshData) this.showMesh(m);
@@ -190,12 +191,12 @@ export class Viewer extends EventTarget {
   }
 
   /** Draws this form of the mesh loaded (see shown). */
-  private showMesh(shown: MeshData): void {
+  private showMesh(shown: MeshData, announce = true): void {
     if (shown === this.shown) return;
     this.shown = shown;
     this.renderer?.setMesh(shown);
     this.pumpUpload();
-    this.dispatchEvent(new CustomEvent('mesh'));
+    if (announce) this.dispatchEvent(new CustomEvent('mesh'));
   }
 
   /** Whether a model is on the GPU (the first frame that shows one may already be on screen). */
@@ -295,8 +296,8 @@ export class Viewer extends EventTarget {
       this.bounds = { center: mesh.center, radius: mesh.radius };
       // a small mesh creased at once, a large one drawn as it is until its creased copy comes
       this.shown = null;
-      this.showCreased();
-      if (!this.shown) this.showMesh(mesh);
+      this.showCreased(false);
+      if (!this.shown) this.showMesh(mesh, false);
     };
     // a large file's GPU buffers are made while it downloads, from the sizes its counts announce
     const onSizes = (sizes: MeshSizes) => {
