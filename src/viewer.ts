@@ -36,8 +36,8 @@ export interface ViewerStats extends MeshStats {
 /**
  * The composition root: one canvas, its renderer, the settings, the pointer controls and the loader.
  * It draws on demand (a setting, a resize, input), never in a perpetual loop. Events: `change`
- * (settings), `load` (a model is shown), `mesh` (the mesh drawn changed: a crease angle's copy),
- * `error` (detail: LoadError or ShaderCompileError), `frame`.
+ * (settings), `load` (a model is shown), `mesh` (a crease angle's normals are drawn, or could not
+ * be made), `error` (detail: LoadError or ShaderCompileError), `frame`.
  */
 export class Viewer extends EventTarget {
   readonly canvas: HTMLCanvasElement;
@@ -157,7 +157,12 @@ export class Viewer extends EventTarget {
 
   /** The vertices the crease angle split off (copies drawn with another normal). */
   get creaseCopies(): number {
-    return ((this.shown?.positions.length ?? 0) - (this.meshData?.positions.length ?? 0)) / 3;
+    return Math.max(0, (this.shown?.positions.length ?? 0) - (this.meshData?.positions.length ?? 0)) / 3;
+  }
+
+  /** Whether a worker is computing the crease angle's normals (the mesh is drawn as it was meanwhile). */
+  get creasePending(): boolean {
+    return this.creasing !== null;
   }
 
   private creaseAbort: AbortController | null = null;
@@ -183,6 +188,7 @@ export class Viewer extends EventTarget {
       (e: unknown) => {
         if (abort.signal.aborted) return;
         this.message.show(`The crease angle's normals could not be computed: ${(e as Error)?.message ?? e}`, 'error');
+        this.dispatchEvent(new CustomEvent('mesh')); // (the panel stops saying they are on their way)
       },
     ).finally(() => {
       if (this.creasing === tracked) this.creasing = null;
@@ -193,6 +199,7 @@ export class Viewer extends EventTarget {
   /** Draws this form of the mesh loaded (see shown). */
   private showMesh(shown: MeshData, announce = true): void {
     if (shown === this.shown) return;
+    if (this.creasing && shown !== this.meshData) this.creasing = null; // (ready() need not wait for the rest)
     this.shown = shown;
     this.renderer?.setMesh(shown);
     this.pumpUpload();

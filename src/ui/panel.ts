@@ -345,7 +345,7 @@ export class Panel {
       `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s, v),
       `${sizeText(s.bytes)} loaded in ${durationText(s.loadMs)}; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
-    if (v.crease < 180) lines.push(creaseNote(s, v.crease, this.viewer.creaseCopies));
+    if (v.crease < 180) lines.push(this.viewer.creasePending ? `crease angle ${v.crease}°: computing the normals…` : creaseNote(s, v.crease, this.viewer.creaseCopies));
     const text = lines.join('\n');
     if (s === this.statsShown && text === this.statsText) return;
     this.statsShown = s;

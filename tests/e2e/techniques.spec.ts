@@ -947,10 +947,14 @@ test('crease angle on a large mesh (67,500 triangles): computed by a worker whil
   await page.waitForFunction(() => (window as any).held);
   expect(await page.evaluate(() => (window as any).workersMade)).toBe(before + 1);
   expect((await check()).max).toBeGreaterThan(20);
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  await expect(page.locator('.sl-stats')).toContainText('crease angle 30°: computing the normals…');
   await page.evaluate(() => (window as any).held());
   await page.evaluate(() => (window as any).shadingLab.viewer.ready());
   const w = await check();
   expect(w.max, w.at).toBeLessThanOrEqual(3);
+  // each of the 12 edges' 74 inner vertices split in two, each corner in three
+  await expect(page.locator('.sl-stats')).toContainText('crease angle 30°: 904 vertex copies at creases');
 });
 
 test('a crease angle that splits no vertex writes the normals alone over the ones on the GPU: two faces over vertices of their own, folded 20°, shade as one surface at 30°', async ({ page }) => {
