@@ -13,7 +13,7 @@ export const BUNDLED_MODELS = ['bunny', 'cube', 'sphere-low', 'sphere', 'torus-q
 
 type Control =
   | { key: keyof Settings; label: string; type: 'select'; options: [string, string][] }
-  | { key: keyof Settings; label: string; type: 'range'; min: number; max: number; step: number }
+  | { key: keyof Settings; label: string; type: 'range'; min: number; max: number; step: number; show?: (text: string) => string }
   | { key: keyof Settings; label: string; type: 'color' }
   | { key: keyof Settings; label: string; type: 'checkbox' }
   | { key: 'light' | 'cam' | 'scale'; label: string; type: 'vector'; part: number; min: number; max: number; step: number };
@@ -22,7 +22,7 @@ const GROUPS: [string, Control[]][] = [
   ['Shading', [
     { key: 'shading', label: 'Shading', type: 'select', options: [
       ['gouraud', 'Gouraud (per vertex)'], ['phong', 'Phong (per fragment)'], ['flat', 'flat (flat qualifier)'], ['facet', 'facet (face normal)'], ['unlit', 'unlit (no lighting)']] },
-    { key: 'crease', label: 'Crease angle', type: 'range', min: 0, max: 180, step: 1 },
+    { key: 'crease', label: 'Crease angle', type: 'range', min: 0, max: 180, step: 1, show: (t) => (t === '180' ? 'off' : `${t}°`) },
     { key: 'specular', label: 'Specular', type: 'select', options: [['phong', 'Phong: max(r·e,0)^s'], ['blinn', 'Blinn-Phong: max(n·h,0)^s']] },
     { key: 'toon', label: 'Toon levels', type: 'select', options: [['0', 'off'], ...[2, 3, 4, 5, 6, 7, 8].map((n): [string, string] => [String(n), String(n)])] },
     { key: 'term', label: 'Terms', type: 'select', options: [
@@ -237,7 +237,10 @@ export class Panel {
     const out = document.createElement('output');
     if (c.type === 'range') {
       input.addEventListener('input', () => this.write(c.key, input.value));
-      this.sync.push(() => (input.value = out.textContent = formatSetting(c.key, v.settings[c.key])));
+      this.sync.push(() => {
+        input.value = formatSetting(c.key, v.settings[c.key]);
+        out.textContent = c.show ? c.show(input.value) : input.value;
+      });
     } else {
       input.addEventListener('input', () => {
         const vec = [...(v.settings[c.key] as number[])];
