@@ -223,3 +223,24 @@ test('a long load shows a progress bar and can be cancelled; the previous mesh s
   await expect.poll(() => page.evaluate(() => (window as any).shadingLab.viewer.settings.model)).toBe('cube');
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
 });
+
+test('the crease angle from the panel and the c key: the slider writes the setting and reads "off" at 180, the key toggles 30° and off, and the hash keeps it', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  const slider = page.locator('#sl-crease');
+  const shown = page.locator('.sl-row', { has: slider }).locator('output');
+  await expect(shown).toHaveText('off');
+  await slider.fill('45');
+  await expect.poll(async () => (await viewer(page)).crease).toBe(45);
+  await expect(shown).toHaveText('45°');
+  await expect(page.locator('.sl-stats')).toContainText('crease angle 45°: 16 vertex copies at creases');
+  await expect.poll(() => page.evaluate(() => location.hash)).toContain('crease=45');
+  await page.locator('canvas').focus();
+  await page.keyboard.press('c');
+  expect((await viewer(page)).crease).toBe(180);
+  await expect(shown).toHaveText('off');
+  await expect(page.locator('.sl-stats')).not.toContainText('crease');
+  await page.keyboard.press('c');
+  expect((await viewer(page)).crease).toBe(30);
+  await expect(shown).toHaveText('30°');
+});
