@@ -12,6 +12,7 @@ import { loadMesh, LoadError, type MeshSource } from './load/load-mesh';
 import { modelUrl } from './load/model-url';
 import type { EdgeData, MeshData, MeshSizes, MeshStats } from './mesh/mesh-data';
 import { creaseJob } from './load/crease-job';
+import { sharpCorners } from './mesh/crease';
 import { MessageBox } from './ui/message-box';
 import { ProgressBox } from './ui/progress-box';
 import { HelpOverlay } from './ui/help-overlay';
@@ -31,6 +32,8 @@ export interface ViewerStats extends MeshStats {
   loadMs: number;
   warnings: string[];
   worker: boolean;
+  /** The share of corners whose face leans far from the smooth normal there (see sharpCorners): 0 for normals from the file. */
+  sharpCorners: number;
 }
 
 /**
@@ -326,7 +329,8 @@ export class Viewer extends EventTarget {
           this.renderer?.edgesChanged();
         }
         else onMesh(r.mesh);
-        this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker };
+        const sharp = r.mesh.stats.normalsFromFile ? 0 : sharpCorners(r.mesh);
+        this.stats = { ...r.mesh.stats, name: r.name, bytes: r.bytes, loadMs: r.loadMs, warnings: r.warnings, worker: r.worker, sharpCorners: sharp };
         this.loadedModel = model ?? null;
         this.message.hide();
         // the edges change the image only where edges are drawn (the culling they may allow changes

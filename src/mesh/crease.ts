@@ -166,6 +166,38 @@ export function creaseArrays(mesh: CreaseInput, degrees: number): CreaseOutput {
   return { positions, normals, packedNormals, fileColors, indices: out, waveNormals, packedWaveNormals };
 }
 
+/** How far (degrees) a corner's face may lean from its smooth vertex normal before sharpCorners counts it. */
+export const SHARP_DEGREES = 30;
+
+/**
+ * The share of the triangles' corners whose face leans more than SHARP_DEGREES from the vertex
+ * normal there: smooth normals smear those edges over (a cube's corners lean 54.7°, a fine sphere's
+ * a few degrees), which a crease angle keeps sharp. At most 2^16 triangles are looked at, evenly
+ * spread (a millisecond or two, whatever the mesh): the panel suggests the crease angle from it.
+ */
+export function sharpCorners(mesh: Pick<MeshData, 'positions' | 'normals' | 'indices'>): number {
+  const { positions: p, normals: n, indices } = mesh;
+  const triangles = indices.length / 3;
+  if (triangles === 0) return 0;
+  const step = Math.max(1, Math.ceil(triangles / (1 << 16))) * 3;
+  const cos = Math.cos((SHARP_DEGREES * Math.PI) / 180);
+  let sharp = 0, seen = 0;
+  for (let t = 0; t < indices.length; t += step) {
+    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
+    const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
+    const vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
+    const fx = uy * vz - uz * vy, fy = uz * vx - ux * vz, fz = ux * vy - uy * vx;
+    const l = Math.sqrt(fx * fx + fy * fy + fz * fz);
+    if (!(l > 0 && Number.isFinite(l))) continue;
+    for (const v of [a, b, c]) {
+      seen++;
+      // (the normals are unit vectors, as snapped for the GPU)
+      if ((fx * n[v] + fy * n[v + 1] + fz * n[v + 2]) / l < cos) sharp++;
+    }
+  }
+  return seen ? sharp / seen : 0;
+}
+
 /**
  * For each vertex, the first vertex at the same position (itself when none is before it): a hash
  * of the coordinates' bits, open addressing. −0 and 0 are one position; a NaN is never equal.

@@ -4,6 +4,7 @@ import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
 import { showsTranslucent } from '../shading/variants';
 import { whyHiddenFacesDrawn } from '../shading/auto-cull';
+import { SHARP_DEGREES } from '../mesh/crease';
 
 /** The model picker's value while a file opened or dropped is shown (no model name can be it). */
 const OPENED_FILE = '\u0000file';
@@ -103,6 +104,14 @@ function alphaNote(s: ViewerStats, v: Settings): string {
   if (s.minAlpha >= 1) return '';
   const how = showsTranslucent(v, s) ? '' : '; transparency, key a, shows it';
   return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}${how})`;
+}
+
+/** From this share of sharp corners on (see sharpCorners), the panel suggests a crease angle: CAD parts and polyhedra have 28–100%, scanned and sculpted models 0–13%. */
+const SHARP_HINT = 0.2;
+
+/** The suggestion: smooth normals round off this mesh's sharp edges. */
+function sharpNote(share: number): string {
+  return `sharp edges rounded off: at ${Math.round(share * 100)}% of the corners the face leans over ${SHARP_DEGREES}° from the smooth normal (a crease angle, key c, keeps them sharp)`;
 }
 
 /** What the crease angle did: the vertices it split, or that the file's own normals are kept. */
@@ -348,6 +357,7 @@ export class Panel {
       `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s, v),
       `${sizeText(s.bytes)} loaded in ${durationText(s.loadMs)}; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
+    if (v.crease >= 180 && s.sharpCorners >= SHARP_HINT) lines.push(sharpNote(s.sharpCorners));
     if (v.crease < 180) lines.push(this.viewer.creasePending ? `crease angle ${v.crease}°: computing the normals…` : creaseNote(s, v.crease, this.viewer.creaseCopies));
     const text = lines.join('\n');
     if (s === this.statsShown && text === this.statsText) return;

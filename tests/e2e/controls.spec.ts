@@ -224,9 +224,14 @@ test('a long load shows a progress bar and can be cancelled; the previous mesh s
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('cube');
 });
 
-test('the crease angle from the panel and the c key: the slider writes the setting and reads "off" at 180, the key toggles 30° and off, and the hash keeps it', async ({ page }) => {
-  await openApp(page, 'model=cube');
+test('the crease angle from the panel and the c key: the slider writes the setting and reads "off" at 180, the key toggles 30° and off, and the hash keeps it; off, the panel suggests it for a cube and not for a sphere', async ({ page }) => {
+  // a smooth sphere: no suggestion
+  await openApp(page, 'model=sphere');
   await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  await expect(page.locator('.sl-stats')).toContainText('sphere:');
+  await expect(page.locator('.sl-stats')).not.toContainText('sharp edges');
+  await openApp(page, 'model=cube');
+  await page.locator('.sl-panel-toggle').click();
   const slider = page.locator('#sl-crease');
   const shown = page.locator('.sl-row', { has: slider }).locator('output');
   await expect(shown).toHaveText('off');
@@ -239,7 +244,9 @@ test('the crease angle from the panel and the c key: the slider writes the setti
   await page.keyboard.press('c');
   expect((await viewer(page)).crease).toBe(180);
   await expect(shown).toHaveText('off');
-  await expect(page.locator('.sl-stats')).not.toContainText('crease');
+  // off, the panel suggests it for this mesh of sharp edges (every corner of a cube leans 54.7° from its smooth normal)
+  await expect(page.locator('.sl-stats')).not.toContainText('vertex copies');
+  await expect(page.locator('.sl-stats')).toContainText('sharp edges rounded off: at 100% of the corners the face leans over 30° from the smooth normal (a crease angle, key c, keeps them sharp)');
   await page.keyboard.press('c');
   expect((await viewer(page)).crease).toBe(30);
   await expect(shown).toHaveText('30°');

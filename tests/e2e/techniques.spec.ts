@@ -920,7 +920,7 @@ test('crease angle: a 16-sided prism at 40° has flat caps and a smooth side; Ph
   await set(page, { crease: 180, shading: 'phong' });
   const { g, scene, rc, mat, list } = await cpu();
   expect(worst(g, list, (s) => phongShadingAt(rc, scene, mat, s.hit)).max).toBeGreaterThan(40);
-  await expect(page.locator('.sl-stats')).not.toContainText('crease');
+  await expect(page.locator('.sl-stats')).not.toContainText('vertex copies');
 });
 
 test('crease angle on a large mesh (67,500 triangles): computed by a worker while the mesh stays drawn, then its faces flat, as the CPU lights the cube', async ({ page }) => {

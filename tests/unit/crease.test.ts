@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { creaseMesh } from '../../src/mesh/crease';
+import { creaseMesh, sharpCorners } from '../../src/mesh/crease';
 import { prepareMesh, type MeshData } from '../../src/mesh/mesh-data';
 import { parseOff } from '../../src/off/parse-off';
 import { latticeCubeOff, prismNormal, prismOff } from '../reference/crease-shapes';
@@ -158,5 +158,20 @@ describe('crease-angle normals', () => {
     const c = creaseMesh(mesh, 30);
     expect(c.positions.length).toBe(mesh.positions.length);
     expect(Array.from(c.normals)).toEqual(Array.from(mesh.normals));
+  });
+
+  it("the share of sharp corners the panel suggests a crease angle from: a cube's and a CAD part's high, a sphere's and scanned models' low", () => {
+    const corpus = (name: string) => prepareMesh(parseOff(readFileSync(new URL(`../../../shared/off/corpus/${name}.off`, import.meta.url))));
+    expect(sharpCorners(bundled('cube'))).toBe(1); // every corner leans 54.7° from the diagonal
+    expect(sharpCorners(bundled('sphere'))).toBe(0);
+    // every vertex is on a rim, whose smooth normal leans towards the cap (its area is larger): the side's corners lean far from it
+    expect(sharpCorners(off(prismOff(16)))).toBeGreaterThan(0.5);
+    expect(sharpCorners(corpus('trimesh-zip_socket_counts_on_header'))).toBeGreaterThan(0.3); // a machined part
+    for (const organic of ['libigl_cow', 'libigl_bunny', 'keeganl_armadillo']) expect(sharpCorners(corpus(organic)), organic).toBeLessThan(0.15);
+    // over 2^16 triangles, a sample: the lattice cube's few sharp corners (along its edges) still found, and no more
+    const lattice = off(latticeCubeOff(75)); // 67,500 triangles
+    const share = sharpCorners(lattice);
+    expect(share).toBeGreaterThan(0.01);
+    expect(share).toBeLessThan(0.05);
   });
 });
