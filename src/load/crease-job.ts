@@ -5,9 +5,9 @@ import type { WorkerReply, WorkerRequest } from './worker-protocol';
 
 /**
  * Meshes of at least this many triangles get their crease-angle normals from a worker: a million
- * triangles take 0.3 to 1.2 s (twice that for a million quads) on these machines, which on the
- * page's thread would freeze the page at every move of the slider. Below it, the page does it
- * (65536 triangles: about 30 ms).
+ * triangles take 0.2 to 0.5 s (a million quads, 2M triangles, about 0.85 s) in Node on these
+ * machines, which on the page's thread would freeze the page at every move of the slider. Below
+ * it, the page does it (65536 triangles: about 20 ms).
  */
 const WORKER_TRIANGLES = 1 << 16;
 

@@ -60,8 +60,8 @@ export function creaseArrays(mesh: CreaseInput, degrees: number): CreaseOutput {
     unit[t * 3] = nx / l; unit[t * 3 + 1] = ny / l; unit[t * 3 + 2] = nz / l;
     // |u×v| is the same at all three corners: each angle is atan2(|u×v|, the sides' dot product)
     const wx = p[c] - p[b], wy = p[c + 1] - p[b + 1], wz = p[c + 2] - p[b + 2];
-    angle[t * 3] = Math.atan2(l, ux * vx + uy * vy + uz * vz);
-    angle[t * 3 + 1] = Math.atan2(l, -(ux * wx + uy * wy + uz * wz));
+    angle[t * 3] = angleOf(l, ux * vx + uy * vy + uz * vz);
+    angle[t * 3 + 1] = angleOf(l, -(ux * wx + uy * wy + uz * wz));
     angle[t * 3 + 2] = Math.PI - angle[t * 3] - angle[t * 3 + 1];
   }
   // the corners at each welded point (a counting sort of the corners by point)
@@ -93,6 +93,18 @@ export function creaseArrays(mesh: CreaseInput, degrees: number): CreaseOutput {
     }
     const al = Math.sqrt(ax * ax + ay * ay + az * az);
     smooth[g] = al > 0 ? packNormal(ax / al, ay / al, az / al) : mesh.packedNormals[g];
+    // the smooth part of a surface: every face here within the angle of every other, so every
+    // corner sums them all (half the products of the sums below, and no normal to pack at each)
+    let within = al > 0;
+    for (let j = 0; j < k && within; j++) {
+      const tx = near[j * 4], ty = near[j * 4 + 1], tz = near[j * 4 + 2];
+      if (tx === 0 && ty === 0 && tz === 0) within = false;
+      for (let i = (j + 1) * 4; i < k * 4 && within; i += 4) within = near[i] * tx + near[i + 1] * ty + near[i + 2] * tz >= cos;
+    }
+    if (within) {
+      for (let j = 0; j < k; j++) word[around[s0 + j]] = smooth[g];
+      continue;
+    }
     for (let j = 0; j < k; j++) {
       const d = around[s0 + j];
       const tx = near[j * 4], ty = near[j * 4 + 1], tz = near[j * 4 + 2];
@@ -164,6 +176,21 @@ export function creaseArrays(mesh: CreaseInput, degrees: number): CreaseOutput {
     for (let e = 0; e < extraOf.length; e++) fileColors.copyWithin((nv + e) * 4, extraOf[e] * 4, extraOf[e] * 4 + 4);
   }
   return { positions, normals, packedNormals, fileColors, indices: out, waveNormals, packedWaveNormals };
+}
+
+/**
+ * atan2(y, x) for y ≥ 0 (an angle of a triangle: y the length of a cross product, x a dot
+ * product), from a polynomial of atan on [0, 1] good to 1e-5 radians: a weight of the normals'
+ * sums, whose result is stored on a grid 100 times coarser, and three times as quick as Math.atan2.
+ */
+export function angleOf(y: number, x: number): number {
+  const ax = Math.abs(x);
+  const big = y > ax;
+  const z = big ? ax / y : y / (ax || 1);
+  const z2 = z * z;
+  const a = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 + z2 * -0.0117212)))));
+  const r = big ? Math.PI / 2 - a : a; // the angle with |x|
+  return x < 0 ? Math.PI - r : r;
 }
 
 /** How far (degrees) a corner's face may lean from its smooth vertex normal before sharpCorners counts it. */

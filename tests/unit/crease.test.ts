@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { creaseMesh, sharpCorners } from '../../src/mesh/crease';
+import { angleOf, creaseMesh, sharpCorners } from '../../src/mesh/crease';
 import { prepareMesh, type MeshData } from '../../src/mesh/mesh-data';
 import { parseOff } from '../../src/off/parse-off';
 import { latticeCubeOff, prismNormal, prismOff } from '../reference/crease-shapes';
@@ -173,5 +173,15 @@ describe('crease-angle normals', () => {
     const share = sharpCorners(lattice);
     expect(share).toBeGreaterThan(0.01);
     expect(share).toBeLessThan(0.05);
+  });
+
+  it("a triangle's angles from the polynomial are Math.atan2's within 2e-5 radians, 0 to 180°", () => {
+    let worst = 0;
+    for (let k = 0; k <= 3600; k++) {
+      const a = (k / 3600) * Math.PI;
+      for (const r of [1e-6, 1, 1e6]) worst = Math.max(worst, Math.abs(angleOf(r * Math.sin(a), r * Math.cos(a)) - Math.atan2(r * Math.sin(a), r * Math.cos(a))));
+    }
+    expect(worst).toBeLessThan(2e-5);
+    expect(angleOf(1, 0)).toBeCloseTo(Math.PI / 2, 12);
   });
 });
