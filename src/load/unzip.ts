@@ -39,7 +39,6 @@ export function zipEntries(bytes: Uint8Array): ZipEntry[] {
     count = u64(v, z + 32);
     dirOffset = u64(v, z + 48);
   }
-  const names = new TextDecoder();
   const entries: ZipEntry[] = [];
   let p = dirOffset;
   for (let i = 0; i < count; i++) {
@@ -47,7 +46,7 @@ export function zipEntries(bytes: Uint8Array): ZipEntry[] {
     const flags = v.getUint16(p + 8, true);
     const nameLen = v.getUint16(p + 28, true), extraLen = v.getUint16(p + 30, true), commentLen = v.getUint16(p + 32, true);
     const e: ZipEntry = {
-      name: names.decode(bytes.subarray(p + 46, p + 46 + nameLen)),
+      name: entryName(v, bytes.subarray(p + 46, p + 46 + nameLen), flags, p + 46 + nameLen, extraLen),
       method: v.getUint16(p + 10, true),
       encrypted: (flags & 1) !== 0,
       compressedSize: v.getUint32(p + 20, true),
@@ -103,6 +102,37 @@ function zip64Sizes(v: DataView, p: number, len: number, e: ZipEntry): void {
       return;
     }
     p += 4 + size;
+  }
+}
+
+/** IBM code page 437's characters 0x80 to 0xFF (its first half is ASCII). */
+const CP437 = 'ÇüéâäàåçêëèïîìÄÅÉæÆôöòûùÿÖÜ¢£¥₧ƒáíóúñÑªº¿⌐¬½¼¡«»░▒▓│┤╡╢╖╕╣║╗╝╜╛┐└┴┬├─┼╞╟╚╔╩╦╠═╬╧╨╤╥╙╘╒╓╫╪┘┌█▄▌▐▀αßΓπΣσµτΦΘΩδ∞φε∩≡±≥≤⌠⌡÷≈°∙·√ⁿ²■ ';
+
+const utf8 = new TextDecoder('utf-8', { fatal: true });
+
+/**
+ * An entry's name. APPNOTE 4.4.4: UTF-8 when general-purpose bit 11 says so, else IBM code page 437,
+ * unless Info-ZIP's Unicode path field (0x7075) holds it in UTF-8. Many writers (macOS's Archive
+ * Utility among them) put UTF-8 there without the bit (the Unicode field's CRC of the name it
+ * replaces is not checked: a name is shown, nothing is read by it): a name that reads as UTF-8 is taken as such
+ * (code page 437 text seldom does: its accented letters are single bytes above 0x7F), as 7-Zip and
+ * libarchive do; the rest is read as code page 437.
+ */
+function entryName(v: DataView, raw: Uint8Array, flags: number, extra: number, extraLen: number): string {
+  if (flags & 0x800) return new TextDecoder().decode(raw);
+  for (let q = extra, end = extra + extraLen; q + 4 <= end; q += 4 + v.getUint16(q + 2, true)) {
+    const size = v.getUint16(q + 2, true);
+    // tag, size, version 1, the CRC-32 of the name it replaces, the UTF-8 name
+    if (v.getUint16(q, true) === 0x7075 && size > 5 && v.getUint8(q + 4) === 1 && q + 4 + size <= end) {
+      return new TextDecoder().decode(new Uint8Array(v.buffer, v.byteOffset + q + 9, size - 5));
+    }
+  }
+  try {
+    return utf8.decode(raw);
+  } catch {
+    let s = '';
+    for (const b of raw) s += b < 0x80 ? String.fromCharCode(b) : CP437[b - 0x80];
+    return s;
   }
 }
 

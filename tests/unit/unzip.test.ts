@@ -92,4 +92,21 @@ describe('ZIP archives: the first .off file inside is read', () => {
   it('parseOff, given an archive by a caller that did not unpack it, says what it is', () => {
     expect(() => parseOff(fixture('cube-deflated.zip'))).toThrow('the file is a ZIP archive: extract it first, then open the .off inside');
   });
+
+  it("names: UTF-8 with bit 11; without it, UTF-8 where the bytes read as UTF-8 (macOS writes them so), Info-ZIP's Unicode field where there is one, else code page 437", async () => {
+    const cafe = new TextEncoder().encode('café.off'); // é: C3 A9
+    const cp437 = Uint8Array.from([...'caf'].map((c) => c.charCodeAt(0)).concat([0x82], [...'.off'].map((c) => c.charCodeAt(0)))); // 0x82: é
+    // Info-ZIP's 0x7075 field: version 1, a CRC (not checked), the UTF-8 name
+    const unicode = Buffer.concat([Buffer.from([0x75, 0x70, 5 + 9, 0, 1, 0, 0, 0, 0]), Buffer.from('π-cube.off', 'utf8')]);
+    unicode.writeUInt16LE(5 + Buffer.byteLength('π-cube.off'), 2);
+    const z = zipOf([
+      { name: 'café.off', data: CUBE },
+      { name: cafe, data: CUBE, utf8: false },
+      { name: cp437, data: CUBE, utf8: false },
+      { name: 'pi-cube.off', data: CUBE, utf8: false, extra: unicode },
+      { name: Uint8Array.from([0x8e, 0x99, 0x9a, 0xe1, 0x2e, 0x6f, 0x66, 0x66]), data: CUBE, utf8: false }, // ÄÖÜß.off
+    ]);
+    expect(zipEntries(z).map((e) => e.name)).toEqual(['café.off', 'café.off', 'café.off', 'π-cube.off', 'ÄÖÜß.off']);
+    expect((await unzipOff(z)).name).toBe('café.off');
+  });
 });
