@@ -31,6 +31,7 @@ async function inWorker(start: () => Worker, mesh: MeshData, degrees: number, si
   // postMessage would copy all of them in one task (for a million quads, 36 MB: 0.3 s)
   const { positions, indices, packedNormals, fileColors } = mesh;
   const crease = { positions: await copy(positions, signal), indices: await copy(indices, signal), packedNormals: await copy(packedNormals, signal), fileColors: fileColors && (await copy(fileColors, signal)) };
+  if (signal.aborted) throw aborted();
   const worker = start();
   return new Promise<MeshData>((resolve, reject) => {
     const done = () => {
@@ -41,7 +42,6 @@ async function inWorker(start: () => Worker, mesh: MeshData, degrees: number, si
       done();
       reject(aborted());
     };
-    if (signal.aborted) return stop();
     signal.addEventListener('abort', stop);
     worker.onmessage = (ev: MessageEvent<WorkerReply>) => {
       const r = ev.data;
