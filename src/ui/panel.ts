@@ -171,7 +171,8 @@ export class Panel {
     file.accept = '.off,.OFF,.gz,.tgz,.zip,.tar'; // (compressed files and archives are unpacked: load/unpack.ts)
     file.id = 'sl-file';
     file.addEventListener('change', () => file.files?.[0] && onFile(file.files[0]));
-    model.append(this.row('Open .off', file));
+    file.title = 'An .off file, or an .off.gz, .zip, .tar or .tar.gz holding one';
+    model.append(this.row('Open file', file));
     this.statsEl = document.createElement('div');
     this.statsEl.className = 'sl-stats';
     model.append(this.statsEl);
