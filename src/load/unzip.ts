@@ -109,6 +109,8 @@ function zip64Sizes(v: DataView, p: number, len: number, e: ZipEntry): void {
 const CP437 = 'ÇüéâäàåçêëèïîìÄÅÉæÆôöòûùÿÖÜ¢£¥₧ƒáíóúñÑªº¿⌐¬½¼¡«»░▒▓│┤╡╢╖╕╣║╗╝╜╛┐└┴┬├─┼╞╟╚╔╩╦╠═╬╧╨╤╥╙╘╒╓╫╪┘┌█▄▌▐▀αßΓπΣσµτΦΘΩδ∞φε∩≡±≥≤⌠⌡÷≈°∙·√ⁿ²■ ';
 
 const utf8 = new TextDecoder('utf-8', { fatal: true });
+/** For names said to be UTF-8: a broken byte shows as U+FFFD. */
+const utf8Said = new TextDecoder();
 
 /**
  * An entry's name. APPNOTE 4.4.4: UTF-8 when general-purpose bit 11 says so, else IBM code page 437,
@@ -119,12 +121,12 @@ const utf8 = new TextDecoder('utf-8', { fatal: true });
  * libarchive do; the rest is read as code page 437.
  */
 function entryName(v: DataView, raw: Uint8Array, flags: number, extra: number, extraLen: number): string {
-  if (flags & 0x800) return new TextDecoder().decode(raw);
+  if (flags & 0x800) return utf8Said.decode(raw);
   for (let q = extra, end = extra + extraLen; q + 4 <= end; q += 4 + v.getUint16(q + 2, true)) {
     const size = v.getUint16(q + 2, true);
     // tag, size, version 1, the CRC-32 of the name it replaces, the UTF-8 name
     if (v.getUint16(q, true) === 0x7075 && size > 5 && v.getUint8(q + 4) === 1 && q + 4 + size <= end) {
-      return new TextDecoder().decode(new Uint8Array(v.buffer, v.byteOffset + q + 9, size - 5));
+      return utf8Said.decode(new Uint8Array(v.buffer, v.byteOffset + q + 9, size - 5));
     }
   }
   try {
