@@ -235,3 +235,24 @@ test('edges alone move with the animated surface: each edge is drawn between its
   expect(onEdge(waved)).toBe(edges.length);
   expect(onEdge(still)).toBeLessThan(0.6 * edges.length);
 });
+
+test("edges alone on an animated cube at a crease angle: each edge is drawn between its corners moved along their diagonals, as the surface's copies of them are", async ({ page }) => {
+  const [time, amp, speed] = [0.3, 0.2, 0.5];
+  await openApp(page, `model=cube&crease=30&wire=only&backedges=1&wirewidth=3&anim=1&time=${time}&amp=${amp}&speed=${speed}&cam=35,25,4&${STYLE}`);
+  const g = await grab(page);
+  const m = bundledMesh('cube'); // (the 8 corners as loaded: the polygon edges index them)
+  // the wave along each corner's diagonal, the normal over its three faces, by hand
+  const moved = (along: (p: number[]) => number[]) => (v: number) => {
+    const p = Array.from(m.positions.subarray(v * 3, v * 3 + 3));
+    const n = along(p);
+    const len = Math.hypot(...n);
+    const d = amp * m.radius * Math.sin(2 * Math.PI * (speed * time + (2 * p[1]) / m.radius));
+    return p.map((x, i) => x + (n[i] / len) * d);
+  };
+  const edges = Array.from({ length: m.edges.length / 2 }, (_, e) => [m.edges[2 * e], m.edges[2 * e + 1]]);
+  const onEdge = (pos: (v: number) => number[]) => edges.filter(([a, b]) => near(at(g, project(g, mid(pos(a), pos(b)))), EDGE, 2)).length;
+  expect(edges.length).toBe(12);
+  expect(onEdge(moved((p) => p))).toBe(12);
+  // along one of each corner's face normals instead (the crease's own normal of its first copy): most middles miss
+  expect(onEdge(moved((p) => [p[0], 0, 0]))).toBeLessThan(9);
+});
