@@ -106,7 +106,7 @@ function alphaNote(s: ViewerStats, v: Settings): string {
   return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}${how})`;
 }
 
-/** From this share of sharp corners on (see sharpCorners), the panel suggests a crease angle: CAD parts and polyhedra have 28–100%, scanned and sculpted models 0–13%. */
+/** From this share of sharp corners on (see sharpCorners), the panel suggests a crease angle: CAD parts and polyhedra have 37–100%, scanned and sculpted models 0–13%. */
 const SHARP_HINT = 0.2;
 
 /** The suggestion: smooth normals round off this mesh's sharp edges. */
