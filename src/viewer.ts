@@ -180,29 +180,37 @@ export class Viewer extends EventTarget {
   private showCreased(announce = true): void {
     const mesh = this.meshData;
     if (!mesh) return;
+    // a job still on its way is superseded: ready() no longer waits for it
     this.creaseAbort?.abort();
+    this.creasing = null;
     const abort = (this.creaseAbort = new AbortController());
     const job = creaseJob(mesh, this.state.crease, abort.signal);
     if (!(job instanceof Promise)) return this.showMesh(job, announce);
     const tracked: Promise<void> = job.then(
       (m) => {
-        if (!abort.signal.aborted && mesh === this.meshData) this.showMesh(m);
+        if (this.creaseOver(tracked, abort) && mesh === this.meshData) this.showMesh(m);
       },
       (e: unknown) => {
-        if (abort.signal.aborted) return;
+        if (!this.creaseOver(tracked, abort)) return;
         this.message.show(`The crease angle's normals could not be computed: ${(e as Error)?.message ?? e}`, 'error');
-        this.dispatchEvent(new CustomEvent('mesh')); // (the panel stops saying they are on their way)
+        this.dispatchEvent(new CustomEvent('mesh'));
       },
-    ).finally(() => {
-      if (this.creasing === tracked) this.creasing = null;
-    });
+    );
     this.creasing = tracked;
+  }
+
+  /**
+   * A crease job is over: no longer pending, which is done before `mesh` fires (the panel it
+   * refreshes reads creasePending). False where the job was stopped (a newer angle, a new mesh).
+   */
+  private creaseOver(job: Promise<void>, abort: AbortController): boolean {
+    if (this.creasing === job) this.creasing = null;
+    return !abort.signal.aborted;
   }
 
   /** Draws this form of the mesh loaded (see shown). */
   private showMesh(shown: MeshData, announce = true): void {
     if (shown === this.shown) return;
-    if (this.creasing && shown !== this.meshData) this.creasing = null; // (ready() need not wait for the rest)
     this.shown = shown;
     this.renderer?.setMesh(shown);
     this.pumpUpload();
