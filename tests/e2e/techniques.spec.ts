@@ -4,7 +4,7 @@ import { BASE, bundledMesh, grab, interceptWorkers, loadText, materialOf, openAp
 import { latticeCubeOff, prismCreased, prismOff } from '../reference/crease-shapes';
 import { meshNoise, prepareMesh } from '../../src/mesh/mesh-data';
 import {
-  corners, cross, dot, faceNormal, gouraudShadingAt, RayCaster, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
+  corners, cross, dot, faceNormal, gouraudShadingAt, RayCaster, waved, interpolatedColor, interpolatedNormal, normalize, phong, phongShadingAt, phongTerms, seenFromBehind,
   toByte, twoSided, type V3,
 } from '../reference/cpu-phong';
 import { parseOff } from '../../src/off/parse-off';
@@ -1000,15 +1000,12 @@ test("animated at a crease angle, the cube stays closed: a corner's copies move 
   // by hand, from the cube as loaded: every corner of every triangle a vertex of its own, moved
   // along its point's diagonal (the normal over its three faces) and lit by its face's normal
   const cube = bundledMesh('cube');
-  const R = cube.radius; // (√3: the wave's phase runs over the model's radius)
   const positions: number[] = [], normals: number[] = [], indices: number[] = [];
   for (let t = 0; t < cube.indices.length / 3; t++) {
     const [a, b, c] = [0, 1, 2].map((k) => Array.from(cube.positions.subarray(cube.indices[t * 3 + k] * 3, cube.indices[t * 3 + k] * 3 + 3)) as V3);
     const face = normalize(cross([b[0] - a[0], b[1] - a[1], b[2] - a[2]], [c[0] - a[0], c[1] - a[1], c[2] - a[2]]));
     for (const p of [a, b, c]) {
-      const d = amp * R * Math.sin(2 * Math.PI * (speed * time + (2 * p[1]) / R));
-      const diagonal = normalize(p);
-      positions.push(...p.map((x, i) => x + diagonal[i] * d));
+      positions.push(...waved(p, p, { amp, speed, time, radius: cube.radius })); // (the diagonal: p itself, the cube centred)
       normals.push(...face);
       indices.push(indices.length);
     }

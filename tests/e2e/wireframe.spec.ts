@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { BASE, bundledMesh, grab, openApp, pixel, samples, setup, worst, type Grab } from './helpers';
-import { interpolatedColor, phongShadingAt } from '../reference/cpu-phong';
+import { interpolatedColor, phongShadingAt, waved as wave, type V3 } from '../reference/cpu-phong';
 
 const EDGE = [255, 0, 255];
 const BG = [0, 0, 0];
@@ -220,14 +220,8 @@ test('edges alone move with the animated surface: each edge is drawn between its
   const g = await grab(page);
   const m = bundledMesh('sphere-low');
   // the wave of shaders/lib/wave.glsl, along each vertex's unit normal
-  const waved = (v: number) => {
-    const p = Array.from(m.positions.subarray(v * 3, v * 3 + 3));
-    const n = Array.from(m.normals.subarray(v * 3, v * 3 + 3));
-    const len = Math.hypot(...n);
-    const d = amp * m.radius * Math.sin(2 * Math.PI * (speed * time + (2 * p[1]) / m.radius));
-    return p.map((x, i) => x + (n[i] / len) * d);
-  };
-  const still = (v: number) => Array.from(m.positions.subarray(v * 3, v * 3 + 3));
+  const still = (v: number) => Array.from(m.positions.subarray(v * 3, v * 3 + 3)) as V3;
+  const waved = (v: number) => wave(still(v), Array.from(m.normals.subarray(v * 3, v * 3 + 3)) as V3, { amp, speed, time, radius: m.radius });
   const edges = Array.from({ length: m.edges.length / 2 }, (_, e) => [m.edges[2 * e], m.edges[2 * e + 1]]);
   const onEdge = (pos: (v: number) => number[]) => edges.filter(([a, b]) => near(at(g, project(g, mid(pos(a), pos(b)))), EDGE, 2)).length;
   expect(edges.length).toBe(120);
@@ -242,12 +236,9 @@ test("edges alone on an animated cube at a crease angle: each edge is drawn betw
   const g = await grab(page);
   const m = bundledMesh('cube'); // (the 8 corners as loaded: the polygon edges index them)
   // the wave along each corner's diagonal, the normal over its three faces, by hand
-  const moved = (along: (p: number[]) => number[]) => (v: number) => {
-    const p = Array.from(m.positions.subarray(v * 3, v * 3 + 3));
-    const n = along(p);
-    const len = Math.hypot(...n);
-    const d = amp * m.radius * Math.sin(2 * Math.PI * (speed * time + (2 * p[1]) / m.radius));
-    return p.map((x, i) => x + (n[i] / len) * d);
+  const moved = (along: (p: V3) => V3) => (v: number) => {
+    const p = Array.from(m.positions.subarray(v * 3, v * 3 + 3)) as V3;
+    return wave(p, along(p), { amp, speed, time, radius: m.radius });
   };
   const edges = Array.from({ length: m.edges.length / 2 }, (_, e) => [m.edges[2 * e], m.edges[2 * e + 1]]);
   const onEdge = (pos: (v: number) => number[]) => edges.filter(([a, b]) => near(at(g, project(g, mid(pos(a), pos(b)))), EDGE, 2)).length;

@@ -53,6 +53,16 @@ const scale = (a: V3, s: number): V3 => [a[0] * s, a[1] * s, a[2] * s];
 export const cross = (a: V3, b: V3): V3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 export const normalize = (a: V3): V3 => scale(a, 1 / Math.hypot(a[0], a[1], a[2]));
 
+/**
+ * The animation's wave (shaders/lib/wave.glsl), written out: model-space point p moved along the
+ * unit of `along` by amp·radius·sin(2π(speed·time + 2y/radius)), radius being the model's.
+ */
+export function waved(p: V3, along: V3, w: { amp: number; speed: number; time: number; radius: number }): V3 {
+  const d = w.amp * w.radius * Math.sin(2 * Math.PI * (w.speed * w.time + (2 * p[1]) / w.radius));
+  const n = normalize(along);
+  return [p[0] + n[0] * d, p[1] + n[1] * d, p[2] + n[2] * d];
+}
+
 /** The illumination model at one point; n, l unit; e computed from the camera. */
 export function phong(m: Material, n: V3, l: V3, worldPos: V3, cameraPos: V3, albedo: V3 = [1, 1, 1]): V3 {
   const t = phongTerms(m, n, l, worldPos, cameraPos, albedo);

@@ -7,7 +7,7 @@ import { pickPoint, probeValues } from '../../src/shading/probe';
 import { probeBoxCorner, probeText } from '../../src/ui/probe-box';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { RayCaster } from '../reference/cpu-phong';
+import { RayCaster, waved as wave, type V3 } from '../reference/cpu-phong';
 
 // one triangle in the z = 0 plane, wound counter-clockwise seen from +z (where the camera starts)
 const triangle = (order: string) => prepareMesh(parseOff(new TextEncoder().encode(`OFF\n3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 ${order}\n`)));
@@ -33,13 +33,11 @@ describe('the probe', () => {
     const time = 0.7;
     const [W, H] = [200, 150];
     const m = frameMatrices(set, mesh, W / H);
-    // the wave of shaders/lib/wave.glsl, written out here: along the unit normal, amp radii, by sin(2π(speed·t + 2y/radius))
+    // the wave of shaders/lib/wave.glsl, written out (tests/reference): along the unit normal
     const waved = Float64Array.from(mesh.positions);
     for (let i = 0; i < mesh.positions.length; i += 3) {
-      const n = [mesh.normals[i], mesh.normals[i + 1], mesh.normals[i + 2]];
-      const l = Math.hypot(n[0], n[1], n[2]);
-      const d = set.amp * mesh.radius * Math.sin(2 * Math.PI * (set.speed * time + (2 * mesh.positions[i + 1]) / mesh.radius));
-      for (let c = 0; c < 3; c++) waved[i + c] += (n[c] / l) * d;
+      const at = (a: ArrayLike<number>): V3 => [a[i], a[i + 1], a[i + 2]];
+      waved.set(wave(at(mesh.positions), at(mesh.normals), { ...set, time, radius: mesh.radius }), i);
     }
     const scene = (positions: ArrayLike<number>) => ({ positions, normals: mesh.normals, indices: mesh.indices, model: m.model, normalMatrix: m.normalMatrix, viewProj: m.viewProj, cameraPos: [m.cameraPos[0], m.cameraPos[1], m.cameraPos[2]] as [number, number, number], lightDir: [0, 0, -1] as [number, number, number], width: W, height: H });
     const rc = new RayCaster(scene(waved)), still = new RayCaster(scene(mesh.positions));
