@@ -168,6 +168,13 @@ export class Viewer extends EventTarget {
     return this.creasing !== null;
   }
 
+  /** Why the crease angle set could not be applied (its worker failed): the mesh is drawn as it was. */
+  get creaseFailure(): string | null {
+    return this.creaseError;
+  }
+
+  private creaseError: string | null = null;
+
   private creaseAbort: AbortController | null = null;
   /** A large mesh's crease-angle normals on their way from a worker (ready() waits for them). */
   private creasing: Promise<void> | null = null;
@@ -183,20 +190,32 @@ export class Viewer extends EventTarget {
     // a job still on its way is superseded: ready() no longer waits for it
     this.creaseAbort?.abort();
     this.creasing = null;
+    this.creaseError = null;
     const abort = (this.creaseAbort = new AbortController());
-    const job = creaseJob(mesh, this.state.crease, abort.signal);
+    let job: MeshData | Promise<MeshData>;
+    try {
+      job = creaseJob(mesh, this.state.crease, abort.signal);
+    } catch (e) {
+      // (on the page's thread: out of memory, say) the load's own mesh is then drawn as it is
+      return this.creaseFailed(e, announce);
+    }
     if (!(job instanceof Promise)) return this.showMesh(job, announce);
     const tracked: Promise<void> = job.then(
       (m) => {
         if (this.creaseOver(tracked, abort) && mesh === this.meshData) this.showMesh(m);
       },
       (e: unknown) => {
-        if (!this.creaseOver(tracked, abort)) return;
-        this.message.show(`The crease angle's normals could not be computed: ${(e as Error)?.message ?? e}`, 'error');
-        this.dispatchEvent(new CustomEvent('mesh'));
+        if (this.creaseOver(tracked, abort)) this.creaseFailed(e, true);
       },
     );
     this.creasing = tracked;
+  }
+
+  /** The crease angle's normals could not be computed: said, and the mesh stays drawn as it was. */
+  private creaseFailed(e: unknown, announce: boolean): void {
+    this.creaseError = String((e as Error)?.message ?? e);
+    this.message.show(`The crease angle's normals could not be computed: ${this.creaseError}`, 'error');
+    if (announce) this.dispatchEvent(new CustomEvent('mesh'));
   }
 
   /**

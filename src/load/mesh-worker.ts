@@ -39,9 +39,15 @@ self.onmessage = async (ev: MessageEvent<WorkerRequest>) => {
     }
   }
   if ('crease' in req) {
-    const c = creaseArrays(req.crease, req.degrees);
-    const moved = [c.positions, c.normals, c.packedNormals, c.indices, c.fileColors, c.waveNormals, c.packedWaveNormals].map((a) => a?.buffer);
-    return post({ creased: c }, moved.filter((b): b is ArrayBuffer => b instanceof ArrayBuffer));
+    // (this handler is async: what it throws would reject its promise, which the page never hears
+    // of, and the page would wait for the normals for ever)
+    try {
+      const c = creaseArrays(req.crease, req.degrees);
+      const moved = [c.positions, c.normals, c.packedNormals, c.indices, c.fileColors, c.waveNormals, c.packedWaveNormals].map((a) => a?.buffer);
+      return post({ creased: c }, moved.filter((b): b is ArrayBuffer => b instanceof ArrayBuffer));
+    } catch (e) {
+      return fail(String((e as Error)?.message ?? e));
+    }
   }
   if ('bytes' in req) return parse(req.bytes);
   let bytes: ArrayBuffer;

@@ -359,7 +359,7 @@ export class Panel {
       `${sizeText(s.bytes)} loaded in ${durationText(s.loadMs)}; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
     if (v.crease >= 180 && s.sharpCorners >= SHARP_HINT) lines.push(sharpNote(s.sharpCorners));
-    if (v.crease < 180) lines.push(this.viewer.creasePending ? `crease angle ${v.crease}°: computing the normals…` : creaseNote(s, v.crease, this.viewer.creaseCopies));
+    if (v.crease < 180) lines.push(this.viewer.creasePending ? `crease angle ${v.crease}°: computing the normals…` : this.viewer.creaseFailure !== null ? `crease angle ${v.crease}°: not applied, the normals could not be computed (the mesh is drawn as it was)` : creaseNote(s, v.crease, this.viewer.creaseCopies));
     const text = lines.join('\n');
     if (s === this.statsShown && text === this.statsText) return;
     this.statsShown = s;

@@ -20,6 +20,10 @@ export async function interceptWorkers(page: Page): Promise<void> {
         super(url, opts);
         w.workersMade++;
       }
+      postMessage(data: unknown, transfer?: any) {
+        // a test may change what the page asks a worker (to make it fail, say)
+        super.postMessage(w.onWorkerRequest ? w.onWorkerRequest(data) : data, transfer);
+      }
       set onmessage(h: ((ev: MessageEvent) => void) | null) {
         super.onmessage = h && ((ev: MessageEvent) => {
           const deliver = () => h(ev);

@@ -957,6 +957,40 @@ test('crease angle on a large mesh (67,500 triangles): computed by a worker whil
   await expect(page.locator('.sl-stats')).toContainText('crease angle 30°: 904 vertex copies at creases');
 });
 
+test('a crease job whose worker fails: the error is said, the mesh stays drawn as it was, the panel says the angle is not applied, and the next angle works', async ({ page }) => {
+  await interceptWorkers(page);
+  await openApp(page, `model=cube&${BASE}&cam=35,25,4&ks=0.4&crease=40`);
+  await loadText(page, latticeCubeOff(75), 'lattice-cube.off');
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  await expect(page.locator('.sl-stats')).toContainText('crease angle 40°: 904 vertex copies at creases');
+  const before = await grab(page);
+  // the worker really throws: it is asked with no arrays
+  await page.evaluate(() => {
+    (window as any).onWorkerRequest = (data: any) => ('crease' in data ? { ...data, crease: null } : data);
+  });
+  const made = await page.evaluate(() => (window as any).workersMade);
+  await set(page, { crease: 30 });
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  expect(await page.evaluate(() => (window as any).workersMade)).toBe(made + 1);
+  await expect(page.locator('.sl-message')).toContainText("The crease angle's normals could not be computed");
+  await expect(page.locator('.sl-stats')).toContainText('crease angle 30°: not applied, the normals could not be computed (the mesh is drawn as it was)');
+  await expect(page.locator('.sl-stats')).not.toContainText('computing the normals');
+  // the 40° mesh is still the one drawn: the same pixels
+  const after = await grab(page);
+  let differ = 0;
+  for (let i = 0; i < after.data.length; i++) if (after.data[i] !== before.data[i]) differ++;
+  expect(differ).toBe(0);
+  // the page goes on working: the next angle is computed
+  await page.evaluate(() => delete (window as any).onWorkerRequest);
+  await set(page, { crease: 180 });
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  await expect(page.locator('.sl-stats')).not.toContainText('crease angle');
+  await set(page, { crease: 30 });
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  await expect(page.locator('.sl-stats')).toContainText('crease angle 30°: 904 vertex copies at creases');
+  expect(await page.evaluate(() => (window as any).workersMade)).toBe(made + 2);
+});
+
 test('a crease angle that splits no vertex writes the normals alone over the ones on the GPU: two faces over vertices of their own, folded 20°, shade as one surface at 30°', async ({ page }) => {
   // the two triangles share an edge by position only; at 30° its points are welded for the sum
   const s = Math.sin((20 * Math.PI) / 180), k = Math.cos((20 * Math.PI) / 180);
