@@ -506,6 +506,11 @@ export class Viewer extends EventTarget {
     this.schedule();
   };
 
+  /** Says in the view what went wrong with something the user asked for (Save PNG, say). */
+  report(message: string): void {
+    this.message.show(message, 'error');
+  }
+
   private drawing(draw: () => void): void {
     try {
       draw();

@@ -276,11 +276,11 @@ export class Panel {
     };
     const copy = button('Copy link', () => {
       const url = location.href.split('#')[0] + (toHash(this.viewer.settings) ? `#${toHash(this.viewer.settings)}` : '');
-      void navigator.clipboard?.writeText(url).then(
-        () => (copy.textContent = 'Copied'),
-        () => window.prompt('Copy this link:', url),
-      );
-      setTimeout(() => (copy.textContent = 'Copy link'), 1500);
+      void copyText(url).then((copied) => {
+        if (!copied) return window.prompt('Copy this link:', url);
+        copy.textContent = 'Copied';
+        setTimeout(() => (copy.textContent = 'Copy link'), 1500);
+      });
     });
     // a link opens the model its settings name: one opened from this computer cannot be linked, and
     // a link to the model shown before it would show something else
@@ -290,13 +290,16 @@ export class Panel {
     });
     for (const scale of [1, 2, 4]) {
       button(scale === 1 ? 'Save PNG' : `${scale}x`, () => {
-        void this.viewer.toBlob(scale).then((blob) => {
-          const a = document.createElement('a');
-          a.href = URL.createObjectURL(blob);
-          a.download = this.viewer.fileName(scale);
-          a.click();
-          setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
-        });
+        void this.viewer.toBlob(scale).then(
+          (blob) => {
+            const a = document.createElement('a');
+            a.href = URL.createObjectURL(blob);
+            a.download = this.viewer.fileName(scale);
+            a.click();
+            setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+          },
+          (e: unknown) => this.viewer.report(`Save PNG at ${scale}x: ${(e as Error)?.message ?? e}${scale > 1 ? '; a smaller scale may fit' : ''}`),
+        );
       });
     }
     return row;
@@ -375,5 +378,38 @@ export class Panel {
       }
       this.statsEl.append(ul);
     }
+  }
+}
+
+/**
+ * Puts text on the clipboard: through the Clipboard API, which exists only in a secure context
+ * (https or localhost: a course site on plain http has none), else through a selected text area
+ * and the copy command. False where neither worked.
+ */
+async function copyText(text: string): Promise<boolean> {
+  try {
+    if (navigator.clipboard) {
+      await navigator.clipboard.writeText(text);
+      return true;
+    }
+  } catch {
+    // (denied: the copy command may still work)
+  }
+  // (the panel may be in a shadow root: the element focused is inside it)
+  let focused = document.activeElement;
+  while (focused?.shadowRoot?.activeElement) focused = focused.shadowRoot.activeElement;
+  const area = document.createElement('textarea');
+  area.value = text;
+  area.setAttribute('readonly', '');
+  area.style.cssText = 'position:fixed;top:0;left:0;opacity:0';
+  document.body.append(area);
+  area.select();
+  try {
+    return document.execCommand('copy');
+  } catch {
+    return false;
+  } finally {
+    area.remove();
+    (focused as HTMLElement | null)?.focus();
   }
 }

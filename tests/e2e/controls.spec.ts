@@ -174,6 +174,58 @@ test('Save PNG downloads a valid PNG of the requested size, named after the mode
   }
 });
 
+test("Save PNG at a scale over the GPU's size limit says so in the view, and a smaller scale still saves", async ({ page }) => {
+  const max = await page.evaluate(() => document.createElement('canvas').getContext('webgl2')!.getParameter(WebGL2RenderingContext.MAX_RENDERBUFFER_SIZE) as number);
+  await page.setViewportSize({ width: Math.ceil(max / 4) + 400, height: 300 });
+  await openApp(page, 'model=cube');
+  const width = await page.evaluate(() => ((window as any).shadingLab.viewer.canvas as HTMLCanvasElement).width);
+  expect(width * 4, 'the canvas at 4x is over the limit').toBeGreaterThan(max);
+  expect(width * 2).toBeLessThanOrEqual(max);
+  let downloads = 0;
+  page.on('download', () => downloads++);
+  await page.getByRole('button', { name: '4x', exact: true }).click();
+  await expect(page.locator('.sl-message')).toContainText(`Save PNG at 4x: ${width * 4}x`);
+  await expect(page.locator('.sl-message')).toContainText(`is larger than this GPU's ${max}px limit; a smaller scale may fit`);
+  expect(downloads).toBe(0);
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: '2x', exact: true }).click();
+  expect((await download).suggestedFilename()).toBe('cube-phong-2x.png');
+});
+
+test("Copy link puts the view's URL on the clipboard, and without the Clipboard API (a course site on plain http) through the copy command", async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openApp(page, 'model=cube&shading=gouraud&ks=0.8');
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  const copy = page.locator('.sl-action[title^="Copy a link"]'); // (its text changes)
+  await expect(copy).toHaveText('Copy link');
+  await copy.click();
+  await expect(copy).toHaveText('Copied');
+  const url = page.url();
+  expect(url).toContain('ks=0.8');
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(url);
+  // no Clipboard API, as outside a secure context: the copy command copies the same text
+  await page.evaluate(() => {
+    Object.defineProperty(navigator, 'clipboard', { value: undefined });
+    (window as any).copied = [];
+    document.addEventListener('copy', (e) => (window as any).copied.push((e.target as HTMLTextAreaElement).value));
+  });
+  let prompted = false;
+  page.on('dialog', (d) => ((prompted = true), d.dismiss()));
+  await expect(copy).toHaveText('Copy link');
+  await copy.click();
+  await expect(copy).toHaveText('Copied');
+  expect(await page.evaluate(() => (window as any).copied)).toEqual([url]);
+  expect(prompted).toBe(false);
+  // the copy button keeps the focus it had
+  const focused = () =>
+    page.evaluate(() => {
+      let a = document.activeElement;
+      while (a?.shadowRoot?.activeElement) a = a.shadowRoot.activeElement;
+      return a?.textContent;
+    });
+  expect(await focused()).toBe('Copied');
+});
+
 test('the progress box follows reports that come fast at most every 200 ms, and ends on the latest', async ({ page }) => {
   await openApp(page, 'model=cube');
   const r = await page.evaluate(async () => {
