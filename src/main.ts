@@ -11,4 +11,14 @@ import { startEarlyLoad } from './load/early-load';
 const problems: string[] = [];
 const fromHash = parseHash(location.hash, problems);
 startEarlyLoad(modelUrl(fromHash.model ?? defaultSettings().model, document.baseURI));
-void import('./app').then((app) => app.startApp(fromHash, problems));
+void import('./app').then(
+  (app) => app.startApp(fromHash, problems),
+  // (a site updated since this page was cached names code that is gone, or the network failed)
+  (e: unknown) => {
+    const p = document.createElement('p');
+    p.className = 'sl-boot-error';
+    p.setAttribute('role', 'alert');
+    p.textContent = `Shading Lab could not load its code (${(e as Error)?.message ?? e}). Reload the page; if it happens again, the site may be in the middle of an update.`;
+    document.getElementById('app')?.append(p);
+  },
+);

@@ -104,6 +104,16 @@ test('a link with a mistyped setting shows the rest, and a note says what was ig
   await expect(note).toBeHidden();
 });
 
+test("the app's code that cannot be loaded (a site updated since the page was cached, or the network) says so and what to do, where the page was blank", async ({ page }) => {
+  await page.route(/\/assets\/app-[^/]*\.js$/, (r) => r.fulfill({ status: 404, body: 'gone' }));
+  await page.goto('./#model=cube');
+  const alert = page.locator('.sl-boot-error');
+  await expect(alert).toHaveAttribute('role', 'alert');
+  await expect(alert).toContainText('Shading Lab could not load its code (');
+  await expect(alert).toContainText('Reload the page');
+  expect(await page.evaluate(() => (window as any).shadingLab)).toBeUndefined();
+});
+
 test('a missing model URL is an error in the page, and the previous mesh stays', async ({ page }) => {
   await openApp(page, 'model=cube');
   await page.evaluate(() => (window as any).shadingLab.viewer.set({ model: 'no-such-model' }));
