@@ -37,6 +37,10 @@ function otherFormat(bytes: Uint8Array, word: string): string {
   if (['v', 'vn', 'vt', 'f', 'o', 'g', 'mtllib', 'usemtl', 's'].includes(w)) return `; this looks like an OBJ file${convert}`;
   // (VRML's first line is a comment to an OFF reader)
   if (String.fromCharCode(...bytes.subarray(0, 5)) === '#VRML') return `; this is a VRML file${convert}`;
+  // a web page: most often a model's page on GitHub or a course site, saved or linked in place of the file
+  if (w === '<!doctype' || w.startsWith('<html') || w.startsWith('<head')) {
+    return '; this is a web page (HTML), not the model: a page that shows a file is not the file. Save or link the raw file (on GitHub: the Raw button)';
+  }
   if (w.startsWith('<?xml') || w.startsWith('<')) return `; this is an XML file (COLLADA or X3D?)${convert}`;
   return '';
 }

@@ -34,9 +34,9 @@ const MAX_COUNT = 2 ** 31;
 export function readCount(s: Scanner, what: string): number {
   if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected the number of ${what}`);
   const v = s.readNumber();
-  const tok = s.tokenText();
+  const tok = s.shownToken();
   if (Number.isNaN(v) || s.tokIsFloat || !Number.isInteger(v)) {
-    throw new OffParseError(s.tokLine, `'${tok}' is not a number of ${what} (expected a non-negative integer)`, s.tokColumn);
+    throw new OffParseError(s.tokLine, `'${tok}' is not a number of ${what} (expected a non-negative integer)${oddBytesHint(tok)}`, s.tokColumn);
   }
   if (v < 0) throw new OffParseError(s.tokLine, `negative number of ${what} (${tok})`, s.tokColumn);
   if (v >= MAX_COUNT) throw new OffParseError(s.tokLine, `number of ${what} ${tok} is too large (at most 2^31 - 1)`, s.tokColumn);
@@ -77,6 +77,15 @@ export function greyFaces(nf: number, kept: number): Float32Array {
 function notANumberHint(tok: string): string {
   if (/^[-+]?\d+,\d+$/.test(tok)) return ' (a decimal comma? OFF writes 0.5, with a point)';
   if (/^[-+\d.eE]+([,;][-+\d.eE]+)+$/.test(tok)) return ' (numbers are separated by spaces in OFF, not commas or semicolons)';
+  return oddBytesHint(tok);
+}
+
+/** Why a token shown by shownToken is no number where its bytes are not plain text. */
+function oddBytesHint(shown: string): string {
+  if (shown.includes('\\u00a0')) return ' (a no-break space, U+00A0, as text copied from a web page or a word processor holds: replace it with a plain space)';
+  if (/\\x(00|1a)/.test(shown)) return ' (zero bytes or Ctrl-Z, which text does not hold: is part of the file binary or damaged?)';
+  if (/\\x[01][0-9a-f]|\\x7f/.test(shown)) return ' (a control character, which text does not hold: is part of the file binary or damaged?)';
+  if (/[^\x20-\x7e]/.test(shown)) return ' (a character outside ASCII: OFF numbers are written with the digits 0-9, a point and an exponent)';
   return '';
 }
 
@@ -143,7 +152,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
         if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in vertex ${i} (expected ${n} numbers, found ${k})`);
         const v = s.readNumber();
         if (Number.isNaN(v) && !s.isNanInfToken()) {
-          throw new OffParseError(s.tokLine, `vertex ${i}: '${s.tokenText()}' is not a number${notANumberHint(s.tokenText())}`, s.tokColumn);
+          throw new OffParseError(s.tokLine, `vertex ${i}: '${s.shownToken()}' is not a number${notANumberHint(s.shownToken())}`, s.tokColumn);
         }
         if (k < line.length) line[k] = v;
       }
@@ -215,7 +224,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
     const nval = s.readNumber();
     if (s.tokIsFloat || !Number.isInteger(nval)) {
-      throw new OffParseError(s.tokLine, `face ${f}: '${s.tokenText()}' is not a vertex count (expected an integer)`, s.tokColumn);
+      throw new OffParseError(s.tokLine, `face ${f}: '${s.shownToken()}' is not a vertex count (expected an integer)${oddBytesHint(s.shownToken())}`, s.tokColumn);
     }
     if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
     if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
@@ -233,7 +242,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
       if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
       const v = s.readNumber();
       if (s.tokIsFloat || !Number.isInteger(v)) {
-        throw new OffParseError(s.tokLine, `face ${f}: vertex index '${s.tokenText()}' is not an integer`, s.tokColumn);
+        throw new OffParseError(s.tokLine, `face ${f}: vertex index '${s.shownToken()}' is not an integer${oddBytesHint(s.shownToken())}`, s.tokColumn);
       }
       if (v < 0 || v >= nv) {
         const why = v < 0
@@ -246,7 +255,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     }
     // colour: the numbers after the last index, on that index's line
     const cn = stream ? 0 : s.readLine(line);
-    if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour '${s.tokenText()}' is not a number`, s.tokColumn);
+    if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour '${s.shownToken()}' is not a number${oddBytesHint(s.shownToken())}`, s.tokColumn);
     if (nval < 3 || dropped) {
       skippedFaceWarning(nval < 3, s.tokLine, warnings);
       continue;
@@ -269,12 +278,16 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   }
   if (s.skip()) {
     let extra = 0;
+    let padding = true; // zero bytes or Ctrl-Z alone, as a tool that pads a file, or DOS's end of file, leaves
     const line0 = s.line;
     while (s.skip() && extra < 1e6) {
       s.readWord();
+      padding &&= /^[\0\x1a]+$/.test(s.tokenText());
       extra++;
     }
-    warnings.add('trailing', line0, () => `${extra >= 1e6 ? 'over a million' : extra} tokens after the last face ignored`);
+    warnings.add('trailing', line0, () =>
+      padding ? 'zero bytes or Ctrl-Z after the last face ignored (padding)' : `${extra >= 1e6 ? 'over a million' : extra} token${extra === 1 ? '' : 's'} after the last face ignored`,
+    );
   }
   return {
     positions,

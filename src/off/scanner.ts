@@ -17,6 +17,15 @@ function isSpace(c: number): boolean {
   return c === 32 || c === 9 || c === 11 || c === 12;
 }
 
+/**
+ * What ends a token: whitespace, a line break or a comment. Any other byte is part of it, a control
+ * byte (NUL, Ctrl-Z) too: then the token is not a number, and its message shows the byte (see
+ * shownToken), where a token ended by it was empty and the scan stood still on it.
+ */
+function endsToken(c: number): boolean {
+  return c === 32 || c === NL || c === CR || c === HASH || c === 9 || c === 11 || c === 12;
+}
+
 export class Scanner {
   readonly bytes: Uint8Array;
   pos: number;
@@ -87,11 +96,7 @@ export class Scanner {
     this.tokStart = p;
     this.tokLine = this.line;
     this.tokColumn = p - this.lineStart + 1;
-    while (p < n) {
-      const c = b[p];
-      if (c <= 32 || c === HASH) break;
-      p++;
-    }
+    while (p < n && !endsToken(b[p])) p++;
     this.tokEnd = p;
     this.pos = p;
   }
@@ -101,6 +106,17 @@ export class Scanner {
     if (!this.skip()) return null;
     this.mark();
     return this.tokenText();
+  }
+
+  /**
+   * The last token as a message shows it: its text read as UTF-8, with control bytes written as
+   * `\x00` (invisible, or ending the message, otherwise) and a no-break space as `\u00a0`.
+   */
+  shownToken(): string {
+    const end = Math.min(this.tokEnd, this.tokStart + 40);
+    const text = new TextDecoder().decode(this.bytes.subarray(this.tokStart, end));
+    const shown = text.replace(/[\x00-\x1f\x7f\u00a0]/g, (c) => (c === '\u00a0' ? '\\u00a0' : `\\x${c.charCodeAt(0).toString(16).padStart(2, '0')}`));
+    return end < this.tokEnd ? shown + '…' : shown;
   }
 
   tokenText(): string {
@@ -183,8 +199,9 @@ export class Scanner {
       scale += eneg ? -e : e;
     }
     if (p < end) {
+      // the token goes on: not a number (tested as endsToken does, the common bytes first)
       const c = b[p];
-      if (c > 32 && c !== HASH) return this.slow(false, neg); // the token goes on: not a number
+      if (c > 32 ? c !== HASH : c !== 32 && c !== NL && c !== CR && c !== 9 && c !== 11 && c !== 12) return this.slow(false, neg);
     }
     this.tokEnd = p;
     this.pos = p;

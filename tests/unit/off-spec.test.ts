@@ -384,6 +384,36 @@ describe('the mistakes of a file written by hand: the error says what is likely 
     expect(error(`OFF\n3 1 0\n0;0;0\n1 0 0\n0 1 0\n3 0 1 2\n`).message).toMatch(/'0;0;0' is not a number \(numbers are separated by spaces in OFF, not commas or semicolons\)$/);
     expect(error(`OFF\n3 1 0\n0 0 x\n1 0 0\n0 1 0\n3 0 1 2\n`).message).toBe("line 3: vertex 0: 'x' is not a number");
   });
+  it('a no-break space, a zero byte, a control character or a letter outside ASCII in a number: shown, and said what it is', () => {
+    expect(error(`OFF\n3 1 0\n0 0 0\n1\u00a00 0\n0 1 0\n3 0 1 2\n`).message).toBe(
+      "line 4: vertex 1: '1\\u00a00' is not a number (a no-break space, U+00A0, as text copied from a web page or a word processor holds: replace it with a plain space)",
+    );
+    expect(error(`OFF\n3 1 0\n0 0 0\n\0 0 0\n0 1 0\n3 0 1 2\n`).message).toBe(
+      "line 4: vertex 1: '\\x00' is not a number (zero bytes or Ctrl-Z, which text does not hold: is part of the file binary or damaged?)",
+    );
+    expect(error(`OFF\n3 1 0\n${TRI}3 0 1 2\x07\n`).message).toBe(
+      "line 6: face 0: vertex index '2\\x07' is not an integer (a control character, which text does not hold: is part of the file binary or damaged?)",
+    );
+    expect(error(`OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1 0 ½\n`).message).toBe(
+      "line 6: face 0: colour '½' is not a number (a character outside ASCII: OFF numbers are written with the digits 0-9, a point and an exponent)",
+    );
+    expect(error(`OFF\n3\x001 0\n`).message).toMatch(/^line 2: '3\\x001' is not a number of vertices \(expected a non-negative integer\) \(zero bytes/);
+  });
+  it("zero bytes or Ctrl-Z after the last face (a padded file, or DOS's end of file): padding, ignored", () => {
+    for (const tail of ['\0\0\0\0', '\x1a', '\n\0\0\n\0']) {
+      const m = parseOff(`OFF\n3 1 0\n${TRI}3 0 1 2\n${tail}`);
+      expect(m.faceCount).toBe(1);
+      expect(m.warnings.join(), JSON.stringify(tail)).toMatch(/zero bytes or Ctrl-Z after the last face ignored \(padding\)$/);
+    }
+    // where the scan stood still on such a byte, the warning counted a million tokens
+    expect(parseOff(`OFF\n3 1 0\n${TRI}3 0 1 2\n\0 7\n`).warnings.join()).toMatch(/line 7: 2 tokens after the last face ignored$/);
+    expect(parseOff(`OFF\n3 1 0\n${TRI}3 0 1 2\nend\n`).warnings.join()).toMatch(/line 7: 1 token after the last face ignored$/);
+  });
+  it("a web page saved or linked in place of the model (a file's page on GitHub): said so, with what to do", () => {
+    for (const page of ['<!DOCTYPE html>\n<html lang="en">', '\n  <html>\n<head>', '<!doctype html><title>bunny.off</title>']) {
+      expect(error(page).message, page).toMatch(/; this is a web page \(HTML\), not the model: a page that shows a file is not the file\. Save or link the raw file \(on GitHub: the Raw button\)$/);
+    }
+  });
   it('indices counted from 1', () => {
     expect(error(`OFF\n3 1 0\n${TRI}3 1 2 3\n`).message).toBe('line 6: face 0: vertex index 3 out of range 0..2 (OFF counts vertices from 0: a file that counts them from 1, as OBJ does, names the last one so)');
     expect(error(`OFF\n3 1 0\n${TRI}3 0 1 7\n`).message).toBe('line 6: face 0: vertex index 7 out of range 0..2');
