@@ -31,6 +31,12 @@ function otherFormat(bytes: Uint8Array, word: string): string {
     const n = bytes[80] | (bytes[81] << 8) | (bytes[82] << 16) | (bytes[83] << 24);
     if (n > 0 && 84 + 50 * n === bytes.length) return `; this is a binary STL file (${n} triangles)${convert}`;
   }
+  const head = String.fromCharCode(...bytes.subarray(0, 8));
+  if (head.startsWith('\x89PNG')) return '; this is an image (PNG), not a mesh';
+  if (head.startsWith('\xff\xd8\xff')) return '; this is an image (JPEG), not a mesh';
+  if (head.startsWith('GIF8')) return '; this is an image (GIF), not a mesh';
+  if (head.startsWith('%PDF')) return '; this is a PDF document, not a mesh';
+  if (head.startsWith('{\\rtf')) return '; this is a rich-text document (RTF): save it as plain text (in TextEdit: Format > Make Plain Text), or save the .off itself';
   const w = word.toLowerCase();
   if (w === 'ply') return `; this is a PLY file${convert}`;
   if (w === 'solid') return `; this is an STL file${convert}`;
@@ -69,7 +75,7 @@ export function readHeader(s: Scanner, warnings: WarningSet): VertexLayout {
       warnings.add('headerless', line, () => 'no OFF keyword: the file starts with the counts');
       return layout;
     }
-    throw new OffParseError(line, `not an OFF file (found '${word}', expected the keyword OFF or vertex counts)${otherFormat(s.bytes, word)}`, s.tokColumn);
+    throw new OffParseError(line, `not an OFF file (found '${s.shownToken()}', expected the keyword OFF or vertex counts)${otherFormat(s.bytes, word)}`, s.tokColumn);
   }
   const prefix = word.slice(0, at);
   const off = word.slice(at, at + 3);
@@ -77,7 +83,7 @@ export function readHeader(s: Scanner, warnings: WarningSet): VertexLayout {
   layout.keyword = word;
   if (off !== 'OFF') warnings.add('case', line, () => `keyword '${word}' is not upper case; read as ${prefix.toUpperCase()}OFF`);
   if (suffix !== '') {
-    if (!/^\d+$/.test(suffix)) throw new OffParseError(line, `not an OFF file (found '${word}')`, s.tokColumn);
+    if (!/^\d+$/.test(suffix)) throw new OffParseError(line, `not an OFF file (found '${s.shownToken()}')`, s.tokColumn);
     layout.gluedCount = Number(suffix);
     layout.keyword = word.slice(0, at + 3);
     warnings.add('glued', line, () => `counts glued to the keyword ('${word}', as in ModelNet): read as '${layout.keyword} ${suffix}'`);

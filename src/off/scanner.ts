@@ -26,6 +26,8 @@ function endsToken(c: number): boolean {
   return c === 32 || c === NL || c === CR || c === HASH || c === 9 || c === 11 || c === 12;
 }
 
+const UTF8 = new TextDecoder('utf-8', { fatal: true });
+
 export class Scanner {
   readonly bytes: Uint8Array;
   pos: number;
@@ -114,8 +116,15 @@ export class Scanner {
    */
   shownToken(): string {
     const end = Math.min(this.tokEnd, this.tokStart + 40);
-    const text = new TextDecoder().decode(this.bytes.subarray(this.tokStart, end));
-    const shown = text.replace(/[\x00-\x1f\x7f\u00a0]/g, (c) => (c === '\u00a0' ? '\\u00a0' : `\\x${c.charCodeAt(0).toString(16).padStart(2, '0')}`));
+    const bytes = this.bytes.subarray(this.tokStart, end);
+    let text: string;
+    try {
+      text = UTF8.decode(bytes);
+    } catch {
+      // not UTF-8 (binary, or cut inside a character at 40 bytes): the bytes beyond ASCII as \x..
+      text = String.fromCharCode(...bytes).replace(/[\x80-\xff]/g, (c) => `\\x${c.charCodeAt(0).toString(16)}`);
+    }
+    const shown = text.replace(/[\x00-\x1f\x7f-\x9f\u00a0]/g, (c) => (c === '\u00a0' ? '\\u00a0' : `\\x${c.charCodeAt(0).toString(16).padStart(2, '0')}`));
     return end < this.tokEnd ? shown + '…' : shown;
   }
 

@@ -373,6 +373,13 @@ describe('files that are not OFF as it is usually saved: a clear word on what th
     stl.set(new TextEncoder().encode('binary STL written by some exporter'));
     new DataView(stl.buffer).setUint32(80, 2, true);
     expect(error(stl).message).toMatch(/this is a binary STL file \(2 triangles\)/);
+    // an image, a PDF, a rich-text document: no mesh, and their bytes shown as text can show
+    const png = Uint8Array.of(0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13);
+    expect(error(png).message).toBe("line 1: not an OFF file (found '\\x89PNG', expected the keyword OFF or vertex counts); this is an image (PNG), not a mesh");
+    const jpeg = Uint8Array.of(0xff, 0xd8, 0xff, 0xe0, 0, 16, 0x4a, 0x46, 0x49, 0x46, 0);
+    expect(error(jpeg).message).toBe("line 1: not an OFF file (found '\\xff\\xd8\\xff\\xe0\\x00\\x10JFIF\\x00', expected the keyword OFF or vertex counts); this is an image (JPEG), not a mesh");
+    expect(error('%PDF-1.7\n').message).toMatch(/; this is a PDF document, not a mesh$/);
+    expect(error('{\\rtf1\\ansi OFF\\par 3 1 0}').message).toMatch(/; this is a rich-text document \(RTF\): save it as plain text/);
     // a file that is none of these keeps the plain message
     expect(error('appearance { shading smooth }\n').message).toBe("line 1: not an OFF file (found 'appearance', expected the keyword OFF or vertex counts)");
   });
