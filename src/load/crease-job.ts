@@ -1,6 +1,6 @@
 import type { MeshData } from '../mesh/mesh-data';
 import { creaseMesh, creases, withCreases } from '../mesh/crease';
-import { startWorker } from './start-worker';
+import { meshWorker, workerBroken, WorkerStartError } from './workers';
 import type { WorkerReply, WorkerRequest } from './worker-protocol';
 
 /**
@@ -18,9 +18,13 @@ const WORKER_TRIANGLES = 1 << 16;
  */
 export function creaseJob(mesh: MeshData, degrees: number, signal: AbortSignal): MeshData | Promise<MeshData> {
   if (!creases(mesh, degrees)) return mesh;
-  const start = typeof Worker !== 'undefined' ? startWorker : null;
+  const start = meshWorker();
   if (!start || mesh.indices.length / 3 < WORKER_TRIANGLES) return creaseMesh(mesh, degrees);
-  return inWorker(start, mesh, degrees, signal);
+  // a worker that cannot start: the page's thread computes it (see workers.ts)
+  return inWorker(start, mesh, degrees, signal).catch((e: unknown) => {
+    if (e instanceof WorkerStartError && !signal.aborted) return creaseMesh(mesh, degrees);
+    throw e;
+  });
 }
 
 /** Bytes copied per task (fresh memory: a few milliseconds a megabyte to write). */
@@ -32,7 +36,7 @@ async function inWorker(start: () => Worker, mesh: MeshData, degrees: number, si
   const { positions, indices, packedNormals, fileColors } = mesh;
   const crease = { positions: await copy(positions, signal), indices: await copy(indices, signal), packedNormals: await copy(packedNormals, signal), fileColors: fileColors && (await copy(fileColors, signal)) };
   if (signal.aborted) throw aborted();
-  const worker = start();
+  const worker = start(); // (may throw WorkerStartError)
   return new Promise<MeshData>((resolve, reject) => {
     const done = () => {
       worker.terminate();
@@ -51,7 +55,7 @@ async function inWorker(start: () => Worker, mesh: MeshData, degrees: number, si
     };
     worker.onerror = (ev) => {
       done();
-      reject(new Error(ev.message || 'the crease worker failed'));
+      reject(workerBroken(ev) ? new WorkerStartError() : new Error(ev.message));
     };
     const req: WorkerRequest = { crease, degrees };
     worker.postMessage(req, [crease.positions.buffer, crease.indices.buffer, crease.packedNormals.buffer, ...(crease.fileColors ? [crease.fileColors.buffer] : [])] as ArrayBuffer[]);

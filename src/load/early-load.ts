@@ -1,4 +1,4 @@
-import { startWorker } from './start-worker';
+import { meshWorker } from './workers';
 import type { WorkerRequest } from './worker-protocol';
 
 /**
@@ -21,10 +21,11 @@ let early: Early | null = null;
 
 /** Starts downloading and parsing `url` in a worker, for the load that will ask for it. */
 export function startEarlyLoad(url: string): void {
-  if (!startWorker || early) return;
+  const start = meshWorker();
+  if (!start || early) return;
   let worker: Worker;
   try {
-    worker = startWorker();
+    worker = start();
   } catch {
     return; // (a browser without module workers) the viewer's own load will try, and tell
   }

@@ -1,9 +1,9 @@
 import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
-import { addEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } from '../mesh/mesh-data';
+import { addEdges, findEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 import { fetchBytes } from './fetch-bytes';
-import { startWorker } from './start-worker';
+import { meshWorker, workerBroken, WorkerStartError } from './workers';
 import { takeEarlyLoad, type EarlyLoad } from './early-load';
 import { unpack } from './unpack';
 
@@ -59,14 +59,26 @@ export interface LoadOptions {
 }
 
 export async function loadMesh(source: MeshSource, name: string, opts: LoadOptions = {}): Promise<LoadedMesh> {
+  try {
+    return await load(source, name, opts, meshWorker());
+  } catch (e) {
+    if (!(e instanceof WorkerStartError)) throw e;
+    // the page's thread does the work: the source is still whole (a buffer given is copied before
+    // it is moved to a worker, a file or a URL is read again)
+    const r = await load(source, name, opts, null);
+    r.warnings.unshift(`${e.message}: the file was read on the page's thread`);
+    return r;
+  }
+}
+
+/** A load in a worker where `start` gives one (none in the one-file library build, see start-worker.ts), else on this thread. */
+async function load(source: MeshSource, name: string, opts: LoadOptions, start: (() => Worker) | null): Promise<LoadedMesh> {
   const { signal, onProgress } = opts;
   const t0 = performance.now();
   let bytes: ArrayBuffer;
-  // (none in the one-file library build: see start-worker.ts)
-  const start = typeof Worker !== 'undefined' ? startWorker : null;
   const url = start && typeof source === 'string' ? new URL(source, document.baseURI).href : null;
   // the download the app page's entry started for this URL, if any (any other load stops it)
-  const early = start ? takeEarlyLoad(url) : null;
+  const early = takeEarlyLoad(url);
   if (typeof source === 'string') {
     // the worker downloads it too: the thread that reads a response is the one that copies it in,
     // and for tens of megabytes that copy alone would be a long task on the page's thread
@@ -127,12 +139,21 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
     const spawn = (onReply: (r: WorkerReply) => void, onFailure: (message: string, line?: number) => void, taken: EarlyLoad | null = null): Worker => {
       const w = taken?.worker ?? start();
       workers.push(w);
+      let heard = false;
       const onMessage = (ev: MessageEvent<WorkerReply>) => {
+        heard = true;
         const r = ev.data;
         if ('ok' in r && !r.ok) onFailure(r.message, r.line);
         else onReply(r);
       };
-      const onError = (ev: ErrorEvent) => onFailure(`the loader worker failed (${ev.message})`);
+      const onError = (ev: ErrorEvent) => {
+        // a worker that never started: the load goes on without workers (see loadMesh)
+        if (!heard && !mesh && workers[0] === w && workerBroken(ev)) {
+          stop();
+          return reject(new WorkerStartError());
+        }
+        onFailure(`the loader worker failed (${ev.message || 'it could not start'})`);
+      };
       if (taken) taken.listen(onMessage, onError);
       else {
         w.onmessage = onMessage;
@@ -169,7 +190,12 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
     // the edges' worker, started while the file downloads when it is large enough to need one
     let helper: Worker | null = null;
     const expect = (bytes: number) => {
-      if (!helper && bytes >= HELPER_BYTES) helper = spawn(onEdges, edgesFailed);
+      if (helper || bytes < HELPER_BYTES) return;
+      try {
+        helper = spawn(onEdges, edgesFailed);
+      } catch {
+        // (it could not start: the faces' edges are then found here, below)
+      }
     };
     const onReply = (r: WorkerReply) => {
       if ('progress' in r) {
@@ -179,7 +205,8 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
       if ('sizes' in r) return opts.onSizes?.(r.sizes);
       if ('faces' in r) {
         expect(Infinity);
-        return helper!.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
+        if (helper) return helper.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
+        return onEdges({ edges: findEdges(r.faces, (s) => onEdges({ sealed: s })), edgesMs: 0 });
       }
       if ('edges' in r || 'sealed' in r) return onEdges(r);
       if ('creased' in r || !r.ok) return; // (failures go to `failed`; crease replies go to crease-job.ts)

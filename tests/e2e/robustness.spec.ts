@@ -1,7 +1,8 @@
 import { expect, test } from '@playwright/test';
 import { readFileSync, statSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-import { bundledMesh, grab, openApp } from './helpers';
+import { bundledMesh, grab, loadText, openApp } from './helpers';
+import { latticeCubeOff } from '../reference/crease-shapes';
 import { BINARY_HEAD, binaryFile, mutate, rng } from '../reference/mutate';
 import { zipOf } from '../reference/zip-writer';
 import { parseOff } from '../../src/off/parse-off';
@@ -112,6 +113,30 @@ test("the app's code that cannot be loaded (a site updated since the page was ca
   await expect(alert).toContainText('Shading Lab could not load its code (');
   await expect(alert).toContainText('Reload the page');
   expect(await page.evaluate(() => (window as any).shadingLab)).toBeUndefined();
+});
+
+test("a mesh worker whose script cannot be loaded (a server that answers 404 for it): every load and crease is done on the page's thread, with the same image, and the panel says why", async ({ page, context }) => {
+  const reference = await context.newPage();
+  await openApp(reference, 'model=bunny&wire=overlay');
+  const expected = await grab(reference);
+  await reference.close();
+  let asked = 0;
+  await page.route(/\/assets\/mesh-worker-[^/]*\.js$/, (r) => (asked++, r.fulfill({ status: 404, body: 'gone' })));
+  await openApp(page, 'model=bunny&wire=overlay');
+  expect(asked).toBeGreaterThan(0);
+  const g = await grab(page);
+  expect(Buffer.from(g.data).equals(Buffer.from(expected.data))).toBe(true);
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  const stats = page.locator('.sl-stats');
+  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded): the file was read on the page's thread");
+  await expect(page.locator('.sl-message')).toBeHidden();
+  // a file of 2 MB, which a worker would parse, and its crease angle, which a worker would compute
+  await loadText(page, latticeCubeOff(75), 'lattice-cube.off');
+  await page.evaluate(() => (window as any).shadingLab.viewer.set({ crease: 30 }));
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  await expect(stats).toContainText('lattice-cube.off: 33,752 vertices');
+  await expect(stats).toContainText('crease angle 30°: 904 vertex copies at creases');
+  await expect(page.locator('.sl-message')).toBeHidden();
 });
 
 test('a missing model URL is an error in the page, and the previous mesh stays', async ({ page }) => {
