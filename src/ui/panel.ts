@@ -166,13 +166,31 @@ export class Panel {
       } else opened.remove();
       pick.value = openedName ? OPENED_FILE : m;
     });
+    // the browser's own file input says "No file chosen" (cut to "No …sen" in the panel's width)
+    // even once the file is shown: it is hidden, and a button opens its dialog
     const file = document.createElement('input');
     file.type = 'file';
     file.accept = '.off,.OFF,.gz,.tgz,.zip,.tar'; // (compressed files and archives are unpacked: load/unpack.ts)
     file.id = 'sl-file';
-    file.addEventListener('change', () => file.files?.[0] && onFile(file.files[0]));
-    file.title = 'An .off file, or an .off.gz, .zip, .tar or .tar.gz holding one';
-    model.append(this.row('Open file', file));
+    file.className = 'sl-file';
+    file.tabIndex = -1;
+    file.setAttribute('aria-hidden', 'true');
+    file.addEventListener('change', () => {
+      const chosen = file.files?.[0];
+      // (emptied, so that choosing the same file again, edited since, opens it again)
+      file.value = '';
+      if (chosen) onFile(chosen);
+    });
+    const choose = document.createElement('button');
+    choose.type = 'button';
+    choose.className = 'sl-action';
+    choose.textContent = 'Choose a file…';
+    choose.title = 'An .off file, or an .off.gz, .zip, .tar or .tar.gz holding one';
+    choose.addEventListener('click', () => file.click());
+    const pickFile = document.createElement('span');
+    pickFile.className = 'sl-pick';
+    pickFile.append(choose, file);
+    model.append(this.row('Open file', pickFile));
     this.statsEl = document.createElement('div');
     this.statsEl.className = 'sl-stats';
     model.append(this.statsEl);

@@ -226,6 +226,26 @@ test("Copy link puts the view's URL on the clipboard, and without the Clipboard 
   expect(await focused()).toBe('Copied');
 });
 
+test('"Choose a file…" opens the file dialog; the file chosen shows, and the input is emptied so that the same file chosen again, edited since, shows again', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+  // the browser's own input (its "No file chosen") is not shown
+  expect(await page.locator('input[type=file]').evaluate((e) => e.getBoundingClientRect().width)).toBeLessThanOrEqual(1);
+  const choose = async (text: string) => {
+    const chooser = page.waitForEvent('filechooser');
+    await page.getByRole('button', { name: 'Open file', exact: true }).click(); // (its label names it)
+    await (await chooser).setFiles({ name: 'mine.off', mimeType: 'text/plain', buffer: Buffer.from(text) });
+  };
+  const stats = page.locator('.sl-stats');
+  await choose('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n');
+  await expect(stats).toContainText('mine.off: 3 vertices, 1 faces');
+  // emptied: a browser fires no change for the file it holds chosen again (Playwright's files fire
+  // one anyway, so this is what the test can check of it)
+  expect(await page.locator('input[type=file]').inputValue()).toBe('');
+  await choose('OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n');
+  await expect(stats).toContainText('mine.off: 4 vertices, 1 faces');
+});
+
 test('the progress box follows reports that come fast at most every 200 ms, and ends on the latest', async ({ page }) => {
   await openApp(page, 'model=cube');
   const r = await page.evaluate(async () => {
