@@ -23,6 +23,7 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
   // `?embed` (or `#embed`): the chrome-free view for iframes and screenshot tests
   const embed = new URLSearchParams(location.search).has('embed') || /(^#|&)embed(&|=|$)/.test(location.hash);
   if (!embed) el.setAttribute('controls', '');
+  el.appPage = true;
   el.settings = { ...defaultSettings(), ...fromHash };
   app.append(el);
   const viewer = el.viewer!;

@@ -30,6 +30,9 @@ export class ShadingViewerElement extends HTMLElement {
   private readonly badAttributes = new Map<string, string>();
   private hideTimer = 0;
 
+  /** Set by the app page before the element is connected: its panel copies links to the app (see Panel). */
+  appPage = false;
+
   /** The viewer behind the element (created when the element is connected). */
   get viewer(): Viewer | null {
     return this.viewerImpl;
@@ -61,7 +64,7 @@ export class ShadingViewerElement extends HTMLElement {
       v.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: (e as CustomEvent).detail })));
     }
     v.addEventListener('frame', () => (this.dataset.frame = String(v.frame)));
-    if (this.hasAttribute('controls')) new Panel(host, v, (f) => void v.load(f)); // it lives as long as the viewer
+    if (this.hasAttribute('controls')) new Panel(host, v, (f) => void v.load(f), this.appPage ? 'app' : 'element'); // it lives as long as the viewer
     // no WebGL context before the element is seen (browsers keep about 16): the first observation
     // resumes it at once if it is on screen; the model loads meanwhile either way
     v.suspendUntilSeen();

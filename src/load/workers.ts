@@ -3,7 +3,7 @@ import { startWorker } from './start-worker';
 /**
  * The mesh worker, while it can start. A worker whose script cannot be loaded (a server that
  * answers 404 for it, or the wrong type for a module, a policy that forbids workers) fails
- * without a word: an `error` event that is no ErrorEvent, before any reply. The load or job that
+ * without a word: an `error` event with no message (no ErrorEvent), before any reply. The load or job that
  * met it then does its work on the page's thread, as the one-file build does, and so does every
  * later one (see workerBroken).
  */
@@ -29,7 +29,7 @@ export function meshWorker(): (() => Worker) | null {
  * that its code threw (an ErrorEvent with the exception's message). Marks workers broken if so.
  */
 export function workerBroken(ev: Event): boolean {
-  if (ev instanceof ErrorEvent && ev.message) return false;
+  if ((ev as ErrorEvent).message) return false;
   broken = true;
   return true;
 }

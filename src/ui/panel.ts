@@ -1,4 +1,5 @@
-import { formatSetting, parseSetting, toHash, type Settings } from '../settings';
+import { formatSetting, parseSetting, type Settings } from '../settings';
+import { elementLine, iframeLine, viewLink } from './share';
 import { durationText, sizeText } from './units';
 import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
@@ -130,7 +131,11 @@ export class Panel {
   private statsShown: ViewerStats | null = null;
   private statsText = '';
 
-  constructor(parent: HTMLElement, private readonly viewer: Viewer, onFile: (f: File) => void) {
+  /**
+   * `share`: what the copy buttons copy: on the app page a link and an iframe line, in a viewer on
+   * another page (a course page's element) that element's line.
+   */
+  constructor(parent: HTMLElement, private readonly viewer: Viewer, onFile: (f: File) => void, private readonly share: 'app' | 'element' = 'element') {
     this.el = document.createElement('aside');
     this.el.className = 'sl-panel';
     const toggle = document.createElement('button');
@@ -283,29 +288,45 @@ export class Panel {
   /** Copy link (the hash reproduces the image) and Save PNG at 1x, 2x, 4x. */
   private outputRow(): HTMLElement {
     const row = document.createElement('div');
+    // the copy buttons on one line, Save PNG and its scales on the next
+    const [copies, saves] = [document.createElement('div'), document.createElement('div')];
+    row.append(copies, saves);
+    let line = copies;
     const button = (text: string, onClick: () => void) => {
       const b = document.createElement('button');
       b.type = 'button';
       b.className = 'sl-action';
       b.textContent = text;
       b.addEventListener('click', onClick);
-      row.append(b);
+      line.append(b);
       return b;
     };
-    const copy = button('Copy link', () => {
-      const url = location.href.split('#')[0] + (toHash(this.viewer.settings) ? `#${toHash(this.viewer.settings)}` : '');
-      void copyText(url).then((copied) => {
-        if (!copied) return window.prompt('Copy this link:', url);
-        copy.textContent = 'Copied';
-        setTimeout(() => (copy.textContent = 'Copy link'), 1500);
+    /** A button that copies what `text` makes, and says "Copied" a moment. */
+    const copier = (label: string, what: string, title: string, text: () => string) => {
+      const b = button(label, () => {
+        const t = text();
+        void copyText(t).then((copied) => {
+          if (!copied) return window.prompt(`Copy this ${what}:`, t);
+          b.textContent = 'Copied';
+          setTimeout(() => (b.textContent = label), 1500);
+        });
       });
-    });
-    // a link opens the model its settings name: one opened from this computer cannot be linked, and
-    // a link to the model shown before it would show something else
-    this.sync.push(() => {
-      copy.disabled = this.viewer.modelShown === null && this.viewer.stats !== null;
-      copy.title = copy.disabled ? 'A file opened from this computer cannot be linked: put it on a web server and open it with #model=its URL' : 'Copy a link that opens this view: the model and every setting';
-    });
+      // what is copied opens the model its settings name: a file opened from this computer cannot
+      // be named, and the model shown before it would show something else
+      this.sync.push(() => {
+        b.disabled = this.viewer.modelShown === null && this.viewer.stats !== null;
+        b.title = b.disabled ? `A file opened from this computer cannot be linked: put it on a web server and open it with ${this.share === 'app' ? '#model=' : 'src='}its URL` : title;
+      });
+    };
+    const s = () => this.viewer.settings;
+    if (this.share === 'app') {
+      copier('Copy link', 'link', 'Copy a link that opens this view: the model and every setting', () => viewLink(location.href, s()));
+      copier('Copy embed', 'line', 'Copy an <iframe> line that shows this view, without the panel, in a course page', () => iframeLine(location.href, s(), `Shading Lab: ${this.viewer.stats?.name ?? s().model}`));
+    } else {
+      // on a course page a link to the page would not carry the view: its element's line does
+      copier('Copy element', 'line', 'Copy the <shading-viewer> line of this view, as set in this panel, for the page (add controls for the panel)', () => elementLine(s()));
+    }
+    line = saves;
     for (const scale of [1, 2, 4]) {
       button(scale === 1 ? 'Save PNG' : `${scale}x`, () => {
         void this.viewer.toBlob(scale).then(

@@ -71,6 +71,59 @@ test('embed.html from a sub-folder under a strict CSP: every viewer renders its 
   await expect(page.locator('#v-gouraud .sl-panel')).toHaveCount(0);
 });
 
+test("a viewer's panel on a course page copies that element's line for the view as tuned (a link to the page would not carry it): pasted, it shows the same image", async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await page.setViewportSize({ width: 1100, height: 900 });
+  await openEmbed(page);
+  const panel = page.locator('#v-controls .sl-panel');
+  await expect(panel.getByRole('button', { name: 'Copy link' })).toHaveCount(0);
+  await panel.locator('#sl-shading').selectOption('gouraud');
+  await page.evaluate(() => ((document.querySelector('#v-controls') as any).settings = { ks: 0.9, light: '-30,20' }));
+  await panel.getByRole('button', { name: 'Copy element' }).click();
+  await expect(panel.getByRole('button', { name: 'Copied' })).toBeVisible();
+  const line = await page.evaluate(() => navigator.clipboard.readText());
+  expect(line).toBe('<shading-viewer src="models/torus-quads.off" shading="gouraud" ks="0.9" light="-30,20"></shading-viewer>');
+  await page.locator('#v-controls').scrollIntoViewIfNeeded();
+  const tuned = await elementPixels(page, '#v-controls');
+  // pasted into the page, as large as the tuned one's canvas (beside its panel; DPR 1)
+  await page.evaluate(([html, w, h]) => {
+    const t = document.createElement('template');
+    t.innerHTML = html;
+    const el = t.content.firstElementChild as HTMLElement;
+    el.id = 'pasted';
+    // (the page's CSP takes no style attribute: the properties one by one)
+    el.style.width = `${w}px`;
+    el.style.height = `${h}px`;
+    document.querySelector('#v-controls')!.after(el);
+  }, [line, tuned.w, tuned.h] as const);
+  await page.locator('#pasted').scrollIntoViewIfNeeded();
+  const settings = (sel: string) => page.evaluate((s) => (document.querySelector(s) as any).settings, sel);
+  expect(await settings('#pasted')).toEqual(await settings('#v-controls'));
+  const pasted = await elementPixels(page, '#pasted');
+  expect([pasted.w, pasted.h]).toEqual([tuned.w, tuned.h]);
+  expect(maxDiff(pasted, tuned)).toBeLessThanOrEqual(1);
+});
+
+test('the app copies an iframe line of the view, which another page shows without the panel, with the same settings', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await page.setViewportSize({ width: 1100, height: 800 });
+  await page.goto(`${SITE}index.html#model=sphere-low&shading=flat&ks=0.2&wire=overlay`);
+  await page.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
+  await page.getByRole('button', { name: 'Copy embed' }).click();
+  const line = await page.evaluate(() => navigator.clipboard.readText());
+  expect(line).toBe(`<iframe src="${SITE}index.html?embed#model=sphere-low&amp;shading=flat&amp;ks=0.2&amp;wire=overlay" width="640" height="480" style="border:0" title="Shading Lab: sphere-low"></iframe>`);
+  const course = await context.newPage();
+  await course.setContent(`<!doctype html><p>TP4</p>${line}`);
+  const frame = course.frameLocator('iframe');
+  await expect(frame.locator('canvas')).toBeVisible();
+  await expect(frame.locator('.sl-panel')).toHaveCount(0);
+  const inner = course.frames()[1];
+  await inner.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
+  const settings = (f: { evaluate: Page['evaluate'] }) => f.evaluate(() => (window as any).shadingLab.viewer.settings);
+  expect(await settings(inner)).toEqual(await settings(page));
+  expect(await inner.evaluate(() => [innerWidth, innerHeight])).toEqual([640, 480]);
+});
+
 test('changing an attribute re-renders; ready resolves; a bad file fires error with its line', async ({ page }) => {
   await page.setViewportSize({ width: 1100, height: 900 });
   await openEmbed(page);

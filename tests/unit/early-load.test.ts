@@ -26,6 +26,7 @@ class FakeWorker {
   }
 }
 vi.mock('../../src/load/start-worker', () => ({ startWorker: () => new FakeWorker() }));
+vi.stubGlobal('Worker', FakeWorker); // (workers.ts starts none where the platform has none)
 
 describe('a download started by the page\'s entry, taken over by the load of its URL', async () => {
   const { startEarlyLoad, takeEarlyLoad } = await import('../../src/load/early-load');
