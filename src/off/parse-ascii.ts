@@ -34,9 +34,9 @@ const MAX_COUNT = 2 ** 31;
 export function readCount(s: Scanner, what: string): number {
   if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected the number of ${what}`);
   const v = s.readNumber();
-  const tok = s.shownToken();
+  const tok = s.tokenText();
   if (Number.isNaN(v) || s.tokIsFloat || !Number.isInteger(v)) {
-    throw new OffParseError(s.tokLine, `'${tok}' is not a number of ${what} (expected a non-negative integer)${oddBytesHint(tok)}`, s.tokColumn);
+    throw new OffParseError(s.tokLine, badToken(s, `is not a number of ${what} (expected a non-negative integer)`), s.tokColumn);
   }
   if (v < 0) throw new OffParseError(s.tokLine, `negative number of ${what} (${tok})`, s.tokColumn);
   if (v >= MAX_COUNT) throw new OffParseError(s.tokLine, `number of ${what} ${tok} is too large (at most 2^31 - 1)`, s.tokColumn);
@@ -78,6 +78,12 @@ function notANumberHint(tok: string): string {
   if (/^[-+]?\d+,\d+$/.test(tok)) return ' (a decimal comma? OFF writes 0.5, with a point)';
   if (/^[-+\d.eE]+([,;][-+\d.eE]+)+$/.test(tok)) return ' (numbers are separated by spaces in OFF, not commas or semicolons)';
   return oddBytesHint(tok);
+}
+
+/** The token that is not what was expected, quoted as a message shows it (see shownToken), then `what` it is not, and why it may not be. */
+function badToken(s: Scanner, what: string, hint: (shown: string) => string = oddBytesHint): string {
+  const shown = s.shownToken();
+  return `'${shown}' ${what}${hint(shown)}`;
 }
 
 /** Why a token shown by shownToken is no number where its bytes are not plain text. */
@@ -152,7 +158,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
         if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in vertex ${i} (expected ${n} numbers, found ${k})`);
         const v = s.readNumber();
         if (Number.isNaN(v) && !s.isNanInfToken()) {
-          throw new OffParseError(s.tokLine, `vertex ${i}: '${s.shownToken()}' is not a number${notANumberHint(s.shownToken())}`, s.tokColumn);
+          throw new OffParseError(s.tokLine, `vertex ${i}: ${badToken(s, 'is not a number', notANumberHint)}`, s.tokColumn);
         }
         if (k < line.length) line[k] = v;
       }
@@ -224,7 +230,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
     const nval = s.readNumber();
     if (s.tokIsFloat || !Number.isInteger(nval)) {
-      throw new OffParseError(s.tokLine, `face ${f}: '${s.shownToken()}' is not a vertex count (expected an integer)${oddBytesHint(s.shownToken())}`, s.tokColumn);
+      throw new OffParseError(s.tokLine, `face ${f}: ${badToken(s, 'is not a vertex count (expected an integer)')}`, s.tokColumn);
     }
     if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
     if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
@@ -242,7 +248,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
       if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
       const v = s.readNumber();
       if (s.tokIsFloat || !Number.isInteger(v)) {
-        throw new OffParseError(s.tokLine, `face ${f}: vertex index '${s.shownToken()}' is not an integer${oddBytesHint(s.shownToken())}`, s.tokColumn);
+        throw new OffParseError(s.tokLine, `face ${f}: vertex index ${badToken(s, 'is not an integer')}`, s.tokColumn);
       }
       if (v < 0 || v >= nv) {
         const why = v < 0
@@ -255,7 +261,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     }
     // colour: the numbers after the last index, on that index's line
     const cn = stream ? 0 : s.readLine(line);
-    if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour '${s.shownToken()}' is not a number${oddBytesHint(s.shownToken())}`, s.tokColumn);
+    if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour ${badToken(s, 'is not a number')}`, s.tokColumn);
     if (nval < 3 || dropped) {
       skippedFaceWarning(nval < 3, s.tokLine, warnings);
       continue;
