@@ -127,11 +127,13 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   const fromFile = !!off.vertexNormals;
   let normals: Float32Array;
   let degenerate = 0;
+  // whether some vertices may be in no face (a file's own normals do not tell)
+  let faceless = 1;
   if (off.vertexNormals) {
     normals = off.vertexNormals.slice();
     normalizeAll(normals);
   } else {
-    ({ normals, degenerate } = vertexNormals(off.positions, off.faceStarts, off.faceIndices));
+    ({ normals, degenerate, faceless } = vertexNormals(off.positions, off.faceStarts, off.faceIndices));
   }
   let positions = off.positions;
   let indices: Uint32Array;
@@ -180,7 +182,9 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   }
   // packed for the GPU, and the floats snapped to what those 10:10:10 words decode to
   const packedNormals = packAndQuantizeNormals(normals);
-  const { center, radius } = bounds(positions);
+  // the view frames what is drawn: a vertex in no face (a file's leftover, far from its faces,
+  // would make the model a dot) is left out of the bounds where there are faces
+  const { center, radius } = faceless > 0 && !split && indices.length > 0 ? bounds(positions, indices) : bounds(positions);
   const none = new Uint32Array(0);
   const sign = volumeSign(positions, indices);
   const mesh: MeshData = {
@@ -377,11 +381,20 @@ export function windingNumber(p: Float32Array, indices: Uint32Array, q: ArrayLik
   return (sum * 2 * (step / 3)) / (4 * Math.PI);
 }
 
-/** Bounding-box centre and the largest distance from it (the base code's centre + radius normalisation). */
-export function bounds(p: Float32Array): { center: [number, number, number]; radius: number } {
+/**
+ * Bounding-box centre and the largest distance from it (the base code's centre + radius
+ * normalisation): of every vertex, or of those `indices` name.
+ */
+export function bounds(p: Float32Array, indices?: Uint32Array): { center: [number, number, number]; radius: number } {
+  let used: Uint8Array | null = null;
+  if (indices) {
+    used = new Uint8Array(p.length / 3);
+    for (let i = 0; i < indices.length; i++) used[indices[i]] = 1;
+  }
   const min = [Infinity, Infinity, Infinity];
   const max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < p.length; i += 3) {
+    if (used && !used[i / 3]) continue;
     for (let c = 0; c < 3; c++) {
       const v = p[i + c];
       if (v < min[c]) min[c] = v;
@@ -392,6 +405,7 @@ export function bounds(p: Float32Array): { center: [number, number, number]; rad
   const center: [number, number, number] = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
   let r2 = 0;
   for (let i = 0; i < p.length; i += 3) {
+    if (used && !used[i / 3]) continue;
     const dx = p[i] - center[0], dy = p[i + 1] - center[1], dz = p[i + 2] - center[2];
     const d = dx * dx + dy * dy + dz * dz;
     if (d > r2) r2 = d;

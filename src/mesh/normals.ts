@@ -6,7 +6,7 @@ import { zeroed } from '../mem/zeroed';
  * = twice its area) to its corners, so big faces count more, zero-area faces add nothing, and the
  * result does not depend on how a quad was split. Vertices no face touches get +Z.
  */
-export function vertexNormals(positions: Float32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): { normals: Float32Array; degenerate: number } {
+export function vertexNormals(positions: Float32Array, faceStarts: Uint32Array, faceIndices: Uint32Array): { normals: Float32Array; degenerate: number; faceless: number } {
   const n = zeroed(Float32Array, positions.length);
   let degenerate = 0;
   // every face's normal is summed relative to the first one's length, so that the sums stay far
@@ -35,12 +35,14 @@ export function vertexNormals(positions: Float32Array, faceStarts: Uint32Array, 
       n[v] += nx; n[v + 1] += ny; n[v + 2] += nz;
     }
   }
-  normalizeAll(n);
-  return { normals: n, degenerate };
+  // (faceless: the vertices no face gave a normal, no face or zero-area ones alone)
+  const faceless = normalizeAll(n);
+  return { normals: n, degenerate, faceless };
 }
 
-/** Normalises 3-vectors in place; zero (or non-finite) ones become +Z. */
-export function normalizeAll(n: Float32Array): void {
+/** Normalises 3-vectors in place; zero (or non-finite) ones become +Z. Returns how many there were. */
+export function normalizeAll(n: Float32Array): number {
+  let zero = 0;
   for (let i = 0; i < n.length; i += 3) {
     // float32 components: their squares neither overflow nor vanish in float64 (no need for the
     // much slower Math.hypot)
@@ -49,6 +51,8 @@ export function normalizeAll(n: Float32Array): void {
       n[i] /= l; n[i + 1] /= l; n[i + 2] /= l;
     } else {
       n[i] = 0; n[i + 1] = 0; n[i + 2] = 1;
+      zero++;
     }
   }
+  return zero;
 }

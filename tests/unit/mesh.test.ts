@@ -348,6 +348,29 @@ describe('edges and mesh data', () => {
     for (const g of meshNoise(m).subarray(0, 50)) expect(g).toBeGreaterThanOrEqual(0);
     expect(new Set(meshNoise(m)).size).toBeGreaterThan(20); // noise varies over the surface
   });
+  it('the view frames what is drawn: a vertex in no face, far from the faces, is left out of the centre and radius', () => {
+    // a square of side 2 in z = 0, and a leftover vertex a million units away that no face uses
+    const square = 'OFF\n5 1 0\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n1e6 1e6 1e6\n4 0 1 2 3\n';
+    // the centre's offset from the middle of the box of the vertices the triangles use, and the radius
+    const framed = (text: string) => {
+      const m = prepareMesh(parseOff(text));
+      const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+      const drawn = m.indices.length ? Array.from(m.indices) : [...Array(m.positions.length / 3).keys()];
+      for (const v of drawn) for (let c = 0; c < 3; c++) {
+        lo[c] = Math.min(lo[c], m.positions[v * 3 + c]);
+        hi[c] = Math.max(hi[c], m.positions[v * 3 + c]);
+      }
+      return [0, 1, 2].map((c) => Math.abs(m.center[c] - (lo[c] + hi[c]) / 2) < 0.1).concat(Math.abs(m.radius - Math.hypot(...[0, 1, 2].map((c) => (hi[c] - lo[c]) / 2))) < 0.1);
+    };
+    expect(framed(square)).toEqual([true, true, true, true]);
+    expect(prepareMesh(parseOff(square)).radius).toBeCloseTo(Math.SQRT2, 1);
+    // so with the file's own normals (which say nothing of the faces), and with face colours
+    expect(framed('NOFF\n5 1 0\n0 0 0 0 0 1\n2 0 0 0 0 1\n2 2 0 0 0 1\n0 2 0 0 0 1\n1e6 1e6 1e6 0 0 1\n4 0 1 2 3\n')).toEqual([true, true, true, true]);
+    expect(framed(square.replace('4 0 1 2 3', '4 0 1 2 3 1 0 0'))).toEqual([true, true, true, true]);
+    // no face at all (a point cloud, drawn as points): every vertex
+    expect(framed('OFF\n2 0 0\n0 0 0\n2 0 0\n')).toEqual([true, true, true, true]);
+    expect(prepareMesh(parseOff('OFF\n2 0 0\n0 0 0\n2 0 0\n')).radius).toBeCloseTo(1, 6);
+  });
 });
 
 describe('packed normals', () => {
