@@ -3,7 +3,7 @@ import { OffParseError } from '../off/off-error';
 import { addEdges, findEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 import { fetchBytes } from './fetch-bytes';
-import { meshWorker, workerBroken, WorkerStartError } from './workers';
+import { meshWorker, workerBroken, workersFailed, WorkerStartError } from './workers';
 import { takeEarlyLoad, type EarlyLoad } from './early-load';
 import { unpack } from './unpack';
 
@@ -59,16 +59,20 @@ export interface LoadOptions {
 }
 
 export async function loadMesh(source: MeshSource, name: string, opts: LoadOptions = {}): Promise<LoadedMesh> {
+  let r: LoadedMesh;
   try {
-    return await load(source, name, opts, meshWorker());
+    r = await load(source, name, opts, meshWorker());
   } catch (e) {
     if (!(e instanceof WorkerStartError)) throw e;
     // the page's thread does the work: the source is still whole (a buffer given is copied before
     // it is moved to a worker, a file or a URL is read again)
-    const r = await load(source, name, opts, null);
-    r.warnings.unshift(`${e.message}: the file was read on the page's thread`);
-    return r;
+    r = await load(source, name, opts, null);
   }
+  // said of every load a worker would have done, on a page where none could start
+  if (!r.worker && workersFailed() && (typeof source === 'string' || r.bytes > WORKER_BYTES)) {
+    r.warnings.unshift(`${new WorkerStartError().message}: the file was read on the page's thread`);
+  }
+  return r;
 }
 
 /** A load in a worker where `start` gives one (none in the one-file library build, see start-worker.ts), else on this thread. */

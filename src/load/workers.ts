@@ -34,6 +34,11 @@ export function workerBroken(ev: Event): boolean {
   return true;
 }
 
+/** Whether a worker failed to start on this page (all work is then done on its thread). */
+export function workersFailed(): boolean {
+  return broken;
+}
+
 /** Thrown where a worker could not start: the caller does the work on the page's thread. */
 export class WorkerStartError extends Error {
   constructor() {

@@ -135,6 +135,7 @@ test("a mesh worker whose script cannot be loaded (a server that answers 404 for
   await page.evaluate(() => (window as any).shadingLab.viewer.set({ crease: 30 }));
   await page.evaluate(() => (window as any).shadingLab.viewer.ready());
   await expect(stats).toContainText('lattice-cube.off: 33,752 vertices');
+  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded): the file was read on the page's thread");
   await expect(stats).toContainText('crease angle 30°: 904 vertex copies at creases');
   await expect(page.locator('.sl-message')).toBeHidden();
 });
