@@ -822,5 +822,5 @@ export class Viewer extends EventTarget {
 
 /** A mesh's polygon edges (see EdgeData). */
 function edgeData(m: MeshData): EdgeData {
-  return { edges: m.edges, boundaryEdges: m.boundaryEdges, sealed: m.sealed, flippedEdges: m.flippedEdges };
+  return { edges: m.edges, boundaryEdges: m.boundaryEdges, sealed: m.sealed, flippedEdges: m.flippedEdges, repeatedFaces: m.repeatedFaces };
 }

@@ -24,7 +24,7 @@ export function polygonEdges(faceStarts: Uint32Array, faceIndices: Uint32Array):
  * told whether the surface is sealed before the edge lists are built (a fifth of the time at a
  * million triangles), so that a first frame can be culled sooner.
  */
-export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts: EdgeSetOptions = {}): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean; flipped: number } {
+export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts: EdgeSetOptions = {}): { edges: Uint32Array; boundary: Uint32Array; sealed: boolean; flipped: number; overused: number } {
   const arena = opts.arena ?? new Arena();
   let nv = opts.vertexCount ?? 0;
   if (opts.vertexCount === undefined) for (let i = 0; i < faceIndices.length; i++) if (faceIndices[i] >= nv) nv = faceIndices[i] + 1;
@@ -60,6 +60,8 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
   let count = 0;
   // edges whose two polygons run along them the same way: neighbours wound opposite ways
   let flipped = 0;
+  // uses of an edge beyond its second (three polygons or more at an edge, or a repeated polygon)
+  let overused = 0;
   for (let v = 0; v < nv; v++) {
     const s = start[v], e = start[v + 1];
     let w = s; // unique entries are compacted to s..w (as plain vertex numbers)
@@ -71,8 +73,10 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
       if (j < w) {
         // sealed: exactly two uses, running opposite ways; a second use running the first's way
         // is a flipped edge
-        if (uses[j] !== 1) sealed = false;
-        else if (firstBack[j] === back) {
+        if (uses[j] !== 1) {
+          sealed = false;
+          overused++;
+        } else if (firstBack[j] === back) {
           sealed = false;
           flipped++;
         }
@@ -104,7 +108,68 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
       }
     }
   }
-  return { edges, boundary, sealed, flipped };
+  return { edges, boundary, sealed, flipped, overused };
+}
+
+/**
+ * The faces that repeat an earlier one (the same corners in the same cyclic order: a file's doubled
+ * faces), and the face lists without them. Their shared edges run the same way, which edgeSets
+ * counts as neighbours wound opposite ways (or as an edge used more than twice, on a closed
+ * surface); the lists without them tell the true count. An open
+ * hash table of face numbers, keyed by each face's corners from its smallest one on.
+ */
+export function withoutRepeats(faceStarts: Uint32Array, faceIndices: Uint32Array): { repeated: number; faceStarts: Uint32Array; faceIndices: Uint32Array } {
+  const faces = faceStarts.length - 1;
+  let size = 1;
+  while (size < faces * 2) size *= 2;
+  const table = new Int32Array(size).fill(-1);
+  // where each face's smallest corner is
+  const first = new Uint32Array(faces);
+  const keep = new Uint8Array(faces);
+  let repeated = 0;
+  const same = (f: number, g: number) => {
+    const fs = faceStarts[f], fe = faceStarts[f + 1], gs = faceStarts[g], ge = faceStarts[g + 1];
+    if (fe - fs !== ge - gs) return false;
+    // both from their smallest corner on, round to it
+    for (let i = fs + first[f], j = gs + first[g], k = fs; k < fe; k++) {
+      if (faceIndices[i] !== faceIndices[j]) return false;
+      if (++i === fe) i = fs;
+      if (++j === ge) j = gs;
+    }
+    return true;
+  };
+  for (let f = 0; f < faces; f++) {
+    const s = faceStarts[f], e = faceStarts[f + 1];
+    let m = s;
+    for (let i = s + 1; i < e; i++) if (faceIndices[i] < faceIndices[m]) m = i;
+    first[f] = m - s;
+    let h = 2166136261;
+    for (let i = m; i < e; i++) h = Math.imul(h ^ faceIndices[i], 16777619);
+    for (let i = s; i < m; i++) h = Math.imul(h ^ faceIndices[i], 16777619);
+    let slot = h & (size - 1);
+    let repeat = false;
+    for (; table[slot] >= 0; slot = (slot + 1) & (size - 1)) {
+      if (same(table[slot], f)) {
+        repeat = true;
+        break;
+      }
+    }
+    if (repeat) repeated++;
+    else {
+      table[slot] = f;
+      keep[f] = 1;
+    }
+  }
+  if (repeated === 0) return { repeated, faceStarts, faceIndices };
+  const starts = new Uint32Array(faces - repeated + 1);
+  const indices = new Uint32Array(faceIndices.length);
+  let len = 0;
+  for (let f = 0, k = 0; f < faces; f++) {
+    if (!keep[f]) continue;
+    for (let i = faceStarts[f]; i < faceStarts[f + 1]; i++) indices[len++] = faceIndices[i];
+    starts[++k] = len;
+  }
+  return { repeated, faceStarts: starts, faceIndices: indices.subarray(0, len) };
 }
 
 export interface EdgeSetOptions {

@@ -1,7 +1,7 @@
 import type { OffMesh } from '../off/off-mesh';
 import { allTriangles, triangulate } from './triangulate';
 import { normalizeAll, vertexNormals } from './normals';
-import { edgeSets, triangleSideFlags } from './edges';
+import { edgeSets, triangleSideFlags, withoutRepeats } from './edges';
 import { fractalNoise } from './noise';
 import { packAndQuantizeNormals } from './pack-normals';
 import { Arena } from '../mem/arena';
@@ -38,6 +38,8 @@ export interface MeshData {
    * of them is lit from behind with one-sided lighting (0 until the edges are known).
    */
   flippedEdges: number;
+  /** Faces that repeat another (the same corners, the same way round), drawn twice (0 until the edges are known). */
+  repeatedFaces: number;
   /**
    * One closed, consistently wound surface (see edgeSets): false until known (a worker's edge sort
    * says it just before its edge lists, which may be after the mesh is drawn).
@@ -77,6 +79,8 @@ export interface MeshStats {
   insideOut: boolean;
   /** See MeshData.flippedEdges (known with the edges). */
   flippedEdges: number;
+  /** See MeshData.repeatedFaces (known with the edges). */
+  repeatedFaces: number;
 }
 
 /**
@@ -100,7 +104,7 @@ export interface MeshSizes {
 }
 
 /** The polygon edges of a MeshData: not needed to draw the first frame. */
-export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges' | 'sealed' | 'flippedEdges'>;
+export type EdgeData = Pick<MeshData, 'edges' | 'boundaryEdges' | 'sealed' | 'flippedEdges' | 'repeatedFaces'>;
 
 /** Puts the edges found by prepareMeshInStages into its mesh (and their count into its stats). */
 export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
@@ -111,6 +115,7 @@ export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
   // number at its middle (a gap or two does not hide which way its faces turn)
   mesh.stats.insideOut = e.sealed ? mesh.volumeSign < 0 : e.flippedEdges === 0 && windsInward(mesh.positions, mesh.indices, mesh.center);
   mesh.stats.flippedEdges = e.flippedEdges;
+  mesh.stats.repeatedFaces = e.repeatedFaces;
   return mesh;
 }
 
@@ -189,10 +194,10 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   const sign = volumeSign(positions, indices);
   const mesh: MeshData = {
     positions, normals, packedNormals, fileColors, indices,
-    edges: none, boundaryEdges: none, sealed: false, flippedEdges: 0, volumeSign: sign, sideFlags, center, radius,
+    edges: none, boundaryEdges: none, sealed: false, flippedEdges: 0, repeatedFaces: 0, volumeSign: sign, sideFlags, center, radius,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
-      degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, volumeSign: sign, insideOut: false, flippedEdges: 0,
+      degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, volumeSign: sign, insideOut: false, flippedEdges: 0, repeatedFaces: 0,
     },
   };
   // (a triangle mesh's `indices` are its `off.faceIndices`, which the edges read: that is safe
@@ -269,10 +274,20 @@ function triangleStarts(corners: number, arena: Arena): Uint32Array {
 export function findEdges(f: FaceLists, onSealed?: (sealed: boolean) => void): EdgeData {
   const arena = new Arena(f.scratchFrom === undefined ? undefined : (f.faceIndices.buffer as ArrayBuffer), f.scratchFrom);
   const starts = f.faceStarts ?? triangleStarts(f.faceIndices.length, arena);
-  const { edges, boundary, sealed, flipped } = edgeSets(starts, f.faceIndices, { arena, vertexCount: f.vertexCount, onSealed });
-  if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed, flippedEdges: flipped };
+  const { edges, boundary, sealed, flipped, overused } = edgeSets(starts, f.faceIndices, { arena, vertexCount: f.vertexCount, onSealed });
+  // edges that run the same way in two faces (neighbours wound opposite ways), or used by more than
+  // two: a face the file repeats may be why (rare: only then are repeats looked for, and the
+  // edges counted again without them)
+  let flippedEdges = flipped;
+  let repeatedFaces = 0;
+  if (flipped > 0 || overused > 0) {
+    const once = withoutRepeats(starts, f.faceIndices);
+    repeatedFaces = once.repeated;
+    if (repeatedFaces > 0) flippedEdges = edgeSets(once.faceStarts, once.faceIndices, { vertexCount: f.vertexCount }).flipped;
+  }
+  if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed, flippedEdges, repeatedFaces };
   const firstCorner = cornerOfVertex(f.faceIndices, f.vertexCount, arena);
-  return { edges: edges.map((v) => firstCorner[v]), boundaryEdges: boundary.map((v) => firstCorner[v]), sealed, flippedEdges: flipped };
+  return { edges: edges.map((v) => firstCorner[v]), boundaryEdges: boundary.map((v) => firstCorner[v]), sealed, flippedEdges, repeatedFaces };
 }
 
 /**

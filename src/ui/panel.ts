@@ -82,6 +82,14 @@ const GROUPS: [string, Control[]][] = [
  * are culled in the view as set (see autoCullSide), and, wound inside out, why it looks dark.
  */
 function surfaceNote(s: ViewerStats, v: Settings): string {
+  // (their shared edges run the same way: they are not counted as faces wound opposite ways)
+  const n = s.repeatedFaces;
+  const repeats = n > 0 ? `; ${n.toLocaleString('en')} face${n === 1 ? ' repeats' : 's repeat'} another (the same corners, the same way round): drawn twice, one over the other` : '';
+  return repeats + windingNote(s, v);
+}
+
+/** How the faces are wound, and whether a sealed surface's hidden faces are culled (see surfaceNote). */
+function windingNote(s: ViewerStats, v: Settings): string {
   if (s.flippedEdges > 0) {
     return `; ${s.flippedEdges.toLocaleString('en')} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
   }

@@ -838,6 +838,24 @@ test('a face wound against its neighbours (Geomview\'s unitcube): the panel coun
   await expect(page.locator('.sl-stats')).not.toContainText('wound opposite ways');
 });
 
+test('a face the file repeats is named as such, not as faces wound opposite ways: a doubled triangle alone, and the cube with a face twice', async ({ page }) => {
+  await openApp(page, 'model=cube');
+  const stats = page.locator('.sl-stats');
+  await loadText(page, 'OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 1 2 0\n', 'doubled.off');
+  await expect(stats).toContainText('1 face repeats another (the same corners, the same way round): drawn twice, one over the other');
+  await expect(stats).not.toContainText('wound opposite ways');
+  const cube = readFileSync(new URL('../../public/models/cube.off', import.meta.url), 'utf8').trim().split('\n');
+  // the counts line's face count plus one, and the first face again at the end
+  const head = cube.findIndex((l) => /^\d+ \d+ \d+$/.test(l.trim()));
+  const [nv, nf, ne] = cube[head].trim().split(/\s+/).map(Number);
+  const firstFace = cube[head + 1 + nv];
+  const twice = [...cube.slice(0, head), `${nv} ${nf + 1} ${ne}`, ...cube.slice(head + 1), firstFace].join('\n') + '\n';
+  await loadText(page, twice, 'cube-twice.off');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats)).toMatchObject({ repeatedFaces: 1, flippedEdges: 0, faces: nf + 1 });
+  await expect(stats).toContainText('1 face repeats another');
+  await expect(stats).not.toContainText('wound opposite ways');
+});
+
 test('antialiasing: the inside of each face is unchanged, and a silhouette pixel mixes face and background by a multiple of 1/4 (4 samples)', async ({ page }) => {
   // faces of one colour each (facet, no highlight) on black: a mixed pixel is f × its face's colour
   await openApp(page, 'model=cube&cam=25,20,3&shading=facet&ks=0&colors=none&bg=000000&light=40,30');

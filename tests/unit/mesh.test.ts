@@ -556,6 +556,29 @@ describe('sealed surfaces (what lets the renderer cull the faces turned away)', 
     expect(some).toBeGreaterThan(0); // Geomview's unitcube has a face wound the wrong way
   });
 
+  it('a face a file repeats (the same corners, the same way round, from any corner on) is counted as such, not as faces wound opposite ways', async () => {
+    const { withoutRepeats } = await import('../../src/mesh/edges');
+    const off = (lists: number[][]) => `OFF\n8 ${lists.length} 0\n${[0, 1].flatMap((x) => [0, 1].flatMap((y) => [0, 1].map((z) => `${x} ${y} ${z}`))).join('\n')}\n${lists.map((l) => `${l.length} ${l.join(' ')}`).join('\n')}\n`;
+    const c = cubeFaces();
+    const rotated = (f: number[], k: number) => [...f.slice(k), ...f.slice(0, k)];
+    // face 0 again, from its third corner on; face 3 twice more
+    const doubled = [...c, rotated(c[0], 2), c[3], rotated(c[3], 1)];
+    expect(prepareMesh(parseOff(off(doubled))).stats).toMatchObject({ repeatedFaces: 3, flippedEdges: 0 });
+    const r = withoutRepeats(faces(doubled).starts, faces(doubled).idx);
+    expect(r.repeated).toBe(3);
+    expect(Array.from(r.faceStarts)).toEqual(Array.from(faces(c).starts));
+    expect(Array.from(r.faceIndices)).toEqual(c.flat());
+    // a face and its reverse are no repeat (a sheet's two sides): its edges run opposite ways
+    expect(withoutRepeats(...Object.values(faces([c[0], [...c[0]].reverse()])) as [Uint32Array, Uint32Array]).repeated).toBe(0);
+    // a repeat beside a face really wound the wrong way: that one's 4 edges are still counted
+    const flipped = cubeFaces();
+    flipped[2].reverse();
+    expect(prepareMesh(parseOff(off([...flipped, rotated(flipped[5], 3)]))).stats).toMatchObject({ repeatedFaces: 1, flippedEdges: 4 });
+    // the same corners in another order are another face
+    expect(withoutRepeats(...Object.values(faces([[0, 1, 2, 3], [0, 2, 1, 3]])) as [Uint32Array, Uint32Array]).repeated).toBe(0);
+    expect(prepareMesh(cube()).stats.repeatedFaces).toBe(0);
+  });
+
   it('every corpus mesh and sample model: the same verdict as the naive rule', async () => {
     const { edgeSets } = await import('../../src/mesh/edges');
     const dirs = [join(__dirname, '../../../shared/off/corpus'), join(__dirname, '../../public/models')];
