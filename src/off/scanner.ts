@@ -23,7 +23,7 @@ function isSpace(c: number): boolean {
  * shownToken), where a token ended by it was empty and the scan stood still on it.
  */
 function endsToken(c: number): boolean {
-  return c === 32 || c === NL || c === CR || c === HASH || c === 9 || c === 11 || c === 12;
+  return isSpace(c) || c === NL || c === CR || c === HASH;
 }
 
 const UTF8 = new TextDecoder('utf-8', { fatal: true });
@@ -208,9 +208,9 @@ export class Scanner {
       scale += eneg ? -e : e;
     }
     if (p < end) {
-      // the token goes on: not a number (tested as endsToken does, the common bytes first)
+      // the token goes on: not a number (above a space only '#' ends it)
       const c = b[p];
-      if (c > 32 ? c !== HASH : c !== 32 && c !== NL && c !== CR && c !== 9 && c !== 11 && c !== 12) return this.slow(false, neg);
+      if (c > 32 ? c !== HASH : !endsToken(c)) return this.slow(false, neg);
     }
     this.tokEnd = p;
     this.pos = p;
