@@ -123,8 +123,14 @@ function sharpNote(share: number): string {
   return `sharp edges rounded off: at ${Math.round(share * 100)}% of the corners the face leans over ${SHARP_DEGREES}° from the smooth normal (a crease angle, key c, keeps them sharp)`;
 }
 
-/** What the crease angle did: the vertices it split, or that the file's own normals are kept. */
-function creaseNote(s: ViewerStats, crease: number, copies: number): string {
+/**
+ * What the crease angle did: still being computed, or could not be; the vertices it split, or
+ * that the file's own normals are kept.
+ */
+function creaseNote(s: ViewerStats, crease: number, v: Pick<Viewer, 'creasePending' | 'creaseFailure' | 'creaseCopies'>): string {
+  if (v.creasePending) return `crease angle ${crease}°: computing the normals…`;
+  if (v.creaseFailure !== null) return `crease angle ${crease}°: not applied, the normals could not be computed (the mesh is drawn as it was)`;
+  const copies = v.creaseCopies;
   if (s.normalsFromFile) return `crease angle ${crease}°: not used, the file gives its own normals`;
   if (copies > 0) return `crease angle ${crease}°: ${copies.toLocaleString('en')} vertex cop${copies === 1 ? 'y' : 'ies'} at creases`;
   // face colours give every corner a vertex of its own already
@@ -409,7 +415,7 @@ export class Panel {
       `${sizeText(s.bytes)} loaded in ${durationText(s.loadMs)}; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
     if (v.crease >= 180 && s.sharpCorners >= SHARP_HINT) lines.push(sharpNote(s.sharpCorners));
-    if (v.crease < 180) lines.push(this.viewer.creasePending ? `crease angle ${v.crease}°: computing the normals…` : this.viewer.creaseFailure !== null ? `crease angle ${v.crease}°: not applied, the normals could not be computed (the mesh is drawn as it was)` : creaseNote(s, v.crease, this.viewer.creaseCopies));
+    if (v.crease < 180) lines.push(creaseNote(s, v.crease, this.viewer));
     const text = lines.join('\n');
     if (s === this.statsShown && text === this.statsText) return;
     this.statsShown = s;

@@ -74,7 +74,7 @@ test('embed.html from a sub-folder under a strict CSP: every viewer renders its 
 test("a viewer's panel on a course page copies that element's line for the view as tuned (a link to the page would not carry it): pasted, it shows the same image", async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.setViewportSize({ width: 1100, height: 900 });
-  await openEmbed(page);
+  const problems = await openEmbed(page);
   const panel = page.locator('#v-controls .sl-panel');
   await expect(panel.getByRole('button', { name: 'Copy link' })).toHaveCount(0);
   await panel.locator('#sl-shading').selectOption('gouraud');
@@ -83,6 +83,17 @@ test("a viewer's panel on a course page copies that element's line for the view 
   await expect(panel.getByRole('button', { name: 'Copied' })).toBeVisible();
   const line = await page.evaluate(() => navigator.clipboard.readText());
   expect(line).toBe('<shading-viewer src="models/torus-quads.off" shading="gouraud" ks="0.9" light="-30,20"></shading-viewer>');
+  // without the Clipboard API (a course site on plain http) the copy command copies the same line,
+  // and the page's strict CSP refuses nothing
+  await page.evaluate(() => {
+    Object.defineProperty(navigator, 'clipboard', { value: undefined });
+    document.addEventListener('copy', (e) => ((window as any).copied = (e.target as HTMLTextAreaElement).value));
+  });
+  await expect(panel.getByRole('button', { name: 'Copy element' })).toBeVisible();
+  await panel.getByRole('button', { name: 'Copy element' }).click();
+  await expect(panel.getByRole('button', { name: 'Copied' })).toBeVisible();
+  expect(await page.evaluate(() => (window as any).copied)).toBe(line);
+  expect(problems).toEqual([]);
   await page.locator('#v-controls').scrollIntoViewIfNeeded();
   const tuned = await elementPixels(page, '#v-controls');
   // pasted into the page, as large as the tuned one's canvas (beside its panel; DPR 1)
