@@ -13,13 +13,19 @@ const PAGE_ATTRIBUTES = /^(id|class|style|title|lang|dir|hidden|tabindex|slot|pa
 let sheet: CSSStyleSheet | null = null;
 
 /**
+ * HTMLElement, or a stand-in where there is none: the library's file also runs as its own mesh
+ * worker (lib.ts), where the element's class is defined and never used.
+ */
+const ElementBase: typeof HTMLElement = typeof HTMLElement === 'undefined' ? (class {} as typeof HTMLElement) : HTMLElement;
+
+/**
  * `<shading-viewer src="models/bunny.off" shading="phong" specular="blinn" toon="3">`: one viewer in
  * a shadow root. The app page uses this same element. Events (from the element): `load`, `error`
  * (detail: the LoadError with file and line, or a ShaderCompileError), `change` (detail: settings).
  * It takes a WebGL context only once it is on screen; off-screen, it gives it back (browsers keep
  * about 16 alive) and restores it when scrolled back into view.
  */
-export class ShadingViewerElement extends HTMLElement {
+export class ShadingViewerElement extends ElementBase {
   static observedAttributes = ATTRIBUTES;
   private viewerImpl: Viewer | null = null;
   private visibility: IntersectionObserver | null = null;

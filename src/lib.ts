@@ -1,5 +1,8 @@
 // The library entry (dist/shading-viewer.js): the custom element, createViewer, and the OFF parser.
+// The same file is the viewers' mesh worker (start-worker.lib.ts): there, with no document, it
+// answers their requests and defines no element.
 import { defineShadingViewer } from './element';
+import { serveMeshRequests } from './load/mesh-service';
 
 export { ShadingViewerElement, createViewer, defineShadingViewer } from './element';
 export { parseOff } from './off/parse-off';
@@ -7,4 +10,5 @@ export { OffParseError } from './off/off-error';
 export type { OffMesh } from './off/off-mesh';
 export type { Settings } from './settings';
 
-defineShadingViewer();
+if (typeof document === 'undefined') serveMeshRequests();
+else defineShadingViewer();

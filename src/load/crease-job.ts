@@ -13,8 +13,8 @@ const WORKER_TRIANGLES = 1 << 16;
 
 /**
  * The mesh with the crease angle's normals (see creaseMesh): at once where that is quick, or where
- * there are no workers (the one-file library build); else a promise of it, from a worker that
- * `signal` stops. The mesh itself where the angle changes nothing.
+ * no worker can start; else a promise of it, from a worker that `signal` stops. The mesh itself
+ * where the angle changes nothing.
  */
 export function creaseJob(mesh: MeshData, degrees: number, signal: AbortSignal): MeshData | Promise<MeshData> {
   if (!creases(mesh, degrees)) return mesh;

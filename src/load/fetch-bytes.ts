@@ -20,11 +20,16 @@ function crossOrigin(url: string): boolean {
 }
 
 /**
- * A model's bytes from a URL, with progress; used by the worker and, where there is none (the
- * one-file library build), by the page. Failures throw an Error whose message says what went wrong
- * (the caller prefixes the file name).
+ * A model's bytes from a URL, with progress: the worker's download (the page, which may hand a
+ * large file over to a worker once it has the response, calls the two halves). Failures throw an
+ * Error whose message says what went wrong (the caller prefixes the file name).
  */
 export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?: OnProgress): Promise<ArrayBuffer> {
+  return readResponse(await request(url, signal), signal, onProgress);
+}
+
+/** The response for a model's URL, its headers checked (fetchBytes's first half: the caller may read the size before the body). */
+export async function request(url: string, signal?: AbortSignal): Promise<Response> {
   let res: Response;
   try {
     res = await fetch(url, { signal });
@@ -37,10 +42,19 @@ export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?:
   if (/text\/html/i.test(res.headers.get('content-type') ?? '')) {
     throw new Error(`could not fetch ${url} (the server sent an HTML page, not an OFF file: is the path right?)`);
   }
-  const total = Number(res.headers.get('content-length') ?? 0);
+  return res;
+}
+
+/** The size a response announces (0 where it does not). */
+export function announcedSize(res: Response): number {
+  return Number(res.headers.get('content-length') ?? 0);
+}
+
+/** A checked response's body (see request), with progress. */
+export async function readResponse(res: Response, signal?: AbortSignal, onProgress?: OnProgress): Promise<ArrayBuffer> {
   if (!res.body) return res.arrayBuffer();
   try {
-    return await readBody(res.body, total, onProgress);
+    return await readBody(res.body, announcedSize(res), onProgress);
   } catch (e) {
     if (signal?.aborted) throw new Error('loading cancelled');
     throw new Error(`download failed (${(e as Error).message})`);

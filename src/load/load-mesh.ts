@@ -2,8 +2,9 @@ import { parseOff } from '../off/parse-off';
 import { OffParseError } from '../off/off-error';
 import { addEdges, findEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
-import { fetchBytes } from './fetch-bytes';
+import { announcedSize, readResponse, request } from './fetch-bytes';
 import { meshWorker, workerBroken, workersFailed, WorkerStartError } from './workers';
+import { downloadsInWorker } from './start-worker';
 import { takeEarlyLoad, type EarlyLoad } from './early-load';
 import { unpack } from './unpack';
 
@@ -32,7 +33,7 @@ export class LoadError extends Error {
 
 export type MeshSource = string | File | ArrayBuffer | Uint8Array;
 
-/** Files and buffers above this size are parsed in a worker (URLs always are, where workers exist). */
+/** Files and buffers above this size are parsed in a worker (URLs always are in the app, see downloadsInWorker). */
 const WORKER_BYTES = 1 << 20;
 
 /**
@@ -69,13 +70,13 @@ export async function loadMesh(source: MeshSource, name: string, opts: LoadOptio
     r = await load(source, name, opts, null);
   }
   // said of every load a worker would have done, on a page where none could start
-  if (!r.worker && workersFailed() && (typeof source === 'string' || r.bytes > WORKER_BYTES)) {
+  if (!r.worker && workersFailed() && ((typeof source === 'string' && downloadsInWorker) || r.bytes > WORKER_BYTES)) {
     r.warnings.unshift(`${new WorkerStartError().message}: the file was read on the page's thread`);
   }
   return r;
 }
 
-/** A load in a worker where `start` gives one (none in the one-file library build, see start-worker.ts), else on this thread. */
+/** A load in a worker where `start` gives one (see start-worker.ts), else on this thread. */
 async function load(source: MeshSource, name: string, opts: LoadOptions, start: (() => Worker) | null): Promise<LoadedMesh> {
   const { signal, onProgress } = opts;
   const t0 = performance.now();
@@ -86,9 +87,16 @@ async function load(source: MeshSource, name: string, opts: LoadOptions, start: 
   if (typeof source === 'string') {
     // the worker downloads it too: the thread that reads a response is the one that copies it in,
     // and for tens of megabytes that copy alone would be a long task on the page's thread
-    if (start && url) return inWorker(start, { url }, name, early?.startedAt ?? t0, opts, early);
+    if (start && url && downloadsInWorker) return inWorker(start, { url }, name, early?.startedAt ?? t0, opts, early);
     try {
-      bytes = await fetchBytes(source, signal, (loaded, total) => onProgress?.('fetch', loaded, total));
+      const res = await request(source, signal);
+      // (the one-file build: a file announced large is downloaded again by a worker, for the
+      // reason above; a small one is read here, where a worker's start would cost more than it saves)
+      if (start && url && announcedSize(res) > WORKER_BYTES) {
+        void res.body?.cancel();
+        return inWorker(start, { url }, name, t0, opts);
+      }
+      bytes = await readResponse(res, signal, (loaded, total) => onProgress?.('fetch', loaded, total));
     } catch (e) {
       throw new LoadError(name, (e as Error).message);
     }

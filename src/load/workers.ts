@@ -4,21 +4,22 @@ import { startWorker } from './start-worker';
  * The mesh worker, while it can start. A worker whose script cannot be loaded (a server that
  * answers 404 for it, or the wrong type for a module, a policy that forbids workers) fails
  * without a word: an `error` event with no message (no ErrorEvent), before any reply. The load or job that
- * met it then does its work on the page's thread, as the one-file build does, and so does every
- * later one (see workerBroken).
+ * met it then does its work on the page's thread, as a small file's load does, and so does every
+ * later one (see workerBroken). `broken`: why, once one could not start.
  */
-let broken = false;
+let broken: string | null = null;
 
-/** How to start a mesh worker, or null where there are none (the one-file build) or they cannot start. */
+/** How to start a mesh worker, or null where there are none or they cannot start. */
 export function meshWorker(): (() => Worker) | null {
   const start = startWorker;
   if (typeof Worker === 'undefined' || broken || !start) return null;
   return () => {
     try {
       return start();
-    } catch {
-      // (a policy may refuse it at once)
-      broken = true;
+    } catch (e) {
+      // (refused at once: a page's policy, or the one-file library taken from another site, whose
+      // file the browser will not run as a worker of this page)
+      broken = (e as Error)?.name === 'SecurityError' ? 'the viewer\'s script is on another site, and a worker cannot run it' : 'it was refused';
       throw new WorkerStartError();
     }
   };
@@ -30,19 +31,19 @@ export function meshWorker(): (() => Worker) | null {
  */
 export function workerBroken(ev: Event): boolean {
   if ((ev as ErrorEvent).message) return false;
-  broken = true;
+  broken = 'its script was not loaded';
   return true;
 }
 
 /** Whether a worker failed to start on this page (all work is then done on its thread). */
 export function workersFailed(): boolean {
-  return broken;
+  return broken !== null;
 }
 
 /** Thrown where a worker could not start: the caller does the work on the page's thread. */
 export class WorkerStartError extends Error {
   constructor() {
-    super('the mesh worker could not start (its script was not loaded)');
+    super(`the mesh worker could not start (${broken ?? 'its script was not loaded'})`);
     this.name = 'WorkerStartError';
   }
 }

@@ -1,6 +1,9 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { interceptWorkers } from './helpers';
+import { latticeCubeOff } from '../reference/crease-shapes';
+import { parseOff } from '../../src/off/parse-off';
+import { prepareMesh } from '../../src/mesh/mesh-data';
 
 // dist/ served from a sub-folder, as a course site would (scripts/serve-subfolder.mjs)
 const SITE = 'http://127.0.0.1:4174/courses/tp4/';
@@ -290,29 +293,69 @@ test('settings, stats, load() and toBlob() on the element; events load and chang
   expect(r.w).toBe(600);
 });
 
-test('the library starts no worker, also for a file the app would parse in one, and the build leaves no file that nothing refers to', async ({ page }) => {
+/**
+ * In a page of the course site: a viewer of the cube (a small file), then a file of 2 MB loaded by
+ * URL and the same as bytes; what each load's stats say, the workers made and their scripts.
+ */
+async function libraryLoads(page: Page, text: string, library = './shading-viewer.js') {
+  await page.route('**/lattice-cube.off', (r) => r.fulfill({ status: 200, contentType: 'text/plain', body: text }));
   await interceptWorkers(page);
-  await openEmbed(page);
-  const r = await page.evaluate(async () => {
-    const { createViewer } = await import('./shading-viewer.js' as string);
+  if (library.startsWith('./')) await openEmbed(page);
+  else {
+    // a page of the course site with no policy, which takes the library from another site
+    await page.route(`${SITE}blank.html`, (r) => r.fulfill({ status: 200, contentType: 'text/html', body: '<!doctype html><title>blank</title><body></body>' }));
+    // (the app's server sends no Access-Control-Allow-Origin header; a CDN does)
+    await page.route(library, async (r) => {
+      const response = await r.fetch();
+      await r.fulfill({ response, headers: { ...response.headers(), 'access-control-allow-origin': '*' } });
+    });
+    await page.goto(`${SITE}blank.html`);
+  }
+  return page.evaluate(async ([text, library]) => {
+    const w = window as any;
+    const { createViewer } = await import(library);
     const box = document.createElement('div');
     box.style.width = '200px';
     box.style.height = '150px';
     document.body.prepend(box);
     const el = createViewer(box, { model: 'models/cube.off' });
     await el.ready;
-    // above the 1 MB the app hands to a worker: 60 000 vertices and one triangle
-    let text = 'OFF\n60000 1 0\n';
-    for (let i = 0; i < 60000; i++) text += `${(i % 97) / 97} ${(i % 89) / 89} ${(i % 83) / 83}\n`;
-    text += '3 0 1 2\n';
+    const seen = () => {
+      const s = el.stats;
+      return { made: w.workersMade, worker: s.worker, vertices: s.vertices, triangles: s.triangles, edges: s.edges, sealed: s.sealed, warnings: s.warnings };
+    };
+    const small = seen();
+    await el.load('lattice-cube.off');
+    const url = seen();
+    const { width, height, data } = el.viewer.readPixels();
     const bytes = new TextEncoder().encode(text);
-    await el.load(bytes.buffer, 'big.off');
-    const out = { started: (window as any).workersMade, size: bytes.length, worker: el.stats.worker, vertices: el.stats.vertices };
+    await el.load(bytes.buffer, 'lattice-cube.off');
+    const buffer = { ...seen(), size: bytes.length };
+    // its crease angle's normals (67,500 triangles: a worker's job)
+    el.viewer.set({ crease: 30 });
+    await el.viewer.ready();
+    const crease = { made: w.workersMade, copies: el.viewer.creaseCopies, failure: el.viewer.creaseFailure };
     el.dispose();
-    return out;
-  });
-  expect(r.size).toBeGreaterThan(1 << 20);
-  expect(r).toMatchObject({ started: 0, worker: false, vertices: 60000 });
+    return { small, url, buffer, crease, scripts: w.workerScripts as string[], pixels: { width, height, data: Array.from(data as Uint8Array) } };
+  }, [text, library]);
+}
+
+test("the library's worker is its own file: a small model is read on the page's thread, a file over 1 MB (by URL or as bytes) and its crease angle in workers started from shading-viewer.js, with the mesh the parser gives in Node; no other file is built", async ({ page }) => {
+  const text = latticeCubeOff(75);
+  const ref = prepareMesh(parseOff(new TextEncoder().encode(text)));
+  const r = await libraryLoads(page, text);
+  expect(r.buffer.size).toBeGreaterThan(1 << 20);
+  // the cube: no worker (its start would cost more than the file's whole load)
+  expect(r.small).toMatchObject({ made: 0, worker: false, vertices: 8, warnings: [] });
+  // the 2 MB file: by URL (the page's response announced its size), then as bytes, each in a worker
+  const expected = { worker: true, vertices: ref.stats.vertices, triangles: ref.stats.triangles, edges: ref.stats.edges, sealed: ref.stats.sealed, warnings: [] };
+  expect(ref.stats.sealed).toBe(true);
+  expect(r.url).toMatchObject(expected);
+  expect(r.buffer).toMatchObject(expected);
+  expect(r.url.made).toBeGreaterThan(0);
+  expect(r.buffer.made).toBeGreaterThan(r.url.made);
+  expect(r.crease).toMatchObject({ made: r.buffer.made + 1, copies: 904, failure: null });
+  for (const script of r.scripts) expect(script).toBe(`${SITE}shading-viewer.js`);
   // every file under dist/assets is named by the page or by another built file
   const dir = new URL('../../dist/', import.meta.url);
   const assets = readdirSync(new URL('assets/', dir));
@@ -320,6 +363,39 @@ test('the library starts no worker, also for a file the app would parse in one, 
   const unreferenced = assets.filter((a, k) => !texts.some((t, i) => i !== k + 1 && t.includes(a))); // (texts[k + 1] is a itself)
   expect(assets.length).toBeGreaterThan(0);
   expect(unreferenced).toEqual([]);
+});
+
+test("where the library's worker cannot start (its file refused the second time), the page reads the large files and creases them itself, with the same image, and says why; a small one says nothing", async ({ page, context }) => {
+  const text = latticeCubeOff(75);
+  const reference = await context.newPage();
+  const expected = await libraryLoads(reference, text);
+  await reference.close();
+  let asked = 0;
+  await page.route(/\/shading-viewer\.js$/, (r) => (++asked > 1 ? r.fulfill({ status: 404, body: 'gone' }) : r.fallback()));
+  const r = await libraryLoads(page, text);
+  expect(asked).toBeGreaterThan(1);
+  const why = "the mesh worker could not start (its script was not loaded): the file was read on the page's thread";
+  expect(r.small).toMatchObject({ worker: false, vertices: 8, warnings: [] });
+  expect(r.url).toMatchObject({ ...expected.url, made: 1, worker: false, warnings: [why] });
+  expect(r.buffer).toMatchObject({ ...expected.buffer, made: 1, worker: false, warnings: [why] });
+  expect(r.crease).toEqual({ ...expected.crease, made: 1 });
+  expect(r.pixels.data.length).toBeGreaterThan(0);
+  expect(r.pixels).toEqual(expected.pixels);
+});
+
+test("a library taken from another site (as from a CDN) cannot start a worker from its file: the page reads the large files and creases them itself, and says why", async ({ page }) => {
+  const text = latticeCubeOff(75);
+  const ref = prepareMesh(parseOff(new TextEncoder().encode(text)));
+  // the app's server: another port, another origin
+  const r = await libraryLoads(page, text, 'http://127.0.0.1:4173/shading-viewer.js');
+  const why = "the mesh worker could not start (the viewer's script is on another site, and a worker cannot run it): the file was read on the page's thread";
+  expect(r.small).toMatchObject({ made: 0, worker: false, vertices: 8, warnings: [] });
+  const expected = { worker: false, vertices: ref.stats.vertices, triangles: ref.stats.triangles, edges: ref.stats.edges, warnings: [why] };
+  expect(r.url).toMatchObject(expected);
+  expect(r.buffer).toMatchObject(expected);
+  expect(r.crease).toMatchObject({ copies: 904, failure: null });
+  // the constructor threw (nothing was made): the browser refuses another origin's worker script
+  expect(r.crease.made).toBe(0);
 });
 
 test('context loss and restore give the same pixels; 30 add/remove cycles leave the page working', async ({ page }) => {

@@ -15,10 +15,12 @@ export async function interceptWorkers(page: Page): Promise<void> {
     const Base = window.Worker;
     const w = window as any;
     w.workersMade = 0;
+    w.workerScripts = [];
     window.Worker = class extends Base {
       constructor(url: string | URL, opts?: WorkerOptions) {
         super(url, opts);
         w.workersMade++;
+        w.workerScripts.push(String(url));
       }
       postMessage(data: unknown, transfer?: any) {
         // a test may change what the page asks a worker (to make it fail, say)
