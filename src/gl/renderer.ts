@@ -40,6 +40,14 @@ export class NoWebGL2Error extends Error {
   }
 }
 
+/** An offscreen image (Save PNG at 2x/4x) wider or higher than this GPU's renderbuffers can be. */
+export class ImageTooLargeError extends Error {
+  constructor(readonly width: number, readonly height: number, readonly max: number) {
+    super(`${width}x${height} is larger than this GPU's ${max}px limit`);
+    this.name = 'ImageTooLargeError';
+  }
+}
+
 /**
  * The only place that draws. It reads the settings and the frame matrices and never writes them.
  * All GPU state derives from the mesh data and the shader sources, so a lost context is rebuilt.
@@ -754,7 +762,7 @@ export class Renderer {
   drawOffscreen(panes: PaneView[], width: number, height: number, time: number, dpr: number): Uint8Array {
     const gl = this.gl;
     const max = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number;
-    if (width > max || height > max) throw new Error(`${width}x${height} is larger than this GPU's ${max}px limit`);
+    if (width > max || height > max) throw new ImageTooLargeError(width, height, max);
     const image = colorDepthTarget(gl, width, height);
     const peel = this.peel;
     const ms = this.ms;

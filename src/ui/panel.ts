@@ -6,6 +6,7 @@ import { PANE_NAMES, type PaneName } from '../layout';
 import { showsTranslucent } from '../shading/variants';
 import { whyHiddenFacesDrawn } from '../shading/auto-cull';
 import { SHARP_DEGREES } from '../mesh/crease';
+import { ImageTooLargeError } from '../gl/renderer';
 
 /** The model picker's value while a file opened or dropped is shown (no model name can be it). */
 const OPENED_FILE = '\u0000file';
@@ -113,6 +114,12 @@ function alphaNote(s: ViewerStats, v: Settings): string {
   if (s.minAlpha >= 1) return '';
   const how = showsTranslucent(v, s) ? '' : '; transparency, key a, shows it';
   return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}${how})`;
+}
+
+/** Which of the panel's smaller scales fits where Save PNG at `scale` was too large, and its size. */
+function fitNote(e: ImageTooLargeError, scale: number): string {
+  const fits = [2, 1].find((s) => s < scale && (e.width / scale) * s <= e.max && (e.height / scale) * s <= e.max);
+  return fits ? `; ${fits === 1 ? 'Save PNG' : `${fits}x`} fits (${(e.width / scale) * fits}x${(e.height / scale) * fits})` : '';
 }
 
 /** From this share of sharp corners on (see sharpCorners), the panel suggests a crease angle: CAD parts and polyhedra have 37–100%, scanned and sculpted models 0–13%. */
@@ -351,7 +358,7 @@ export class Panel {
             a.click();
             setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
           },
-          (e: unknown) => this.viewer.report(`Save PNG at ${scale}x: ${(e as Error)?.message ?? e}${scale > 1 ? '; a smaller scale may fit' : ''}`),
+          (e: unknown) => this.viewer.report(`Save PNG at ${scale}x: ${(e as Error)?.message ?? e}${e instanceof ImageTooLargeError ? fitNote(e, scale) : ''}`),
         );
       });
     }

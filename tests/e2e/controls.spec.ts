@@ -174,22 +174,30 @@ test('Save PNG downloads a valid PNG of the requested size, named after the mode
   }
 });
 
-test("Save PNG at a scale over the GPU's size limit says so in the view, and a smaller scale still saves", async ({ page }) => {
+test("Save PNG at a scale over the GPU's size limit says so in the view and names the panel's largest scale that fits, which saves", async ({ page }) => {
   const max = await page.evaluate(() => document.createElement('canvas').getContext('webgl2')!.getParameter(WebGL2RenderingContext.MAX_RENDERBUFFER_SIZE) as number);
   await page.setViewportSize({ width: Math.ceil(max / 4) + 400, height: 300 });
   await openApp(page, 'model=cube');
-  const width = await page.evaluate(() => ((window as any).shadingLab.viewer.canvas as HTMLCanvasElement).width);
+  const size = () => page.evaluate(() => (({ width, height }) => ({ width, height }))((window as any).shadingLab.viewer.canvas as HTMLCanvasElement));
+  const { width, height } = await size();
   expect(width * 4, 'the canvas at 4x is over the limit').toBeGreaterThan(max);
   expect(width * 2).toBeLessThanOrEqual(max);
   let downloads = 0;
   page.on('download', () => downloads++);
   await page.getByRole('button', { name: '4x', exact: true }).click();
   await expect(page.locator('.sl-message')).toContainText(`Save PNG at 4x: ${width * 4}x`);
-  await expect(page.locator('.sl-message')).toContainText(`is larger than this GPU's ${max}px limit; a smaller scale may fit`);
+  await expect(page.locator('.sl-message')).toContainText(`is larger than this GPU's ${max}px limit; 2x fits (${width * 2}x${height * 2})`);
   expect(downloads).toBe(0);
   const download = page.waitForEvent('download');
   await page.getByRole('button', { name: '2x', exact: true }).click();
   expect((await download).suggestedFilename()).toBe('cube-phong-2x.png');
+  // wider than half the limit: 2x is too large too, and the view names 1x
+  await page.setViewportSize({ width: Math.ceil(max / 2) + 400, height: 300 });
+  await page.waitForFunction((w) => (window as any).shadingLab.viewer.canvas.width * 2 > w, max);
+  const wide = await size();
+  await page.getByRole('button', { name: '2x', exact: true }).click();
+  await expect(page.locator('.sl-message')).toContainText(`Save PNG at 2x: ${wide.width * 2}x${wide.height * 2} is larger than this GPU's ${max}px limit; Save PNG fits (${wide.width}x${wide.height})`);
+  expect(downloads).toBe(1);
 });
 
 test("Copy link puts the view's URL on the clipboard, and without the Clipboard API (a course site on plain http) through the copy command", async ({ page, context }) => {
