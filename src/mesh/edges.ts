@@ -141,7 +141,14 @@ export function withoutRepeats(faceStarts: Uint32Array, faceIndices: Uint32Array
   for (let f = 0; f < faces; f++) {
     const s = faceStarts[f], e = faceStarts[f + 1];
     let m = s;
-    for (let i = s + 1; i < e; i++) if (faceIndices[i] < faceIndices[m]) m = i;
+    let twice = false;
+    for (let i = s + 1; i < e; i++) {
+      if (faceIndices[i] < faceIndices[m]) (m = i), (twice = false);
+      else if (faceIndices[i] === faceIndices[m]) twice = true;
+    }
+    // a polygon that has its smallest corner twice (a degenerate one) starts where the corners
+    // from it on come first in order, so that a repeat of it is found from any corner on too
+    if (twice) m = s + smallestRotation(faceIndices, s, e, m - s);
     first[f] = m - s;
     let h = 2166136261;
     for (let i = m; i < e; i++) h = Math.imul(h ^ faceIndices[i], 16777619);
@@ -170,6 +177,26 @@ export function withoutRepeats(faceStarts: Uint32Array, faceIndices: Uint32Array
     starts[++k] = len;
   }
   return { repeated, faceStarts: starts, faceIndices: indices.subarray(0, len) };
+}
+
+/**
+ * Of the rotations of the polygon at faceIndices[s..e) that start at its smallest corner (`from`:
+ * the first of them), the one whose corners come first in order, as an offset from s.
+ */
+function smallestRotation(faceIndices: Uint32Array, s: number, e: number, from: number): number {
+  const n = e - s;
+  let best = from;
+  for (let r = from + 1; r < n; r++) {
+    if (faceIndices[s + r] !== faceIndices[s + from]) continue;
+    for (let k = 1; k < n; k++) {
+      const a = faceIndices[s + ((r + k) % n)], b = faceIndices[s + ((best + k) % n)];
+      if (a !== b) {
+        if (a < b) best = r;
+        break;
+      }
+    }
+  }
+  return best;
 }
 
 export interface EdgeSetOptions {

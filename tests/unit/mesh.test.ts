@@ -577,6 +577,14 @@ describe('sealed surfaces (what lets the renderer cull the faces turned away)', 
     // the same corners in another order are another face
     expect(withoutRepeats(...Object.values(faces([[0, 1, 2, 3], [0, 2, 1, 3]])) as [Uint32Array, Uint32Array]).repeated).toBe(0);
     expect(prepareMesh(cube()).stats.repeatedFaces).toBe(0);
+    // a degenerate polygon with its smallest corner twice, repeated from each of its corners on
+    // (and once the other way round, and once with other corners between, neither a repeat)
+    const pinched = [0, 5, 0, 7, 3];
+    const repeats = [1, 2, 3, 4].map((k) => rotated(pinched, k));
+    const count = (lists: number[][]) => withoutRepeats(...(Object.values(faces(lists)) as [Uint32Array, Uint32Array])).repeated;
+    expect(count([pinched, ...repeats])).toBe(4);
+    expect(count([...repeats, pinched])).toBe(4);
+    expect(count([pinched, [...pinched].reverse(), [0, 7, 0, 5, 3]])).toBe(0);
   });
 
   it('every corpus mesh and sample model: the same verdict as the naive rule', async () => {
