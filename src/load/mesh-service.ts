@@ -68,7 +68,7 @@ async function answer(req: WorkerRequest): Promise<void> {
   }
   post({ progress: 'parse', loaded: bytes.byteLength, total: bytes.byteLength });
   parse(bytes);
-};
+}
 
 /**
  * What is done with each piece of a download or of a file being read: once the head has the

@@ -116,9 +116,12 @@ function alphaNote(s: ViewerStats, v: Settings): string {
   return `, translucent (alpha down to ${s.minAlpha.toFixed(2)}${s.minAlpha === 0 ? ': invisible where it is 0' : ''}${how})`;
 }
 
+/** Save PNG's scales: the canvas's size, 2x and 4x. */
+const SAVE_SCALES = [1, 2, 4];
+
 /** Which of the panel's smaller scales fits where Save PNG at `scale` was too large, and its size. */
 function fitNote(e: ImageTooLargeError, scale: number): string {
-  const fits = [2, 1].find((s) => s < scale && (e.width / scale) * s <= e.max && (e.height / scale) * s <= e.max);
+  const fits = SAVE_SCALES.filter((s) => s < scale && (e.width / scale) * s <= e.max && (e.height / scale) * s <= e.max).pop();
   return fits ? `; ${fits === 1 ? 'Save PNG' : `${fits}x`} fits (${(e.width / scale) * fits}x${(e.height / scale) * fits})` : '';
 }
 
@@ -348,7 +351,7 @@ export class Panel {
       copier('Copy element', 'line', 'Copy the <shading-viewer> line of this view, as set in this panel, for the page (add controls for the panel)', () => elementLine(s()));
     }
     line = saves;
-    for (const scale of [1, 2, 4]) {
+    for (const scale of SAVE_SCALES) {
       button(scale === 1 ? 'Save PNG' : `${scale}x`, () => {
         void this.viewer.toBlob(scale).then(
           (blob) => {
