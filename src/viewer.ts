@@ -82,7 +82,7 @@ export class Viewer extends EventTarget {
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'sl-canvas';
     this.canvas.tabIndex = 0;
-    this.canvas.setAttribute('aria-label', 'Shaded 3D model: drag to move the light, right-drag or Shift+drag to orbit, wheel to zoom');
+    this.canvas.setAttribute('aria-label', 'Shaded 3D model: drag or the arrow keys move the light, right-drag, Shift+drag or Shift+arrows orbit, the wheel zooms; ? lists the keys');
     this.gizmo = document.createElement('div');
     this.gizmo.className = 'sl-gizmo';
     this.gizmo.hidden = true;
@@ -728,7 +728,7 @@ export class Viewer extends EventTarget {
     if (e.key === '?') this.help.toggle();
     else if (e.key === 'Escape') this.help.toggle(false);
     else {
-      const change = shortcutFor(e.key, this.state);
+      const change = shortcutFor(e.key, this.state, e.shiftKey);
       if (!change) return;
       this.apply(change);
     }

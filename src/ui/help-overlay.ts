@@ -29,7 +29,7 @@ export class HelpOverlay {
     h.textContent = 'Controls';
     const dl = (this.list = document.createElement('dl'));
     for (const [k, v] of GESTURES) this.addGesture(k, v);
-    for (const s of SHORTCUTS) dl.append(...row(s.keys.join(' '), s.label));
+    for (const s of SHORTCUTS) dl.append(...row(s.shown ?? s.keys.join(' '), s.label));
     const note = document.createElement('p');
     note.textContent = 'Keys work while the view has focus: click it (that click leaves the light where it is) or Tab to it.';
     this.el.append(h, dl, note);

@@ -20,6 +20,21 @@ function brightPixels(g: Grab, threshold = 30): number {
   return n;
 }
 
+/** The highlight's centre: the mean pixel of those above half the brightest red (rows bottom first). */
+function highlight(g: Grab): { x: number; y: number } {
+  let max = 0;
+  for (let i = 0; i < g.data.length; i += 4) max = Math.max(max, g.data[i]);
+  let x = 0, y = 0, n = 0;
+  for (let i = 0; i < g.data.length; i += 4) {
+    if (g.data[i] <= max / 2) continue;
+    const p = i / 4;
+    x += p % g.width;
+    y += Math.floor(p / g.width);
+    n++;
+  }
+  return { x: x / n, y: y / n };
+}
+
 test('dragging the light towards the viewer brightens the centre of a sphere, away from it darkens it', async ({ page }) => {
   await openApp(page, `${SPHERE}&light=90,0`);
   const side = centre(await grab(page));
@@ -107,7 +122,7 @@ test('right-drag orbits the camera: the view changes, the light does not', async
   await expect.poll(async () => (await viewer(page)).cam[2]).toBeGreaterThan(after.cam[2]);
 });
 
-test('keys change the shininess (the highlight shrinks) and act only while the viewer has focus', async ({ page }) => {
+test('keys change the shininess (the highlight shrinks), the arrows move the light (the highlight follows) and with Shift orbit, and keys act only while the viewer has focus', async ({ page }) => {
   await openApp(page, `${SPHERE}&term=specular`); // the highlight alone
   const big = brightPixels(await grab(page));
   expect(big).toBeGreaterThan(500);
@@ -126,6 +141,24 @@ test('keys change the shininess (the highlight shrinks) and act only while the v
   expect(s).toBeGreaterThan(90);
   const small = brightPixels(await grab(page));
   expect(small).toBeLessThan(big * 0.7);
+  // the arrows move the light, with Shift they orbit the camera
+  const lit = await grab(page);
+  for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowRight');
+  for (let i = 0; i < 2; i++) await page.keyboard.press('ArrowUp');
+  expect((await viewer(page)).light).toEqual([55, 40]);
+  // the direction drawn with: the light 55° from +Z towards +X, 40° up (lightDir is the lab's l,
+  // the way the light travels: from there); the highlight moves right and up
+  const moved = await grab(page);
+  const [az, el] = [55, 40].map((d) => (d * Math.PI) / 180);
+  const toward = [Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)];
+  moved.m.lightDir.forEach((c, i) => expect(c).toBeCloseTo(-toward[i], 5));
+  const [before, after] = [lit, moved].map((g) => highlight(g));
+  expect(after.x).toBeGreaterThan(before.x + 1);
+  expect(after.y).toBeGreaterThan(before.y + 1); // (rows bottom first)
+  await page.keyboard.press('Shift+ArrowLeft');
+  await page.keyboard.press('Shift+ArrowDown');
+  expect((await viewer(page)).cam.slice(0, 2)).toEqual([5, 5]);
+  expect((await viewer(page)).light).toEqual([55, 40]);
   await page.keyboard.press('s');
   expect((await viewer(page)).shading).toBe('flat');
   await page.keyboard.press('w');
@@ -138,6 +171,8 @@ test('keys change the shininess (the highlight shrinks) and act only while the v
   // the app page takes dropped files, and its help says so, after the other gestures and before the keys
   const terms = await page.locator('.sl-help dt').allTextContents();
   expect(terms.slice(0, 5)).toEqual(['drag', 'right-drag, Shift/Ctrl/Alt + drag, two fingers', 'wheel, pinch', 'drop a .off file (or a .zip, .tar.gz) on the page', '+ =']);
+  expect(terms).toContain('← → ↑ ↓');
+  expect(terms).toContain('Shift + ← → ↑ ↓');
 });
 
 test('reloading a copied URL gives a pixel-identical canvas', async ({ page, context }) => {

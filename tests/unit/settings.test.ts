@@ -3,6 +3,7 @@ import { checkSettings, defaultSettings, editDistance, lightDirection, nearestKe
 import { paneLayout } from '../../src/layout';
 import { exportFileName } from '../../src/ui/png-export';
 import { durationText, sizeText } from '../../src/ui/units';
+import { shortcutFor } from '../../src/ui/keys';
 
 describe('settings ↔ hash', () => {
   it('defaults write an empty hash, and an empty hash reads as defaults', () => {
@@ -177,5 +178,24 @@ describe("the panel's units (sizeText, durationText)", () => {
   it('sizes in B, KiB, then MiB; durations in ms up to 10 s, then s', () => {
     expect([0, 1023, 1024, 226202, 1048575, 1048576, 154158341].map(sizeText)).toEqual(['0 B', '1023 B', '1.0 KiB', '220.9 KiB', '1.0 MiB', '1.0 MiB', '147.0 MiB']);
     expect([0.4, 467.2, 9999.4, 10000, 13155.1].map(durationText)).toEqual(['0 ms', '467 ms', '9999 ms', '10.0 s', '13.2 s']);
+  });
+});
+
+describe('arrow keys (shortcutFor)', () => {
+  it('turn the light 5° (the azimuth wrapped to (−180, 180], the elevation held to ±90°), and with Shift the camera (its pitch held to ±89°), as hash values', () => {
+    const s: Settings = { ...defaultSettings(), light: [178, 88], cam: [-178, 87, 4] };
+    expect(shortcutFor('ArrowRight', s)).toEqual({ light: [-177, 88] });
+    expect(shortcutFor('ArrowUp', s)).toEqual({ light: [178, 90] });
+    expect(shortcutFor('ArrowDown', { ...s, light: [0, -88] })).toEqual({ light: [0, -90] });
+    // as a drag that way: right turns the yaw down, down the pitch up
+    expect(shortcutFor('ArrowRight', s, true)).toEqual({ cam: [177, 87, 4] });
+    expect(shortcutFor('ArrowDown', s, true)).toEqual({ cam: [-178, 89, 4] });
+    const problems: string[] = [];
+    const cam = shortcutFor('ArrowLeft', s, true)!;
+    expect(checkSettings(cam, problems)).toEqual(cam);
+    expect(problems).toEqual([]);
+    // Shift is part of other keys' characters: '+' is the shininess either way
+    expect(shortcutFor('+', s, true)).toEqual(shortcutFor('+', s));
+    expect(shortcutFor('x', s)).toBeNull();
   });
 });
