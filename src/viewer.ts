@@ -22,6 +22,9 @@ import { exportFileName, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
 import { pickPoint, probeArrows, probeValues, PROBE_VECTOR_LENGTH, type ProbeArrows, type ProbePoint, type ProbeValues } from './shading/probe';
 
+/** How long the light's dot stays after an arrow key moved the light. */
+const GIZMO_AFTER_KEY_MS = 1000;
+
 /** Bytes of a mesh upload sent per task. */
 const UPLOAD_SLICE = 2 << 20;
 
@@ -59,6 +62,9 @@ export class Viewer extends EventTarget {
   private readonly labels: PaneLabels;
   private abort: AbortController | null = null;
   private readonly gizmo: HTMLElement;
+  /** Whether the light is being dragged, and the timer that hides the gizmo after an arrow key's move. */
+  private lightDrag = false;
+  private gizmoTimer = 0;
   private readonly resize: ResizeObserver;
   private rafId = 0;
   private dirty = false;
@@ -132,8 +138,8 @@ export class Viewer extends EventTarget {
         update: (p) => this.apply(p),
         lightFromPointer: (nx, ny) => this.lightFromPointer(nx, ny),
         dragging: (on) => {
-          this.gizmo.hidden = !on;
-          this.placeGizmo();
+          this.lightDrag = on;
+          this.showGizmo(on);
         },
         probeAt: (nx, ny) => this.probeAt(nx, ny),
       });
@@ -711,7 +717,14 @@ export class Viewer extends EventTarget {
     this.root.style.backgroundColor = this.canvas.style.backgroundColor = `rgb(${r}, ${g}, ${b})`;
   }
 
-  /** The light gizmo: a dot where the light direction meets the view (shown while dragging). */
+  /** The light gizmo shown or hidden (and placed). */
+  private showGizmo(on: boolean): void {
+    clearTimeout(this.gizmoTimer);
+    this.gizmo.hidden = !on;
+    this.placeGizmo();
+  }
+
+  /** The light gizmo: a dot where the light direction meets the view (shown while dragging, and for a moment after an arrow key). */
   private placeGizmo(): void {
     if (this.gizmo.hidden) return;
     const d = lightDirection(this.state.light);
@@ -731,6 +744,11 @@ export class Viewer extends EventTarget {
       const change = shortcutFor(e.key, this.state, e.shiftKey);
       if (!change) return;
       this.apply(change);
+      // where an arrow key moved the light to, for a moment
+      if (change.light && !this.lightDrag) {
+        this.showGizmo(true);
+        this.gizmoTimer = window.setTimeout(() => this.showGizmo(this.lightDrag), GIZMO_AFTER_KEY_MS);
+      }
     }
     e.preventDefault();
   };
@@ -805,6 +823,7 @@ export class Viewer extends EventTarget {
     if (this.disposed) return;
     this.disposed = true;
     cancelAnimationFrame(this.rafId);
+    clearTimeout(this.gizmoTimer);
     this.resize.disconnect();
     this.controls?.dispose();
     this.abort?.abort();

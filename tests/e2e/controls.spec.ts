@@ -146,6 +146,13 @@ test('keys change the shininess (the highlight shrinks), the arrows move the lig
   for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowRight');
   for (let i = 0; i < 2; i++) await page.keyboard.press('ArrowUp');
   expect((await viewer(page)).light).toEqual([55, 40]);
+  // the dot shows where the light comes from (right of the centre, above it), for a moment
+  const dot = page.locator('.sl-gizmo');
+  await expect(dot).toBeVisible();
+  const at = await dot.evaluate((e) => [parseFloat((e as HTMLElement).style.left), parseFloat((e as HTMLElement).style.top)]);
+  expect(at[0]).toBeGreaterThan(50);
+  expect(at[1]).toBeLessThan(50);
+  await expect(dot).toBeHidden();
   // the direction drawn with: the light 55° from +Z towards +X, 40° up (lightDir is the lab's l,
   // the way the light travels: from there); the highlight moves right and up
   const moved = await grab(page);
