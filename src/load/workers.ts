@@ -9,6 +9,9 @@ import { startWorker } from './start-worker';
  */
 let broken: string | null = null;
 
+/** Why, where a worker's start failed without a word (see workerBroken). */
+const NOT_LOADED = "its script was not loaded, or the page's policy refused it";
+
 /** How to start a mesh worker, or null where there are none or they cannot start. */
 export function meshWorker(): (() => Worker) | null {
   const start = startWorker;
@@ -17,9 +20,9 @@ export function meshWorker(): (() => Worker) | null {
     try {
       return start();
     } catch (e) {
-      // (refused at once: a page's policy, or the one-file library taken from another site, whose
-      // file the browser will not run as a worker of this page)
-      broken = (e as Error)?.name === 'SecurityError' ? 'the viewer\'s script is on another site, and a worker cannot run it' : 'it was refused';
+      // (refused at once: the one-file library taken from another site, whose file the browser
+      // will not run as a worker of this page; a page's policy fails it later, see workerBroken)
+      broken = (e as Error)?.name === 'SecurityError' ? "the viewer's script is on another site, and a worker cannot run it" : `it was refused: ${(e as Error)?.message ?? e}`;
       throw new WorkerStartError();
     }
   };
@@ -31,7 +34,8 @@ export function meshWorker(): (() => Worker) | null {
  */
 export function workerBroken(ev: Event): boolean {
   if ((ev as ErrorEvent).message) return false;
-  broken = 'its script was not loaded';
+  // (a page's policy that forbids workers, `worker-src`, fails them the same way)
+  broken = NOT_LOADED;
   return true;
 }
 
@@ -43,7 +47,7 @@ export function workersFailed(): boolean {
 /** Thrown where a worker could not start: the caller does the work on the page's thread. */
 export class WorkerStartError extends Error {
   constructor() {
-    super(`the mesh worker could not start (${broken ?? 'its script was not loaded'})`);
+    super(`the mesh worker could not start (${broken ?? NOT_LOADED})`);
     this.name = 'WorkerStartError';
   }
 }

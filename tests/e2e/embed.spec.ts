@@ -297,15 +297,16 @@ test('settings, stats, load() and toBlob() on the element; events load and chang
  * In a page of the course site: a viewer of the cube (a small file), then a file of 2 MB loaded by
  * URL and the same as bytes; what each load's stats say, the workers made and their scripts.
  */
-async function libraryLoads(page: Page, text: string, library = './shading-viewer.js') {
+async function libraryLoads(page: Page, text: string, library = './shading-viewer.js', policy = '') {
   await page.route('**/lattice-cube.off', (r) => r.fulfill({ status: 200, contentType: 'text/plain', body: text }));
   await interceptWorkers(page);
   if (library.startsWith('./')) await openEmbed(page);
   else {
-    // a page of the course site with no policy, which takes the library from another site
-    await page.route(`${SITE}blank.html`, (r) => r.fulfill({ status: 200, contentType: 'text/html', body: '<!doctype html><title>blank</title><body></body>' }));
+    // a page of the course site that takes the library from where it says, under `policy`
+    const meta = policy && `<meta http-equiv="Content-Security-Policy" content="${policy}">`;
+    await page.route(`${SITE}blank.html`, (r) => r.fulfill({ status: 200, contentType: 'text/html', body: `<!doctype html>${meta}<title>blank</title><body></body>` }));
     // (the app's server sends no Access-Control-Allow-Origin header; a CDN does)
-    await page.route(library, async (r) => {
+    if (!library.startsWith(SITE)) await page.route(library, async (r) => {
       const response = await r.fetch();
       await r.fulfill({ response, headers: { ...response.headers(), 'access-control-allow-origin': '*' } });
     });
@@ -374,7 +375,7 @@ test("where the library's worker cannot start (its file refused the second time)
   await page.route(/\/shading-viewer\.js$/, (r) => (++asked > 1 ? r.fulfill({ status: 404, body: 'gone' }) : r.fallback()));
   const r = await libraryLoads(page, text);
   expect(asked).toBeGreaterThan(1);
-  const why = "the mesh worker could not start (its script was not loaded): the file was read on the page's thread";
+  const why = "the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread";
   expect(r.small).toMatchObject({ worker: false, vertices: 8, warnings: [] });
   expect(r.url).toMatchObject({ ...expected.url, made: 1, worker: false, warnings: [why] });
   expect(r.buffer).toMatchObject({ ...expected.buffer, made: 1, worker: false, warnings: [why] });
@@ -396,6 +397,17 @@ test("a library taken from another site (as from a CDN) cannot start a worker fr
   expect(r.crease).toMatchObject({ copies: 904, failure: null });
   // the constructor threw (nothing was made): the browser refuses another origin's worker script
   expect(r.crease.made).toBe(0);
+});
+
+test("a course page whose policy forbids workers (worker-src 'none'): the library's worker fails to start, and the page reads the large files and creases them itself, and says why", async ({ page }) => {
+  const text = latticeCubeOff(75);
+  const vertices = prepareMesh(parseOff(new TextEncoder().encode(text))).stats.vertices;
+  const r = await libraryLoads(page, text, `${SITE}shading-viewer.js`, "default-src 'self'; worker-src 'none'");
+  const why = "the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread";
+  expect(r.small).toMatchObject({ made: 0, worker: false, vertices: 8, warnings: [] });
+  expect(r.url).toMatchObject({ made: 1, worker: false, vertices, warnings: [why] });
+  expect(r.buffer).toMatchObject({ made: 1, worker: false, vertices, warnings: [why] });
+  expect(r.crease).toMatchObject({ made: 1, copies: 904, failure: null });
 });
 
 test('context loss and restore give the same pixels; 30 add/remove cycles leave the page working', async ({ page }) => {

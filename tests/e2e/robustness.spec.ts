@@ -128,14 +128,14 @@ test("a mesh worker whose script cannot be loaded (a server that answers 404 for
   expect(Buffer.from(g.data).equals(Buffer.from(expected.data))).toBe(true);
   await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
   const stats = page.locator('.sl-stats');
-  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded): the file was read on the page's thread");
+  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread");
   await expect(page.locator('.sl-message')).toBeHidden();
   // a file of 2 MB, which a worker would parse, and its crease angle, which a worker would compute
   await loadText(page, latticeCubeOff(75), 'lattice-cube.off');
   await page.evaluate(() => (window as any).shadingLab.viewer.set({ crease: 30 }));
   await page.evaluate(() => (window as any).shadingLab.viewer.ready());
   await expect(stats).toContainText('lattice-cube.off: 33,752 vertices');
-  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded): the file was read on the page's thread");
+  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread");
   await expect(stats).toContainText('crease angle 30°: 904 vertex copies at creases');
   await expect(page.locator('.sl-message')).toBeHidden();
 });
