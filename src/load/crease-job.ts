@@ -1,6 +1,6 @@
 import type { MeshData } from '../mesh/mesh-data';
 import { creaseMesh, creases, withCreases } from '../mesh/crease';
-import { meshWorker, workerBroken, WorkerStartError } from './workers';
+import { meshWorker, startFailed, WorkerStartError } from './workers';
 import type { WorkerReply, WorkerRequest } from './worker-protocol';
 
 /**
@@ -53,9 +53,11 @@ async function inWorker(start: () => Worker, mesh: MeshData, degrees: number, si
       if ('creased' in r) resolve(withCreases(mesh, r.creased));
       else reject(new Error('message' in r ? r.message : 'the crease worker sent no normals'));
     };
+    // (its one message is the reply: an error event comes before it)
     worker.onerror = (ev) => {
       done();
-      reject(workerBroken(ev) ? new WorkerStartError() : new Error(ev.message));
+      startFailed(ev);
+      reject(new WorkerStartError());
     };
     const req: WorkerRequest = { crease, degrees };
     worker.postMessage(req, [crease.positions.buffer, crease.indices.buffer, crease.packedNormals.buffer, ...(crease.fileColors ? [crease.fileColors.buffer] : [])] as ArrayBuffer[]);

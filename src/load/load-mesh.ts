@@ -3,7 +3,7 @@ import { OffParseError } from '../off/off-error';
 import { addEdges, findEdges, prepareMesh, type EdgeData, type MeshData, type MeshSizes } from '../mesh/mesh-data';
 import { faceTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 import { announcedSize, readResponse, request } from './fetch-bytes';
-import { meshWorker, workerBroken, workersFailed, WorkerStartError } from './workers';
+import { meshWorker, startFailed, workersFailed, WorkerStartError } from './workers';
 import { downloadsInWorker } from './start-worker';
 import { takeEarlyLoad, type EarlyLoad } from './early-load';
 import { unpack } from './unpack';
@@ -160,7 +160,8 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
       };
       const onError = (ev: ErrorEvent) => {
         // a worker that never started: the load goes on without workers (see loadMesh)
-        if (!heard && !mesh && workers[0] === w && workerBroken(ev)) {
+        if (!heard && !mesh && workers[0] === w) {
+          startFailed(ev);
           stop();
           return reject(new WorkerStartError());
         }

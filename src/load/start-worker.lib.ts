@@ -4,8 +4,14 @@
  * a page whose policy lets the library's script run lets its worker start (`worker-src` falls back
  * to `script-src`). A library loaded from another origin cannot start a worker from its file: the
  * constructor throws, and the work is done on the page's thread (workers.ts).
+ *
+ * Only a file named as the library is (`shading-viewer…js`) is started: a page's bundler that put
+ * the library into a file of its own code would have that code run as the worker. Renamed or
+ * bundled, the library reads every file on the page's thread, as it did before it had a worker.
  */
-export const startWorker: (() => Worker) | null = () => new Worker(import.meta.url, { type: 'module' });
+const ownFile = /(^|\/)shading-viewer[^/]*\.js$/.test(new URL(import.meta.url).pathname);
+
+export const startWorker: (() => Worker) | null = ownFile ? () => new Worker(import.meta.url, { type: 'module' }) : null;
 
 /**
  * A model's URL is fetched by the page, which hands it to a worker only where the response

@@ -3,13 +3,15 @@ import { startWorker } from './start-worker';
 /**
  * The mesh worker, while it can start. A worker whose script cannot be loaded (a server that
  * answers 404 for it, or the wrong type for a module, a policy that forbids workers) fails
- * without a word: an `error` event with no message (no ErrorEvent), before any reply. The load or job that
- * met it then does its work on the page's thread, as a small file's load does, and so does every
- * later one (see workerBroken). `broken`: why, once one could not start.
+ * without a word: an `error` event with no message (no ErrorEvent), before any reply; one whose
+ * script throws as it is evaluated (not the worker's code: see start-worker.lib.ts) fails with an
+ * ErrorEvent, before any reply too. The load or job that met it then does its work on the page's
+ * thread, as a small file's load does, and so does every later one (see startFailed). `broken`:
+ * why, once one could not start.
  */
 let broken: string | null = null;
 
-/** Why, where a worker's start failed without a word (see workerBroken). */
+/** Why, where a worker's start failed without a word (see startFailed). */
 const NOT_LOADED = "its script was not loaded, or the page's policy refused it";
 
 /** How to start a mesh worker, or null where there are none or they cannot start. */
@@ -21,7 +23,7 @@ export function meshWorker(): (() => Worker) | null {
       return start();
     } catch (e) {
       // (refused at once: the one-file library taken from another site, whose file the browser
-      // will not run as a worker of this page; a page's policy fails it later, see workerBroken)
+      // will not run as a worker of this page; a page's policy fails it later, see startFailed)
       broken = (e as Error)?.name === 'SecurityError' ? "the viewer's script is on another site, and a worker cannot run it" : `it was refused: ${(e as Error)?.message ?? e}`;
       throw new WorkerStartError();
     }
@@ -29,14 +31,13 @@ export function meshWorker(): (() => Worker) | null {
 }
 
 /**
- * Whether this error event says the worker could not start (its script not loaded), rather than
- * that its code threw (an ErrorEvent with the exception's message). Marks workers broken if so.
+ * Marks workers broken, for an error event that came before the worker's first reply: its script
+ * was not loaded (no message) or threw as it ran (the ErrorEvent's message). The work's own
+ * failures are replies (its handlers catch what it throws), so such an event is the start's.
  */
-export function workerBroken(ev: Event): boolean {
-  if ((ev as ErrorEvent).message) return false;
-  // (a page's policy that forbids workers, `worker-src`, fails them the same way)
-  broken = NOT_LOADED;
-  return true;
+export function startFailed(ev: Event): void {
+  const message = (ev as ErrorEvent).message;
+  broken = message ? `its script failed as it started: ${message}` : NOT_LOADED;
 }
 
 /** Whether a worker failed to start on this page (all work is then done on its thread). */

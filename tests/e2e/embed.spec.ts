@@ -366,22 +366,39 @@ test("the library's worker is its own file: a small model is read on the page's 
   expect(unreferenced).toEqual([]);
 });
 
-test("where the library's worker cannot start (its file refused the second time), the page reads the large files and creases them itself, with the same image, and says why; a small one says nothing", async ({ page, context }) => {
+for (const [what, answer, reason] of [
+  ['its file refused the second time', { status: 404, body: 'gone' }, "its script was not loaded, or the page's policy refused it"],
+  ['its file, the second time, a script that throws (as another page\'s code would)', { status: 200, contentType: 'text/javascript', body: "throw new Error('not the viewer')" }, 'its script failed as it started: Uncaught Error: not the viewer'],
+] as const) {
+  test(`where the library's worker cannot start (${what}), the page reads the large files and creases them itself, with the same image, and says why; a small one says nothing`, async ({ page, context }) => {
+    const text = latticeCubeOff(75);
+    const reference = await context.newPage();
+    const expected = await libraryLoads(reference, text);
+    await reference.close();
+    let asked = 0;
+    await page.route(/\/shading-viewer\.js$/, (r) => (++asked > 1 ? r.fulfill(answer) : r.fallback()));
+    const r = await libraryLoads(page, text);
+    expect(asked).toBeGreaterThan(1);
+    const why = `the mesh worker could not start (${reason}): the file was read on the page's thread`;
+    expect(r.small).toMatchObject({ worker: false, vertices: 8, warnings: [] });
+    expect(r.url).toMatchObject({ ...expected.url, made: 1, worker: false, warnings: [why] });
+    expect(r.buffer).toMatchObject({ ...expected.buffer, made: 1, worker: false, warnings: [why] });
+    expect(r.crease).toEqual({ ...expected.crease, made: 1 });
+    expect(r.pixels.data.length).toBeGreaterThan(0);
+    expect(r.pixels).toEqual(expected.pixels);
+  });
+}
+
+test("the library renamed (or bundled into a page's own file) starts no worker, which would run that file: it reads every file on the page's thread, as it did before it had one", async ({ page }) => {
   const text = latticeCubeOff(75);
-  const reference = await context.newPage();
-  const expected = await libraryLoads(reference, text);
-  await reference.close();
-  let asked = 0;
-  await page.route(/\/shading-viewer\.js$/, (r) => (++asked > 1 ? r.fulfill({ status: 404, body: 'gone' }) : r.fallback()));
-  const r = await libraryLoads(page, text);
-  expect(asked).toBeGreaterThan(1);
-  const why = "the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread";
-  expect(r.small).toMatchObject({ worker: false, vertices: 8, warnings: [] });
-  expect(r.url).toMatchObject({ ...expected.url, made: 1, worker: false, warnings: [why] });
-  expect(r.buffer).toMatchObject({ ...expected.buffer, made: 1, worker: false, warnings: [why] });
-  expect(r.crease).toEqual({ ...expected.crease, made: 1 });
-  expect(r.pixels.data.length).toBeGreaterThan(0);
-  expect(r.pixels).toEqual(expected.pixels);
+  const ref = prepareMesh(parseOff(new TextEncoder().encode(text)));
+  const lib = readFileSync(new URL('../../dist/shading-viewer.js', import.meta.url), 'utf8');
+  await page.route(`${SITE}course-viewer.js`, (r) => r.fulfill({ status: 200, contentType: 'text/javascript', body: lib }));
+  const r = await libraryLoads(page, text, `${SITE}course-viewer.js`);
+  const expected = { made: 0, worker: false, vertices: ref.stats.vertices, edges: ref.stats.edges, warnings: [] };
+  expect(r.url).toMatchObject(expected);
+  expect(r.buffer).toMatchObject(expected);
+  expect(r.crease).toMatchObject({ made: 0, copies: 904, failure: null });
 });
 
 test("a library taken from another site (as from a CDN) cannot start a worker from its file: the page reads the large files and creases them itself, and says why", async ({ page }) => {
