@@ -1,5 +1,5 @@
 import { formatSetting, parseSetting, type Settings } from '../settings';
-import { elementLine, iframeLine, viewLink } from './share';
+import { elementLine, iframeLine, LOCAL_NOTE, servedLocally, viewLink } from './share';
 import { durationText, sizeText } from './units';
 import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
@@ -344,8 +344,10 @@ export class Panel {
     };
     const s = () => this.viewer.settings;
     if (this.share === 'app') {
-      copier('Copy link', 'link', 'Copy a link that opens this view: the model and every setting', () => viewLink(location.href, s()));
-      copier('Copy embed', 'line', 'Copy an <iframe> line that shows this view, without the panel, in a course page', () => iframeLine(location.href, s(), `Shading Lab: ${this.viewer.stats?.name ?? s().model}`));
+      // (the element's line names the model as the course page does: it is the same wherever it is copied)
+      const local = servedLocally(location.href) ? ` (${LOCAL_NOTE})` : '';
+      copier('Copy link', 'link', `Copy a link that opens this view: the model and every setting${local}`, () => viewLink(location.href, s()));
+      copier('Copy embed', 'line', `Copy an <iframe> line that shows this view, without the panel, in a course page${local}`, () => iframeLine(location.href, s(), `Shading Lab: ${this.viewer.stats?.name ?? s().model}`));
     } else {
       // on a course page a link to the page would not carry the view: its element's line does
       copier('Copy element', 'line', 'Copy the <shading-viewer> line of this view, as set in this panel, for the page (add controls for the panel)', () => elementLine(s()));

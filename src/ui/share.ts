@@ -37,6 +37,18 @@ export function elementLine(s: Settings): string {
   return `<shading-viewer ${attrs.join(' ')}></shading-viewer>`;
 }
 
+/**
+ * Whether `page` is served from the computer it is open on (`npm start`, a file): a link or an
+ * iframe line copied there opens on that computer alone, not for a course page's students.
+ */
+export function servedLocally(page: string): boolean {
+  const { protocol, hostname } = new URL(page);
+  return protocol === 'file:' || hostname === 'localhost' || hostname.endsWith('.localhost') || /^127(\.\d{1,3}){3}$/.test(hostname) || hostname === '[::1]' || hostname === '0.0.0.0';
+}
+
+/** Said beside a copy button's purpose where the page is served locally (see servedLocally). */
+export const LOCAL_NOTE = 'This page is served from this computer, so what is copied opens here alone: copy it from the app on your course site';
+
 /** Text as an HTML attribute's value, in double quotes. */
 function attr(text: string): string {
   return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');

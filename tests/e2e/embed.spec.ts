@@ -118,11 +118,13 @@ test("a viewer's panel on a course page copies that element's line for the view 
   expect(maxDiff(pasted, tuned)).toBeLessThanOrEqual(1);
 });
 
-test('the app copies an iframe line of the view, which another page shows without the panel, with the same settings', async ({ page, context }) => {
+test('the app copies an iframe line of the view, which another page shows without the panel, with the same settings; served from this computer, its copy buttons say so', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.setViewportSize({ width: 1100, height: 800 });
   await page.goto(`${SITE}index.html#model=sphere-low&shading=flat&ks=0.2&wire=overlay`);
   await page.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
+  // (served from this computer, as under npm start: the buttons say that what they copy opens here alone)
+  for (const name of ['Copy link', 'Copy embed']) await expect(page.getByRole('button', { name })).toHaveAttribute('title', /\(This page is served from this computer, so what is copied opens here alone: copy it from the app on your course site\)$/);
   await page.getByRole('button', { name: 'Copy embed' }).click();
   const line = await page.evaluate(() => navigator.clipboard.readText());
   expect(line).toBe(`<iframe src="${SITE}index.html?embed#model=sphere-low&amp;shading=flat&amp;ks=0.2&amp;wire=overlay" width="640" height="480" style="border:0" title="Shading Lab: sphere-low"></iframe>`);

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { defaultSettings, parseHash, parseSetting, type Settings } from '../../src/settings';
-import { elementLine, iframeLine, viewLink } from '../../src/ui/share';
+import { elementLine, iframeLine, servedLocally, viewLink } from '../../src/ui/share';
 
 const tuned = (): Settings => ({
   ...defaultSettings(),
@@ -52,5 +52,12 @@ describe('what the copy buttons copy', () => {
     const back: Record<string, unknown> = { ...defaultSettings() };
     for (const [name, value] of a) back[name === 'src' ? 'model' : name] = parseSetting((name === 'src' ? 'model' : name) as keyof Settings, value, []);
     expect(back).toEqual(tuned());
+  });
+});
+
+describe('a page served from this computer (servedLocally)', () => {
+  it('localhost, loopback addresses and files are; a course site, or a name that only starts so, is not', () => {
+    for (const page of ['http://localhost:5173/', 'http://127.0.0.1:4173/index.html#model=cube', 'http://[::1]:5173/', 'http://0.0.0.0:5173/', 'http://app.localhost/', 'file:///home/t/dist/index.html']) expect(servedLocally(page), page).toBe(true);
+    for (const page of ['https://u.edu/tp4/index.html', 'http://192.168.1.20:5173/', 'https://localhost.example.org/', 'https://127.example.org/']) expect(servedLocally(page), page).toBe(false);
   });
 });
