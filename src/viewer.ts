@@ -88,6 +88,9 @@ export class Viewer extends EventTarget {
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'sl-canvas';
     this.canvas.tabIndex = 0;
+    // a widget that takes keys and the pointer (a canvas has no role, and its label would go unread)
+    this.canvas.setAttribute('role', 'application');
+    this.canvas.setAttribute('aria-roledescription', '3D view');
     this.canvas.setAttribute('aria-label', 'Shaded 3D model: drag or the arrow keys move the light, right-drag, Shift+drag or Shift+arrows orbit, the wheel zooms; ? lists the keys');
     this.gizmo = document.createElement('div');
     this.gizmo.className = 'sl-gizmo';

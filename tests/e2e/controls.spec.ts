@@ -135,7 +135,10 @@ test('keys change the shininess (the highlight shrinks), the arrows move the lig
   await page.keyboard.press('+');
   expect((await viewer(page)).shininess).toBe(32);
   expect(await page.evaluate(() => (window as any).pageKeys)).toEqual(['+']);
-  await page.locator('canvas').focus();
+  // the view is a widget a screen reader names, with its keys
+  const view = page.getByRole('application', { name: /arrow keys move the light/ });
+  await expect(view).toHaveCount(1);
+  await view.focus();
   for (let i = 0; i < 5; i++) await page.keyboard.press('+');
   const s = (await viewer(page)).shininess;
   expect(s).toBeGreaterThan(90);
