@@ -297,7 +297,8 @@ test('settings, stats, load() and toBlob() on the element; events load and chang
 
 /**
  * In a page of the course site: a viewer of the cube (a small file), then a file of 2 MB loaded by
- * URL and the same as bytes; what each load's stats say, the workers made and their scripts.
+ * URL and the same as bytes, then its crease angle: what each says, the workers made so far and
+ * their scripts, and the pixels of the file loaded by URL.
  */
 async function libraryLoads(page: Page, text: string, library = './shading-viewer.js', policy = '') {
   await page.route('**/lattice-cube.off', (r) => r.fulfill({ status: 200, contentType: 'text/plain', body: text }));
@@ -343,7 +344,7 @@ async function libraryLoads(page: Page, text: string, library = './shading-viewe
   }, [text, library]);
 }
 
-test("the library's worker is its own file: a small model is read on the page's thread, a file over 1 MB (by URL or as bytes) and its crease angle in workers started from shading-viewer.js, with the mesh the parser gives in Node; no other file is built", async ({ page }) => {
+test("the library's worker is its own file: a small model is read on the page's thread, a file over 1 MB (by URL or as bytes) and its crease angle in workers started from shading-viewer.js, with the counts the parser gives in Node; no other file is built", async ({ page }) => {
   const text = latticeCubeOff(75);
   const ref = prepareMesh(parseOff(new TextEncoder().encode(text)));
   const r = await libraryLoads(page, text);
