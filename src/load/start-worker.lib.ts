@@ -13,6 +13,9 @@ const ownFile = /(^|\/)shading-viewer[^/]*\.js$/.test(new URL(import.meta.url).p
 
 export const startWorker: (() => Worker) | null = ownFile ? () => new Worker(import.meta.url, { type: 'module' }) : null;
 
+/** Why there is no worker to start, where there is none: the panel says it of every load a worker would have done. */
+export const noWorkerWhy: string | null = ownFile ? null : "the viewer's file is not named shading-viewer…js: renamed, or bundled into another file, it starts none";
+
 /**
  * A model's URL is fetched by the page, which hands it to a worker only where the response
  * announces more than a megabyte (load-mesh.ts): the files course pages show are mostly small, and

@@ -7,6 +7,9 @@
 // written out in full: that is the form the bundler finds workers by
 export const startWorker: (() => Worker) | null = () => new Worker(new URL('./mesh-worker.ts', import.meta.url), { type: 'module' });
 
+/** Why there is no worker to start, where there is none (see start-worker.lib.ts). */
+export const noWorkerWhy: string | null = null;
+
 /**
  * Whether a model's URL is downloaded by a worker whatever its size: in the app, where the page's
  * entry starts that worker before the app's code has come (early-load.ts). The library reads a

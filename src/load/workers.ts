@@ -1,4 +1,4 @@
-import { startWorker } from './start-worker';
+import { noWorkerWhy, startWorker } from './start-worker';
 
 /**
  * The mesh worker, while it can start. A worker whose script cannot be loaded (a server that
@@ -7,9 +7,9 @@ import { startWorker } from './start-worker';
  * script throws as it is evaluated (not the worker's code: see start-worker.lib.ts) fails with an
  * ErrorEvent, before any reply too. The load or job that met it then does its work on the page's
  * thread, as a small file's load does, and so does every later one (see startFailed). `broken`:
- * why, once one could not start.
+ * why, once one could not start, or from the start where there is none to start (noWorkerWhy).
  */
-let broken: string | null = null;
+let broken: string | null = noWorkerWhy;
 
 /** Why, where a worker's start failed without a word (see startFailed). */
 const NOT_LOADED = "its script was not loaded, or the page's policy refused it";

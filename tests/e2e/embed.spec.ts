@@ -392,13 +392,15 @@ for (const [what, answer, reason] of [
   });
 }
 
-test("the library renamed (or bundled into a page's own file) starts no worker, which would run that file: it reads every file on the page's thread, as it did before it had one", async ({ page }) => {
+test("the library renamed (or bundled into a page's own file) starts no worker, which would run that file: it reads every file on the page's thread, as it did before it had one, and says why for the large ones", async ({ page }) => {
   const text = latticeCubeOff(75);
   const ref = prepareMesh(parseOff(new TextEncoder().encode(text)));
   const lib = readFileSync(new URL('../../dist/shading-viewer.js', import.meta.url), 'utf8');
   await page.route(`${SITE}course-viewer.js`, (r) => r.fulfill({ status: 200, contentType: 'text/javascript', body: lib }));
   const r = await libraryLoads(page, text, `${SITE}course-viewer.js`);
-  const expected = { made: 0, worker: false, vertices: ref.stats.vertices, edges: ref.stats.edges, warnings: [] };
+  const why = "the mesh worker could not start (the viewer's file is not named shading-viewer…js: renamed, or bundled into another file, it starts none): the file was read on the page's thread";
+  expect(r.small).toMatchObject({ made: 0, worker: false, vertices: 8, warnings: [] });
+  const expected = { made: 0, worker: false, vertices: ref.stats.vertices, edges: ref.stats.edges, warnings: [why] };
   expect(r.url).toMatchObject(expected);
   expect(r.buffer).toMatchObject(expected);
   expect(r.crease).toMatchObject({ made: 0, copies: 904, failure: null });

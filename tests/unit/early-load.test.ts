@@ -25,7 +25,7 @@ class FakeWorker {
     this.onerror?.({ message } as ErrorEvent);
   }
 }
-vi.mock('../../src/load/start-worker', () => ({ startWorker: () => new FakeWorker(), downloadsInWorker: true }));
+vi.mock('../../src/load/start-worker', () => ({ startWorker: () => new FakeWorker(), downloadsInWorker: true, noWorkerWhy: null }));
 vi.stubGlobal('Worker', FakeWorker); // (workers.ts starts none where the platform has none)
 
 describe('a download started by the page\'s entry, taken over by the load of its URL', async () => {
