@@ -56,23 +56,75 @@ export interface CssRect {
 const MARGIN = 8; // CSS px from the view's sides
 const LABELLED_TOP = 36; // below the panes' labels
 const BOTTOM = 40; // above the help button (bottom right) and the messages (bottom left)
+const GAP = 4; // CSS px between the box and what floats over the view beside it
+
+const overlap = (a: CssRect, b: CssRect) =>
+  Math.max(0, Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x)) * Math.max(0, Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y));
 
 /**
  * Where the probe's box goes: the first of the view's corners (top left, top right, bottom right,
  * bottom left) where it covers none of the pane probed, so that pane stays in sight beside its
  * numbers; in the single view (every corner over the pane), the first where it covers none of what
- * the probe draws: the points given (its point and its vectors' tips), with the marker's room.
+ * the probe draws: the points given (its point and its vectors' tips), with the marker's room; where
+ * each corner covers some of that, the one that covers least. `over`: what floats over the view
+ * (a narrow viewer's panel, or its button): a corner under one moves down below it (a top
+ * corner) or up above it (a bottom one), and one that cannot is not taken while another can.
  */
-export function probeBoxCorner(view: { w: number; h: number }, box: { w: number; h: number }, pane: CssRect, drawn: readonly { x: number; y: number }[], labelled: boolean): { x: number; y: number } {
+export function probeBoxCorner(view: { w: number; h: number }, box: { w: number; h: number }, pane: CssRect, drawn: readonly { x: number; y: number }[], labelled: boolean, over: readonly CssRect[] = []): { x: number; y: number } {
+  const { x, y } = probeBoxPlace(view, box, pane, drawn, labelled, over);
+  return { x, y };
+}
+
+/** probeBoxCorner's corner, and whether the box there hides some of what the probe draws. */
+export function probeBoxPlace(view: { w: number; h: number }, box: { w: number; h: number }, pane: CssRect, drawn: readonly { x: number; y: number }[], labelled: boolean, over: readonly CssRect[] = []): { x: number; y: number; hides: boolean } {
   const top = labelled ? LABELLED_TOP : MARGIN;
   const right = Math.max(MARGIN, view.w - MARGIN - box.w);
   const bottom = Math.max(top, view.h - BOTTOM - box.h);
+  const at = (c: { x: number; y: number }): CssRect => ({ x: c.x, y: c.y, w: box.w, h: box.h });
+  const clear = (c: { x: number; y: number }) => over.every((r) => overlap(at(c), r) === 0);
+  // each corner moved out of what floats over the view, down from the top or up from the bottom
+  const moved = (c: { x: number; y: number }, down: boolean) => {
+    let y = c.y;
+    for (let pass = 0; pass < over.length; pass++) {
+      const under = over.find((r) => overlap(at({ x: c.x, y }), r) > 0);
+      if (!under) break;
+      y = down ? under.y + under.h + GAP : under.y - GAP - box.h;
+    }
+    return { x: c.x, y };
+  };
   const corners = [{ x: MARGIN, y: top }, { x: right, y: top }, { x: right, y: bottom }, { x: MARGIN, y: bottom }];
-  const covers = (c: { x: number; y: number }, r: CssRect) => c.x < r.x + r.w && c.x + box.w > r.x && c.y < r.y + r.h && c.y + box.h > r.y;
+  const inView = corners.map((c, k) => moved(c, k < 2)).filter((c) => clear(c) && c.y >= 0 && c.y + box.h <= view.h);
+  // (where no corner can clear what floats over the view, as a narrow viewer's open panel, the corners as they are)
+  const choices = inView.length ? inView : corners;
   // what the probe draws, with the marker's room round it
   const xs = drawn.map((p) => p.x), ys = drawn.map((p) => p.y);
   const near: CssRect = { x: Math.min(...xs) - 12, y: Math.min(...ys) - 12, w: Math.max(...xs) - Math.min(...xs) + 24, h: Math.max(...ys) - Math.min(...ys) + 24 };
-  return corners.find((c) => !covers(c, pane)) ?? corners.find((c) => !covers(c, near)) ?? corners[0];
+  const least = choices.reduce((best, c) => (overlap(at(c), near) < overlap(at(best), near) ? c : best));
+  const c = choices.find((c) => overlap(at(c), pane) === 0) ?? choices.find((c) => overlap(at(c), near) === 0);
+  return c ? { ...c, hides: false } : { ...least, hides: true };
+}
+
+/** The font size (CSS px) at which a box `natural` px wide at `font` px fits `room` px (never below `least`). */
+export function fittedFont(natural: number, font: number, room: number, least: number): number {
+  return natural <= room ? font : Math.max(least, Math.floor((font * room) / natural * 4) / 4);
+}
+
+const LEAST_FONT = 7; // CSS px: the smallest the box's font gets to fit a narrow view
+
+/**
+ * What floats over the view, in CSS px from its top left: its host's other children that overlap
+ * it (a narrow viewer's panel, or the panel's button alone: viewer.css), not the panel beside it.
+ */
+function floatingOver(view: HTMLElement): CssRect[] {
+  const v = view.getBoundingClientRect();
+  const over: CssRect[] = [];
+  for (const el of view.parentElement?.children ?? []) {
+    if (el === view) continue;
+    const r = el.getBoundingClientRect();
+    const rect = { x: r.left - v.left, y: r.top - v.top, w: r.width, h: r.height };
+    if (overlap(rect, { x: 0, y: 0, w: v.width, h: v.height }) > 0) over.push(rect);
+  }
+  return over;
 }
 
 /** The probe's box (in a corner of the view: see probeBoxCorner) and its marker on the point. */
@@ -98,20 +150,52 @@ export class ProbeBox {
   show(state: null | 'hint' | { text: string; x: number; y: number; pane: CssRect; tips: { x: number; y: number }[] }, labelled = false): void {
     this.box.hidden = state === null;
     this.box.classList.toggle('sl-probe-low', labelled);
+    this.box.classList.toggle('sl-probe-hint', state === 'hint');
     this.dot.hidden = state === null || state === 'hint';
-    this.box.style.left = this.box.style.top = ''; // the stylesheet's top left, for the hint
+    this.box.style.left = this.box.style.top = this.box.style.fontSize = '';
+    this.box.classList.remove('sl-probe-wrap');
     if (state === null) return;
+    const view = this.box.parentElement!;
+    const size = { w: view.clientWidth, h: view.clientHeight };
+    const over = floatingOver(view);
     if (state === 'hint') {
       this.box.textContent = 'probe: click or drag on the model to see the formula at a point (key p ends it)';
+      // (it wraps to the view's width: see viewer.css) the top left, or below what floats there
+      const at = probeBoxCorner(size, { w: this.box.offsetWidth, h: this.box.offsetHeight }, { x: 0, y: 0, w: 0, h: 0 }, [{ x: -99, y: -99 }], labelled, over);
+      this.box.style.left = `${at.x}px`;
+      this.box.style.top = `${at.y}px`;
       return;
     }
     this.box.textContent = state.text;
+    // its columns line up in a fixed-width font, so a view too narrow for its lines gets a smaller
+    // font rather than lines cut off or wrapped (a phone held upright: about 9 px), and wraps only
+    // below the smallest
+    const room = size.w - 2 * MARGIN;
+    const natural = this.box.scrollWidth + (this.box.offsetWidth - this.box.clientWidth);
+    let font = parseFloat(getComputedStyle(this.box).fontSize);
+    if (natural > room) {
+      font = fittedFont(natural, font, room, LEAST_FONT);
+      this.box.style.fontSize = `${font}px`;
+      if (this.box.scrollWidth > this.box.clientWidth) this.box.classList.add('sl-probe-wrap');
+    }
     this.dot.style.left = `${state.x}px`;
     this.dot.style.top = `${state.y}px`;
-    const view = this.box.parentElement!;
-    const at = probeBoxCorner({ w: view.clientWidth, h: view.clientHeight }, { w: this.box.offsetWidth, h: this.box.offsetHeight }, state.pane, [state, ...state.tips], labelled);
+    const place = () => probeBoxPlace(size, { w: this.box.offsetWidth, h: this.box.offsetHeight }, state.pane, [state, ...state.tips], labelled, over);
+    // a small view (an embedded viewer 300 px high) where the box hides the point from every
+    // corner: a smaller font, down to the smallest, until a corner leaves it in sight
+    let at = place();
+    while (at.hides && font > LEAST_FONT && !this.box.classList.contains('sl-probe-wrap')) {
+      font = Math.max(LEAST_FONT, font - 1);
+      this.box.style.fontSize = `${font}px`;
+      at = place();
+    }
     this.box.style.left = `${at.x}px`;
     this.box.style.top = `${at.y}px`;
+  }
+
+  /** The box's font size in CSS px (for tests: it shrinks to fit a narrow view). */
+  get fontPx(): number {
+    return parseFloat(getComputedStyle(this.box).fontSize);
   }
 
   /** Where the box is, in CSS pixels from the view's top left (for tests). */

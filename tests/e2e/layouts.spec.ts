@@ -163,3 +163,40 @@ for (const layout of ['compare', 'terms']) test(`in a narrow viewer the collapse
   await page.locator('.sl-panel-toggle').click();
   expect((await rect(panel)).w).toBeGreaterThanOrEqual(270);
 });
+
+test("in a narrow or small viewer the probe's hint and box stay in the view, whole, clear of the panel's button and of the point", async ({ page }) => {
+  const rect = (l: Locator) => l.evaluate((e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
+  const overlaps = (a: { x: number; y: number; w: number; h: number }, b: typeof a) => a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+  const box = page.locator('.sl-probe');
+  // whole: no line cut off at the box's side (it is a fixed-width table: its font shrinks instead)
+  const whole = () => box.evaluate((e) => e.scrollWidth <= e.clientWidth && e.scrollHeight <= e.clientHeight);
+  const font = () => box.evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+  for (const [width, height] of [[390, 844], [480, 300]]) {
+    await page.setViewportSize({ width, height });
+    await openApp(page, 'model=sphere-low&probe=1&light=35,30');
+    const view = { x: 0, y: 0, w: width, h: height };
+    const button = await rect(page.locator('.sl-panel'));
+    await expect(page.locator('.sl-panel')).toHaveClass(/sl-collapsed/);
+    const hint = await rect(box);
+    expect(await box.innerText()).toContain('click or drag on the model');
+    expect(overlaps(hint, button), `${width}x${height}: the hint ${JSON.stringify(hint)} under the button ${JSON.stringify(button)}`).toBe(false);
+    expect(hint.x >= 0 && hint.y >= 0 && hint.x + hint.w <= width && hint.y + hint.h <= height, `${width}x${height}: the hint inside`).toBe(true);
+    expect(await whole(), `${width}x${height}: the hint whole`).toBe(true);
+    // a point on the sphere, right of and above its centre
+    await page.mouse.click(width * 0.55, height * 0.45);
+    await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+    await expect(box).toContainText('pixel: per fragment');
+    const r = await rect(box);
+    expect(overlaps(r, button), `${width}x${height}: the box ${JSON.stringify(r)} under the button ${JSON.stringify(button)}`).toBe(false);
+    expect(overlaps(r, view) && r.x >= 0 && r.y >= 0 && r.x + r.w <= width && r.y + r.h <= height, `${width}x${height}: the box inside`).toBe(true);
+    expect(await whole(), `${width}x${height}: the box whole`).toBe(true);
+    // its font made smaller than the stylesheet's 11 px to fit, not below 7
+    const px = await font();
+    expect(px, `${width}x${height}`).toBeLessThan(11);
+    expect(px).toBeGreaterThanOrEqual(7);
+    // the point's marker in sight, beside the box
+    const dot = await rect(page.locator('.sl-probe-dot'));
+    expect(overlaps(r, dot), `${width}x${height}: the marker ${JSON.stringify(dot)} under the box ${JSON.stringify(r)}`).toBe(false);
+    await page.screenshot({ path: test.info().outputPath(`probe-${width}x${height}.png`) });
+  }
+});

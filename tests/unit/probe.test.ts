@@ -4,7 +4,7 @@ import { prepareMesh } from '../../src/mesh/mesh-data';
 import { frameMatrices } from '../../src/camera/orbit';
 import { defaultSettings, type Settings } from '../../src/settings';
 import { pickPoint, probeValues } from '../../src/shading/probe';
-import { probeBoxCorner, probeText } from '../../src/ui/probe-box';
+import { fittedFont, probeBoxCorner, probeBoxPlace, probeText } from '../../src/ui/probe-box';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { RayCaster, waved as wave, type V3 } from '../reference/cpu-phong';
@@ -109,5 +109,28 @@ describe('the probe', () => {
     expect(probeBoxCorner(view, box, all, [{ x: 400, y: 300 }, { x: 450, y: 250 }, { x: 200, y: 100 }], false)).toEqual({ x: 612, y: 8 });
     // a view smaller than the box: the top left, never off the view's left or top
     expect(probeBoxCorner({ w: 200, h: 100 }, box, { x: 0, y: 0, w: 200, h: 100 }, [{ x: 100, y: 50 }], false)).toEqual({ x: 8, y: 8 });
+  });
+  it('moves its box out from under what floats over the view (a narrow viewer\'s panel button), and says when every corner hides the point', () => {
+    const view = { w: 390, h: 844 }, all = { x: 0, y: 0, w: 390, h: 844 };
+    const button = { x: 290, y: 8, w: 92, h: 32 };
+    // a box of the view's width: the top left is under the button, so it goes below it (4 px gap)
+    expect(probeBoxCorner(view, { w: 374, h: 150 }, all, [{ x: 200, y: 500 }], false, [button])).toEqual({ x: 8, y: 44 });
+    // a box that ends before the button stays where it was
+    expect(probeBoxCorner(view, { w: 270, h: 150 }, all, [{ x: 200, y: 500 }], false, [button])).toEqual({ x: 8, y: 8 });
+    // the point below the button: the moved top corners would hide it, so the bottom right
+    expect(probeBoxCorner(view, { w: 374, h: 150 }, all, [{ x: 200, y: 100 }], false, [button])).toEqual({ x: 8, y: 654 });
+    // a panel opened over most of the view, which no corner clears: the corners as they are
+    const open = { x: 112, y: 8, w: 270, h: 828 };
+    expect(probeBoxCorner(view, { w: 374, h: 150 }, all, [{ x: 200, y: 500 }], false, [open])).toEqual({ x: 8, y: 8 });
+    // a small view where every corner hides the point: the one that hides least of it, said
+    const small = { w: 480, h: 300 };
+    const place = probeBoxPlace(small, { w: 400, h: 200 }, { x: 0, y: 0, w: 480, h: 300 }, [{ x: 240, y: 100 }, { x: 260, y: 60 }], false);
+    expect(place).toEqual({ x: 72, y: 60, hides: true }); // bottom right: it covers the point's room from y 60 (top left: from y 48)
+    expect(probeBoxPlace(small, { w: 200, h: 100 }, { x: 0, y: 0, w: 480, h: 300 }, [{ x: 240, y: 150 }], false).hides).toBe(false);
+  });
+  it('fits its font to a narrow view, in quarter pixels, never below the smallest', () => {
+    expect(fittedFont(400, 11, 500, 7)).toBe(11);
+    expect(fittedFont(440, 11, 374, 7)).toBe(9.25); // 11 · 374 / 440 = 9.35, down to the quarter below: it fits
+    expect(fittedFont(1000, 11, 374, 7)).toBe(7);
   });
 });
