@@ -200,3 +200,21 @@ test("in a narrow or small viewer the probe's hint and box stay in the view, who
     await page.screenshot({ path: test.info().outputPath(`probe-${width}x${height}.png`) });
   }
 });
+
+test('in a narrow viewer the help starts below the panel\'s button, and what each gesture and key does keeps its room', async ({ page }) => {
+  const rect = (l: Locator) => l.evaluate((e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
+  for (const [width, height] of [[390, 844], [480, 300]]) {
+    await page.setViewportSize({ width, height });
+    await openApp(page, 'model=sphere-low');
+    await page.locator('.sl-help-button').click();
+    const help = page.locator('.sl-help');
+    await expect(help).toBeVisible();
+    const h = await rect(help), b = await rect(page.locator('.sl-panel'));
+    expect(h.y, `${width}x${height}: the help's top below the button's bottom ${b.y + b.h}`).toBeGreaterThanOrEqual(b.y + b.h);
+    // the gestures' words wrap (the drop's is the longest) rather than squeeze what they do
+    const list = await rect(page.locator('.sl-help dl'));
+    const widths = await page.locator('.sl-help dd').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().width));
+    expect(widths.length).toBeGreaterThan(10);
+    for (const w of widths) expect(w, `${width}x${height}: a dd ${w} px of ${list.w}`).toBeGreaterThanOrEqual(0.45 * list.w);
+  }
+});
