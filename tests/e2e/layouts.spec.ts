@@ -218,3 +218,26 @@ test('in a narrow viewer the help starts below the panel\'s button, and what eac
     for (const w of widths) expect(w, `${width}x${height}: a dd ${w} px of ${list.w}`).toBeGreaterThanOrEqual(0.45 * list.w);
   }
 });
+
+test("in a narrow viewer a broken file's error shows over the panel opened to choose it", async ({ page }) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await openApp(page, 'model=sphere-low');
+  await page.locator('.sl-panel-toggle').click();
+  await expect(page.locator('.sl-panel')).not.toHaveClass(/sl-collapsed/);
+  await page.locator('input[type=file]').setInputFiles({ name: 'broken.off', mimeType: 'text/plain', buffer: Buffer.from('OFF\n3 1 0\n0 0 0\n1 0 0\n') });
+  const message = page.locator('.sl-message');
+  await expect(message).toContainText('broken.off: line 4');
+  // what is on top at the message's middle and near its sides (one of them under the panel) is the message
+  const onTop = await message.evaluate((e) => {
+    const r = e.getBoundingClientRect();
+    const root = e.getRootNode() as Document | ShadowRoot;
+    return [0.1, 0.5, 0.9].map((f) => {
+      const hit = root.elementFromPoint(r.left + f * r.width, r.top + r.height / 2);
+      return !!hit && e.contains(hit);
+    });
+  });
+  expect(onTop).toEqual([true, true, true]);
+  const panel = await page.locator('.sl-panel').boundingBox(), box = await message.boundingBox();
+  expect(box!.x + box!.width, 'the message reaches under the panel').toBeGreaterThan(panel!.x);
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('sphere-low'); // the mesh shown stays
+});
