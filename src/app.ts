@@ -24,6 +24,7 @@ function start(fromHash: Partial<Settings>, problems: string[]): void {
   const embed = new URLSearchParams(location.search).has('embed') || /(^#|&)embed(&|=|$)/.test(location.hash);
   if (!embed) el.setAttribute('controls', '');
   el.appPage = true;
+  el.ownsPage = !embed; // in an iframe (`?embed`) the course page around it scrolls
   el.settings = { ...defaultSettings(), ...fromHash };
   app.append(el);
   const viewer = el.viewer!;

@@ -38,6 +38,12 @@ export class ShadingViewerElement extends ElementBase {
 
   /** Set by the app page before the element is connected: its panel copies links to the app (see Panel). */
   appPage = false;
+  /**
+   * Set by the app page, shown alone (not in an iframe's `?embed`), before the element is connected:
+   * the view is the page, and takes the wheel and every swipe; elsewhere it shares a page that
+   * scrolls (Viewer's `sharesPage`).
+   */
+  ownsPage = false;
 
   /** The viewer behind the element (created when the element is connected). */
   get viewer(): Viewer | null {
@@ -64,7 +70,7 @@ export class ShadingViewerElement extends ElementBase {
     this.unknownNames.observe(this, { attributes: true });
     const initial: Partial<Settings> = { ...this.fromAttributes(), ...this.pending };
     this.pending = {};
-    const v = (this.viewerImpl = new Viewer(host, initial));
+    const v = (this.viewerImpl = new Viewer(host, initial, { sharesPage: !this.ownsPage }));
     if (this.badAttributes.size) v.notice([...this.badAttributes.values()]);
     for (const type of ['load', 'error', 'change']) {
       v.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: (e as CustomEvent).detail })));

@@ -20,10 +20,13 @@ import { shortcutFor } from './ui/keys';
 import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
+import { PassingHint } from './ui/passing-hint';
 import { pickPoint, probeArrows, probeValues, PROBE_VECTOR_LENGTH, type ProbeArrows, type ProbePoint, type ProbeValues } from './shading/probe';
 
 /** How long the light's dot stays after an arrow key moved the light. */
 const GIZMO_AFTER_KEY_MS = 1000;
+/** What a wheel turn left to the page says (a view that shares its page: PointerControls). */
+export const WHEEL_HINT = 'Click the view to zoom with the wheel (or hold Ctrl)';
 
 /** Bytes of a mesh upload sent per task. */
 const UPLOAD_SLICE = 2 << 20;
@@ -60,6 +63,8 @@ export class Viewer extends EventTarget {
   private readonly progress: ProgressBox;
   readonly help: HelpOverlay;
   private readonly labels: PaneLabels;
+  private readonly passingHint: PassingHint;
+  private readonly sharesPage: boolean;
   private abort: AbortController | null = null;
   private readonly gizmo: HTMLElement;
   /** Whether the light is being dragged, and the timer that hides the gizmo after an arrow key's move. */
@@ -78,9 +83,14 @@ export class Viewer extends EventTarget {
   private idleWaiters: (() => void)[] = [];
   private disposed = false;
 
-  constructor(container: HTMLElement, initial: Partial<Settings> = {}, opts: { base?: string } = {}) {
+  /**
+   * `sharesPage`: the view is part of a page that scrolls (an element on a course page, the app in
+   * an iframe), whose scrolling the wheel and a finger's vertical swipe leave to it (PointerControls).
+   */
+  constructor(container: HTMLElement, initial: Partial<Settings> = {}, opts: { base?: string; sharesPage?: boolean } = {}) {
     super();
     this.base = opts.base ?? document.baseURI;
+    this.sharesPage = opts.sharesPage ?? false;
     const problems: string[] = [];
     this.state = { ...defaultSettings(), ...checkSettings(initial as Record<string, unknown>, problems) };
     this.root = document.createElement('div');
@@ -104,7 +114,8 @@ export class Viewer extends EventTarget {
     this.message = new MessageBox(messages);
     this.ignored(problems);
     this.progress = new ProgressBox(this.root);
-    this.help = new HelpOverlay(this.root);
+    this.help = new HelpOverlay(this.root, this.sharesPage);
+    this.passingHint = new PassingHint(this.root);
     this.labels = new PaneLabels(this.root);
     this.probeBox = new ProbeBox(this.root);
     // keys act only while this viewer has focus (a press on it gives it: PointerControls): an
@@ -145,7 +156,8 @@ export class Viewer extends EventTarget {
           this.showGizmo(on);
         },
         probeAt: (nx, ny) => this.probeAt(nx, ny),
-      });
+        wheelLeft: () => this.passingHint.show(WHEEL_HINT),
+      }, this.sharesPage);
     } catch (e) {
       if (!(e instanceof NoWebGL2Error)) throw e;
       this.noWebGL = true;

@@ -6,6 +6,13 @@ const GESTURES: [string, string][] = [
   ['wheel, pinch', 'zoom'],
 ];
 
+/** A view that shares a page that scrolls leaves it the wheel until it has focus, and a finger's vertical swipe (PointerControls). */
+const SHARED_PAGE_GESTURES: [string, string][] = [
+  ['drag (a finger: start sideways)', 'move the light (the dot shows where it comes from); a swipe up or down scrolls the page'],
+  ['right-drag, Shift/Ctrl/Alt + drag, two fingers', 'orbit the camera'],
+  ['wheel after a click on the view, Ctrl + wheel, pinch', 'zoom (before that click the wheel scrolls the page)'],
+];
+
 function row(gesture: string, what: string): [HTMLElement, HTMLElement] {
   const dt = document.createElement('dt');
   dt.textContent = gesture;
@@ -21,14 +28,14 @@ export class HelpOverlay {
   private readonly list: HTMLDListElement;
   private gestures = 0;
 
-  constructor(parent: HTMLElement) {
+  constructor(parent: HTMLElement, sharesPage = false) {
     this.el = document.createElement('div');
     this.el.className = 'sl-help';
     this.el.hidden = true;
     const h = document.createElement('h2');
     h.textContent = 'Controls';
     const dl = (this.list = document.createElement('dl'));
-    for (const [k, v] of GESTURES) this.addGesture(k, v);
+    for (const [k, v] of sharesPage ? SHARED_PAGE_GESTURES : GESTURES) this.addGesture(k, v);
     for (const s of SHORTCUTS) dl.append(...row(s.shown ?? s.keys.join(' '), s.label));
     const note = document.createElement('p');
     note.textContent = 'Keys work while the view has focus: click it (that click leaves the light where it is) or Tab to it.';

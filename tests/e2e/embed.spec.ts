@@ -539,6 +539,114 @@ test('an embedded viewer does not take the page\'s keys without focus, and takes
   await expect(page.locator('#v-phong .sl-help')).not.toContainText('drop');
 });
 
+test("over a course page's viewer the wheel scrolls the page until the view has focus, and says how to zoom; with Ctrl, or once clicked, it zooms and the page stays", async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 600 });
+  await openEmbed(page);
+  await page.evaluate(() => (document.querySelector('#v-phong') as any).ready);
+  const distance = () => page.evaluate(() => (document.querySelector('#v-phong') as any).settings.cam[2] as number);
+  const scrolled = () => page.evaluate(() => window.scrollY);
+  const overIt = async () => {
+    const b = (await page.locator('#v-phong canvas').boundingBox())!;
+    await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+  };
+  const d0 = await distance();
+  await overIt();
+  await page.mouse.wheel(0, 120);
+  await expect.poll(scrolled).toBeGreaterThan(60);
+  expect(await distance()).toBe(d0);
+  const hint = page.locator('#v-phong .sl-passing-hint');
+  await expect(hint).toHaveText('Click the view to zoom with the wheel (or hold Ctrl)');
+  await expect(hint).toBeHidden({ timeout: 4000 }); // for a moment
+  // Ctrl + wheel (a trackpad's pinch) zooms at once; the page neither scrolls nor zooms
+  await overIt();
+  let at = await scrolled();
+  await page.keyboard.down('Control');
+  await page.mouse.wheel(0, 120);
+  await page.keyboard.up('Control');
+  await expect.poll(distance).toBeGreaterThan(d0);
+  expect(await scrolled()).toBe(at);
+  expect(await page.evaluate(() => window.visualViewport!.scale)).toBe(1);
+  // a click gives the view focus (and leaves the light where it is); then the wheel zooms
+  const d1 = await distance();
+  const light = await page.evaluate(() => (document.querySelector('#v-phong') as any).settings.light);
+  await overIt();
+  await page.mouse.down();
+  await page.mouse.up();
+  expect(await page.evaluate(() => (document.querySelector('#v-phong') as any).settings.light)).toEqual(light);
+  at = await scrolled();
+  await page.mouse.wheel(0, -120);
+  await expect.poll(distance).toBeLessThan(d1);
+  expect(await scrolled()).toBe(at);
+  await expect(hint).toBeHidden();
+  // its help says so (the app's own page, which does not scroll, has the plain 'wheel, pinch': controls.spec)
+  await page.keyboard.press('?');
+  await expect(page.locator('#v-phong .sl-help')).toContainText('before that click the wheel scrolls the page');
+  await expect(page.locator('#v-phong .sl-help')).toContainText('a swipe up or down scrolls the page');
+  await page.keyboard.press('Escape');
+  // the app in an iframe (`?embed`) shares the course page too: the wheel over it scrolls the page
+  await page.evaluate(() => window.scrollTo(0, 0));
+  const frame = page.frameLocator('#frame');
+  await frame.locator('canvas').waitFor();
+  await page.locator('#frame').scrollIntoViewIfNeeded();
+  at = await scrolled();
+  const fb = (await page.locator('#frame').boundingBox())!;
+  await page.mouse.move(fb.x + fb.width / 2, fb.y + fb.height / 2);
+  await page.mouse.wheel(0, 120);
+  await expect.poll(scrolled).toBeGreaterThan(at + 60);
+});
+
+test("on a touch screen a course page's viewer lets a vertical swipe scroll the page, without moving its light; a sideways drag moves it, a tap sets it; the app's own page takes every swipe", async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 700 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await openEmbed(page);
+  await page.evaluate(() => (document.querySelector('#v-gouraud') as any).ready);
+  const cdp = await context.newCDPSession(page);
+  // a finger's drag, a move a frame
+  const drag = async (points: [number, number][]) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
+    for (const [px, py] of points.slice(1)) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: px, y: py }] });
+      await page.waitForTimeout(16);
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  };
+  const swipeUp = (x: number, y: number) => drag(Array.from({ length: 11 }, (_, k) => [x, y - k * 15] as [number, number]));
+  const scrolled = () => page.evaluate(() => window.scrollY);
+  const light = () => page.evaluate(() => (document.querySelector('#v-gouraud') as any).settings.light as [number, number]);
+  const l0 = await light();
+  const b = (await page.locator('#v-gouraud canvas').boundingBox())!;
+  expect(b.y + b.height).toBeLessThan(700);
+  expect(await page.locator('#v-gouraud canvas').evaluate((e) => getComputedStyle(e).touchAction)).toBe('pan-y');
+  await swipeUp(b.x + b.width / 2, b.y + b.height * 0.8);
+  await expect.poll(scrolled).toBeGreaterThan(60);
+  expect(await light()).toEqual(l0);
+  // (the swipe's fling over)
+  let last = -1;
+  await expect.poll(async () => { const now = await scrolled(), still = now === last; last = now; return still; }, { intervals: [250] }).toBe(true);
+  // a drag that starts sideways is the view's, up and down after that
+  const b2 = (await page.locator('#v-gouraud canvas').boundingBox())!;
+  const cx = b2.x + b2.width / 2, cy = b2.y + b2.height / 2;
+  const before = await scrolled();
+  await drag([[cx, cy], [cx + 20, cy], [cx + 50, cy], [cx + 60, cy - 40]]);
+  const l1 = await light();
+  expect(l1[0]).not.toBe(l0[0]);
+  expect(await scrolled()).toBe(before);
+  // a tap sets the light where it touches (near the left side: from the left)
+  await page.touchscreen.tap(b2.x + 10, cy);
+  await expect.poll(async () => (await light())[0]).toBeLessThan(-45);
+  // the app's own page: the view is the page, and takes the swipe (it moves the light)
+  await page.goto(`${SITE}index.html#model=sphere-low&light=35,30`);
+  await page.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
+  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+  const appLight = () => page.evaluate(() => (window as any).shadingLab.viewer.settings.light as [number, number]);
+  expect(await page.locator('canvas').evaluate((e) => getComputedStyle(e).touchAction)).toBe('none');
+  const c = (await page.locator('canvas').boundingBox())!;
+  await swipeUp(c.x + c.width / 2, c.y + c.height * 0.6);
+  await expect.poll(appLight).not.toEqual([35, 30]);
+  expect(await scrolled()).toBe(0);
+  await context.close();
+});
+
 test('without WebGL2 the element shows a message, not a blank box', async ({ page }) => {
   await page.addInitScript(() => {
     const orig = HTMLCanvasElement.prototype.getContext;

@@ -1,0 +1,31 @@
+/** How long the hint stays after the last wheel turn that called it (ms). */
+const SHOWN_MS = 1500;
+
+/**
+ * A short line in the middle of the view for a moment, that says how to do what a gesture did
+ * not do: over a view that shares its page, the wheel scrolls the page until the view has focus.
+ */
+export class PassingHint {
+  private readonly el: HTMLElement;
+  private timer = 0;
+
+  constructor(parent: HTMLElement) {
+    this.el = document.createElement('div');
+    this.el.className = 'sl-passing-hint';
+    this.el.hidden = true;
+    this.el.setAttribute('aria-hidden', 'true'); // a pointer's hint: a keyboard user zooms with the keys' view focused
+    parent.append(this.el);
+  }
+
+  show(text: string): void {
+    this.el.textContent = text;
+    this.el.hidden = false;
+    clearTimeout(this.timer);
+    this.timer = window.setTimeout(() => (this.el.hidden = true), SHOWN_MS);
+  }
+
+  /** The text shown, or '' while hidden (for tests). */
+  get text(): string {
+    return this.el.hidden ? '' : this.el.textContent ?? '';
+  }
+}
