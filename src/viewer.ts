@@ -137,6 +137,8 @@ export class Viewer extends EventTarget {
     // the box's size, and a large mesh would be drawn a second time for the same pixels.
     this.resize = new ResizeObserver(() => this.requestRender());
     this.resize.observe(this.root);
+    window.addEventListener('beforeprint', this.onBeforePrint);
+    window.addEventListener('afterprint', this.onAfterPrint);
     this.loadModel(this.state.model);
   }
 
@@ -823,6 +825,59 @@ export class Viewer extends EventTarget {
     else this.start(); // it was off-screen from the start: its context is made now
   }
 
+  /** What a printed page shows in the canvas's place (viewer.css): a WebGL canvas prints blank, its image gone once shown. */
+  private printCopy: HTMLCanvasElement | null = null;
+
+  /**
+   * Before the page prints (or is saved as a PDF), the view drawn again into a 2D canvas that
+   * prints in its place: the live context draws it, and a viewer without one (off-screen: never
+   * seen, or its context given back) draws it with a context of its own for the moment.
+   */
+  private readonly onBeforePrint = (): void => {
+    if (this.disposed || this.noWebGL || !this.shown) return;
+    const { width, height } = this.sizeCanvas();
+    let pixels: Uint8Array;
+    try {
+      pixels = this.printPixels(width, height);
+    } catch {
+      return; // the page prints without this view's image rather than not at all
+    }
+    const copy = (this.printCopy ??= document.createElement('canvas'));
+    copy.className = 'sl-print';
+    copy.width = width;
+    copy.height = height;
+    const image = new ImageData(width, height);
+    const row = width * 4;
+    for (let y = 0; y < height; y++) image.data.set(pixels.subarray((height - 1 - y) * row, (height - y) * row), y * row); // bottom row first
+    copy.getContext('2d')!.putImageData(image, 0, 0);
+    if (!copy.isConnected) this.canvas.after(copy);
+  };
+
+  private readonly onAfterPrint = (): void => {
+    this.printCopy?.remove();
+    this.printCopy = null;
+  };
+
+  /** The view's pixels at this size (RGBA, bottom row first), for print. */
+  private printPixels(width: number, height: number): Uint8Array {
+    const views = this.panes(width, height).map((p) => ({ ...p, matrices: this.matrices(p) }));
+    const [time, dpr] = [this.animationTime(), window.devicePixelRatio || 1];
+    const live = this.renderer && !this.suspended && !this.renderer.gl.isContextLost() ? this.renderer : null;
+    if (live) {
+      live.uploadStep(); // what is loaded is what prints
+      return live.drawOffscreen(views, width, height, time, dpr);
+    }
+    const r = new Renderer(document.createElement('canvas'), SHADER_SOURCES);
+    try {
+      r.setMesh(this.shown!);
+      r.uploadStep();
+      return r.drawOffscreen(views, width, height, time, dpr);
+    } finally {
+      r.dispose();
+      r.releaseContext();
+    }
+  }
+
   private readonly onLost = (e: Event): void => {
     e.preventDefault(); // without this the browser never restores the context
     cancelAnimationFrame(this.rafId);
@@ -840,6 +895,8 @@ export class Viewer extends EventTarget {
     cancelAnimationFrame(this.rafId);
     clearTimeout(this.gizmoTimer);
     this.resize.disconnect();
+    window.removeEventListener('beforeprint', this.onBeforePrint);
+    window.removeEventListener('afterprint', this.onAfterPrint);
     this.controls?.dispose();
     this.abort?.abort();
     this.creaseAbort?.abort();

@@ -1,4 +1,5 @@
 import { readdirSync, readFileSync } from 'node:fs';
+import { inflateSync } from 'node:zlib';
 import { expect, test, type Page } from '@playwright/test';
 import { interceptWorkers } from './helpers';
 import { latticeCubeOff } from '../reference/crease-shapes';
@@ -645,6 +646,66 @@ test("on a touch screen a course page's viewer lets a vertical swipe scroll the 
   await expect.poll(appLight).not.toEqual([35, 30]);
   expect(await scrolled()).toBe(0);
   await context.close();
+});
+
+/** The images of a PDF as Chrome prints them (Flate-compressed 8-bit RGB), in the order they are in the file. */
+function pdfImages(pdf: Buffer): { w: number; h: number; rgb: Buffer }[] {
+  const text = pdf.toString('latin1');
+  const out: { w: number; h: number; rgb: Buffer }[] = [];
+  for (const m of text.matchAll(/<<((?:(?!>>)[\s\S])*?\/Subtype\s*\/Image(?:(?!>>)[\s\S])*?)>>\s*stream\r?\n/g)) {
+    const dict = m[1];
+    const num = (key: string) => Number(new RegExp(`/${key} (\\d+)(?! \\d+ R)`).exec(dict)?.[1]);
+    const start = m.index! + m[0].length;
+    expect(dict).toContain('/FlateDecode');
+    out.push({ w: num('Width'), h: num('Height'), rgb: inflateSync(pdf.subarray(start, start + num('Length'))) });
+  }
+  return out;
+}
+
+/** The largest difference between a printed image (RGB, top row first) and a view's pixels (RGBA, bottom row first). */
+function printedDiff(img: { w: number; h: number; rgb: Buffer }, px: { w: number; h: number; b64: string }): number {
+  if (img.w !== px.w || img.h !== px.h || img.rgb.length !== img.w * img.h * 3) return 255;
+  const rgba = Buffer.from(px.b64, 'base64');
+  let m = 0;
+  for (let y = 0; y < img.h; y++) for (let x = 0; x < img.w; x++) for (let c = 0; c < 3; c++) {
+    m = Math.max(m, Math.abs(img.rgb[(y * img.w + x) * 3 + c] - rgba[((img.h - 1 - y) * img.w + x) * 4 + c]));
+  }
+  return m;
+}
+
+test('printing the course page (or saving it as a PDF) prints each view as it shows, one never scrolled to and the app in an iframe too, where a WebGL canvas prints blank', async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 900 });
+  await openEmbed(page);
+  const shown = { gouraud: await elementPixels(page, '#v-gouraud'), phong: await elementPixels(page, '#v-phong'), toon: await elementPixels(page, '#v-toon') };
+  await page.frameLocator('#frame').locator('canvas').waitFor();
+  // the viewer with the panel is below the fold: it has made no WebGL context yet
+  expect((await page.locator('#v-controls').boundingBox())!.y).toBeGreaterThan(900);
+  await page.waitForFunction(() => (document.querySelector('#v-controls') as any).viewer?.stats);
+  expect(await page.evaluate(() => (document.querySelector('#v-controls') as any).viewer.renderer)).toBeFalsy();
+  const images = pdfImages(await page.pdf({ format: 'A4', printBackground: true }));
+  expect(images.length).toBe(5); // the three views, the iframe's, the panel's
+  for (const [name, px] of Object.entries(shown)) {
+    const best = Math.min(...images.map((img) => printedDiff(img, px)));
+    expect(best, `${name}: printed as shown`).toBeLessThanOrEqual(1);
+  }
+  // after printing, the copies go
+  await expect(page.locator('.sl-print')).toHaveCount(0);
+  expect(await page.evaluate(() => (document.querySelector('#v-controls') as any).viewer.renderer)).toBeFalsy(); // (its context for the print was its own, and went)
+  // the one below the fold printed what it shows once scrolled to
+  await page.locator('#v-controls').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => (document.querySelector('#v-controls') as any).viewer.renderer);
+  const controls = await elementPixels(page, '#v-controls');
+  expect(Math.min(...images.map((img) => printedDiff(img, controls))), 'the panel\'s view').toBeLessThanOrEqual(1);
+  // the iframe's: the app's view, printed by the app's own page
+  const inFrame = await page.frameLocator('#frame').locator('body').evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    await v.ready();
+    const { width, height, data } = v.readPixels();
+    let bin = '';
+    for (let i = 0; i < data.length; i += 0x8000) bin += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    return { w: width, h: height, b64: btoa(bin) };
+  });
+  expect(Math.min(...images.map((img) => printedDiff(img, inFrame))), 'the iframe').toBeLessThanOrEqual(1);
 });
 
 test('without WebGL2 the element shows a message, not a blank box', async ({ page }) => {
