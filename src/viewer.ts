@@ -93,6 +93,9 @@ export class Viewer extends EventTarget {
     this.sharesPage = opts.sharesPage ?? false;
     const problems: string[] = [];
     this.state = { ...defaultSettings(), ...checkSettings(initial as Record<string, unknown>, problems) };
+    // a reader who asked for less motion sees the wave stopped at its start until Space plays it
+    // (a wave turned on later, by the panel or the page, is one asked for, and runs)
+    if (this.state.anim && this.state.time < 0 && window.matchMedia?.('(prefers-reduced-motion: reduce)').matches) this.state.time = 0;
     this.root = document.createElement('div');
     this.root.className = 'sl-viewer';
     this.canvas = document.createElement('canvas');
@@ -101,7 +104,7 @@ export class Viewer extends EventTarget {
     // a widget that takes keys and the pointer (a canvas has no role, and its label would go unread)
     this.canvas.setAttribute('role', 'application');
     this.canvas.setAttribute('aria-roledescription', '3D view');
-    this.canvas.setAttribute('aria-label', 'Shaded 3D model: drag or the arrow keys move the light, right-drag, Shift+drag or Shift+arrows orbit, the wheel zooms; ? lists the keys');
+    this.canvas.setAttribute('aria-label', 'Shaded 3D model: drag or the arrow keys move the light, right-drag, Shift+drag or Shift+arrows orbit, the wheel zooms, Space pauses a wave; ? lists the keys');
     this.gizmo = document.createElement('div');
     this.gizmo.className = 'sl-gizmo';
     this.gizmo.hidden = true;
@@ -670,7 +673,17 @@ export class Viewer extends EventTarget {
 
   /** Seconds: the fixed `time` setting, or the clock since the page started when time = -1. */
   animationTime(): number {
-    return this.state.time >= 0 ? this.state.time : performance.now() / 1000;
+    return this.state.time >= 0 ? this.state.time : performance.now() / 1000 - this.clockOffset;
+  }
+
+  /** Seconds the clock is behind the page's: a wave played again after a pause goes on from where it stopped. */
+  private clockOffset = 0;
+
+  /** Space: the wave stopped where it is (a fixed `time`, which a link keeps), or running again from there. */
+  private playPause(): void {
+    if (this.state.time < 0) return this.apply({ time: Math.round(this.animationTime() * 100) / 100 });
+    this.clockOffset = performance.now() / 1000 - this.state.time;
+    this.apply({ time: -1 });
   }
 
   /** The matrices of the current view (tests use them for the CPU reference); `pane` for a layout's pane. */
@@ -757,7 +770,10 @@ export class Viewer extends EventTarget {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     if (e.key === '?') this.help.toggle();
     else if (e.key === 'Escape') this.help.toggle(false);
-    else {
+    else if (e.key === ' ') {
+      if (!this.state.anim) return; // (the page's own Space)
+      this.playPause();
+    } else {
       const change = shortcutFor(e.key, this.state, e.shiftKey);
       if (!change) return;
       this.apply(change);

@@ -376,3 +376,46 @@ test('the crease angle from the panel and the c key: the slider writes the setti
   expect((await viewer(page)).crease).toBe(30);
   await expect(shown).toHaveText('30°');
 });
+
+test('Space pauses the wave where it is (its time kept, as a link keeps it, no frame drawn) and plays it again from there; a reader who asked for less motion sees it stopped until Space', async ({ page, browser }) => {
+  await openApp(page, 'model=sphere-low&anim=1&amp=0.1');
+  await page.locator('canvas').focus();
+  const state = () => page.evaluate(() => { const v = (window as any).shadingLab.viewer; return { time: v.settings.time as number, t: v.animationTime() as number, frame: v.frame as number }; });
+  await expect.poll(async () => (await state()).frame).toBeGreaterThan(3); // the clock runs: a frame after frame
+  await page.keyboard.press(' ');
+  const paused = await state();
+  expect(paused.time).toBeGreaterThan(0);
+  expect(paused.t).toBe(paused.time);
+  await page.waitForTimeout(400);
+  const still = await state();
+  expect(still.t).toBe(paused.time);
+  expect(still.frame - paused.frame).toBeLessThanOrEqual(1); // (the paused frame itself)
+  await expect.poll(() => page.evaluate(() => location.hash)).toContain(`time=${paused.time}`);
+  // played again: from where it stopped, not from the page's clock
+  await page.keyboard.press(' ');
+  const played = await state();
+  expect(played.time).toBe(-1);
+  expect(Math.abs(played.t - paused.time)).toBeLessThan(0.3);
+  await expect.poll(async () => (await state()).frame).toBeGreaterThan(played.frame + 3);
+  // without the wave, Space is the page's
+  await openApp(page, 'model=sphere-low');
+  await page.locator('canvas').focus();
+  const pageSpace = await page.evaluate(() => new Promise<boolean>((done) => {
+    window.addEventListener('keydown', (e) => done(!e.defaultPrevented), { once: true });
+    (document.querySelector('shading-viewer') as any).shadowRoot.querySelector('canvas').dispatchEvent(new KeyboardEvent('keydown', { key: ' ', bubbles: true, composed: true, cancelable: true }));
+  }));
+  expect(pageSpace).toBe(true);
+  // less motion asked for: stopped at its start, until Space plays it
+  const calm = await browser.newContext({ reducedMotion: 'reduce', viewport: { width: 640, height: 480 } });
+  const p2 = await calm.newPage();
+  await openApp(p2, 'model=sphere-low&anim=1&amp=0.1');
+  expect(await p2.evaluate(() => (window as any).shadingLab.viewer.settings.time)).toBe(0);
+  const f0 = await p2.evaluate(() => (window as any).shadingLab.viewer.frame);
+  await p2.waitForTimeout(400);
+  expect(await p2.evaluate(() => (window as any).shadingLab.viewer.frame)).toBe(f0);
+  await p2.locator('canvas').focus();
+  await p2.keyboard.press(' ');
+  expect(await p2.evaluate(() => (window as any).shadingLab.viewer.settings.time)).toBe(-1);
+  await expect.poll(() => p2.evaluate(() => (window as any).shadingLab.viewer.frame)).toBeGreaterThan(f0 + 3);
+  await calm.close();
+});
