@@ -14,7 +14,12 @@ export function viewLink(page: string, s: Settings): string {
   return page.split('#')[0] + (hash ? `#${hash}` : '');
 }
 
-/** An `<iframe>` line that shows this view without the panel (the app's `?embed`). */
+/**
+ * An `<iframe>` line that shows this view without the panel (the app's `?embed`). Its width gives
+ * way to a narrower column (a phone's), as an image's does; its height stays (the view fits any
+ * shape), since `height:auto` with an aspect ratio becomes 150 px where a platform's filter
+ * drops `aspect-ratio` (HTMLPurifier, as Moodle's, knows CSS 2.1).
+ */
 export function iframeLine(page: string, s: Settings, title: string): string {
   const url = new URL(page);
   url.hash = '';
@@ -22,7 +27,7 @@ export function iframeLine(page: string, s: Settings, title: string): string {
   const hash = toHash(s);
   const src = url.href + (hash ? `#${hash}` : '');
   const [w, h] = s.layout === 'single' ? [640, 480] : [960, 540];
-  return `<iframe src="${attr(src)}" width="${w}" height="${h}" style="border:0" title="${attr(title)}"></iframe>`;
+  return `<iframe src="${attr(src)}" width="${w}" height="${h}" style="border:0;max-width:100%" title="${attr(title)}"></iframe>`;
 }
 
 /** The `<shading-viewer>` line of this view: `src` and every setting that is not the default, as attributes. */

@@ -128,8 +128,9 @@ test('the app copies an iframe line of the view, which another page shows withou
   for (const name of ['Copy link', 'Copy embed']) await expect(page.getByRole('button', { name })).toHaveAttribute('title', /\(This page is served from this computer, so what is copied opens here alone: copy it from the app on your course site\)$/);
   await page.getByRole('button', { name: 'Copy embed' }).click();
   const line = await page.evaluate(() => navigator.clipboard.readText());
-  expect(line).toBe(`<iframe src="${SITE}index.html?embed#model=sphere-low&amp;shading=flat&amp;ks=0.2&amp;wire=overlay" width="640" height="480" style="border:0" title="Shading Lab: sphere-low"></iframe>`);
+  expect(line).toBe(`<iframe src="${SITE}index.html?embed#model=sphere-low&amp;shading=flat&amp;ks=0.2&amp;wire=overlay" width="640" height="480" style="border:0;max-width:100%" title="Shading Lab: sphere-low"></iframe>`);
   const course = await context.newPage();
+  await course.setViewportSize({ width: 1100, height: 800 });
   await course.setContent(`<!doctype html><p>TP4</p>${line}`);
   const frame = course.frameLocator('iframe');
   await expect(frame.locator('canvas')).toBeVisible();
@@ -139,6 +140,11 @@ test('the app copies an iframe line of the view, which another page shows withou
   const settings = (f: { evaluate: Page['evaluate'] }) => f.evaluate(() => (window as any).shadingLab.viewer.settings);
   expect(await settings(inner)).toEqual(await settings(page));
   expect(await inner.evaluate(() => [innerWidth, innerHeight])).toEqual([640, 480]);
+  // in a phone's column it gives way to the page's width, as an image does, and shows the view
+  await course.setViewportSize({ width: 390, height: 700 });
+  await expect.poll(() => inner.evaluate(() => innerWidth)).toBeLessThanOrEqual(390 - 16); // (the body's margins)
+  expect(await course.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
+  await expect.poll(() => inner.evaluate(() => (window as any).shadingLab.viewer.canvas.width)).toBe(374);
 });
 
 test('changing an attribute re-renders; ready resolves; a bad file fires error with its line', async ({ page }) => {
