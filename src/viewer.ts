@@ -21,6 +21,7 @@ import { PaneLabels } from './ui/pane-labels';
 import { exportFileName, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
 import { PassingHint } from './ui/passing-hint';
+import { FullscreenButton } from './ui/fullscreen-button';
 import { pickPoint, probeArrows, probeValues, PROBE_VECTOR_LENGTH, type ProbeArrows, type ProbePoint, type ProbeValues } from './shading/probe';
 
 /** How long the light's dot stays after an arrow key moved the light. */
@@ -64,6 +65,7 @@ export class Viewer extends EventTarget {
   readonly help: HelpOverlay;
   private readonly labels: PaneLabels;
   private readonly passingHint: PassingHint;
+  readonly fullscreen: FullscreenButton;
   private readonly sharesPage: boolean;
   private abort: AbortController | null = null;
   private readonly gizmo: HTMLElement;
@@ -119,6 +121,7 @@ export class Viewer extends EventTarget {
     this.progress = new ProgressBox(this.root);
     this.help = new HelpOverlay(this.root, this.sharesPage);
     this.passingHint = new PassingHint(this.root);
+    this.fullscreen = new FullscreenButton(this.root, container, (m) => this.report(m));
     this.labels = new PaneLabels(this.root);
     this.probeBox = new ProbeBox(this.root);
     // keys act only while this viewer has focus (a press on it gives it: PointerControls): an
@@ -770,6 +773,7 @@ export class Viewer extends EventTarget {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     if (e.key === '?') this.help.toggle();
     else if (e.key === 'Escape') this.help.toggle(false);
+    else if (e.key === 'f') this.fullscreen.toggle((m) => this.report(m));
     else if (e.key === ' ') {
       if (!this.state.anim) return; // (the page's own Space)
       this.playPause();
@@ -913,6 +917,7 @@ export class Viewer extends EventTarget {
     this.resize.disconnect();
     window.removeEventListener('beforeprint', this.onBeforePrint);
     window.removeEventListener('afterprint', this.onAfterPrint);
+    this.fullscreen.dispose();
     this.controls?.dispose();
     this.abort?.abort();
     this.creaseAbort?.abort();

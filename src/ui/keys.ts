@@ -53,6 +53,7 @@ export const SHORTCUTS: Shortcut[] = [
       return { cam: [wrapDegrees(s.cam[0] - x * ARROW_STEP), clamp(s.cam[1] - y * ARROW_STEP, -89, 89), s.cam[2]] };
     },
   },
+  { keys: ['f'], label: 'full screen on / off (the view and its panel; also the corner button, and Esc leaves it)' },
   { keys: [' '], shown: 'Space', label: 'pause / play the wave (anim): paused, it keeps its time, as a link does' },
   { keys: ['r'], label: 'reset camera and light', apply: () => ({ cam: defaultSettings().cam, light: defaultSettings().light }) },
   { keys: ['?'], label: 'this help' },

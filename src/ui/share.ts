@@ -27,7 +27,7 @@ export function iframeLine(page: string, s: Settings, title: string): string {
   const hash = toHash(s);
   const src = url.href + (hash ? `#${hash}` : '');
   const [w, h] = s.layout === 'single' ? [640, 480] : [960, 540];
-  return `<iframe src="${attr(src)}" width="${w}" height="${h}" style="border:0;max-width:100%" title="${attr(title)}"></iframe>`;
+  return `<iframe src="${attr(src)}" width="${w}" height="${h}" style="border:0;max-width:100%" title="${attr(title)}" allowfullscreen></iframe>`;
 }
 
 /** The `<shading-viewer>` line of this view: `src` and every setting that is not the default, as attributes. */

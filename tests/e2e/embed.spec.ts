@@ -128,7 +128,7 @@ test('the app copies an iframe line of the view, which another page shows withou
   for (const name of ['Copy link', 'Copy embed']) await expect(page.getByRole('button', { name })).toHaveAttribute('title', /\(This page is served from this computer, so what is copied opens here alone: copy it from the app on your course site\)$/);
   await page.getByRole('button', { name: 'Copy embed' }).click();
   const line = await page.evaluate(() => navigator.clipboard.readText());
-  expect(line).toBe(`<iframe src="${SITE}index.html?embed#model=sphere-low&amp;shading=flat&amp;ks=0.2&amp;wire=overlay" width="640" height="480" style="border:0;max-width:100%" title="Shading Lab: sphere-low"></iframe>`);
+  expect(line).toBe(`<iframe src="${SITE}index.html?embed#model=sphere-low&amp;shading=flat&amp;ks=0.2&amp;wire=overlay" width="640" height="480" style="border:0;max-width:100%" title="Shading Lab: sphere-low" allowfullscreen></iframe>`);
   const course = await context.newPage();
   await course.setViewportSize({ width: 1100, height: 800 });
   await course.setContent(`<!doctype html><p>TP4</p>${line}`);
@@ -712,6 +712,46 @@ test('printing the course page (or saving it as a PDF) prints each view as it sh
     return { w: width, h: height, b64: btoa(bin) };
   });
   expect(Math.min(...images.map((img) => printedDiff(img, inFrame))), 'the iframe').toBeLessThanOrEqual(1);
+});
+
+test("full screen: a course page's viewer fills the screen with its button or the f key, drawn at that size, and leaves it; the app in an iframe with allowfullscreen too; an iframe without it shows no button", async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 700 });
+  await openEmbed(page);
+  await page.evaluate(() => (document.querySelector('#v-phong') as any).ready);
+  const state = () => page.evaluate(() => {
+    const el = document.querySelector('#v-phong') as any;
+    return { full: document.fullscreenElement === el, pressed: el.shadowRoot.querySelector('.sl-fullscreen-button').getAttribute('aria-pressed'), canvas: [el.viewer.canvas.width, el.viewer.canvas.height] };
+  });
+  expect((await state()).canvas).toEqual([345, 260]);
+  await page.locator('#v-phong .sl-fullscreen-button').click();
+  // (the element's box is shown full screen: document.fullscreenElement is the element, its shadow box within)
+  await expect.poll(state).toEqual({ full: true, pressed: 'true', canvas: [1100, 700] });
+  // the image at that size is the one drawn at that size (its own frame, not a stretched one)
+  await page.evaluate(() => (document.querySelector('#v-phong') as any).viewer.ready());
+  const big = await page.evaluate(() => { const v = (document.querySelector('#v-phong') as any).viewer; const { width, height, data } = v.readPixels(); let lit = 0; for (let i = 0; i < data.length; i += 4) if (data[i] > 100) lit++; return { width, height, lit }; });
+  expect([big.width, big.height]).toEqual([1100, 700]);
+  expect(big.lit).toBeGreaterThan(345 * 260 * 0.5); // the sphere at that size: over half the small view's pixels lit
+  await page.locator('#v-phong canvas').focus();
+  await page.keyboard.press('f');
+  await expect.poll(state).toEqual({ full: false, pressed: 'false', canvas: [345, 260] });
+  await page.keyboard.press('f');
+  await expect.poll(async () => (await state()).full).toBe(true);
+  await page.evaluate(() => document.exitFullscreen());
+  await expect.poll(async () => (await state()).full).toBe(false);
+  // the app in an iframe from another site (the course platform's page, the app on the course's
+  // server): with allowfullscreen, as Copy embed writes it, its button shows and fills the screen;
+  // without, the page cannot give it, and there is no button (a same-site iframe may, either way)
+  const course = await page.context().newPage();
+  await course.setViewportSize({ width: 800, height: 600 });
+  const src = `${SITE}index.html?embed#model=cube`;
+  await course.setContent(`<!doctype html><iframe id="allowed" src="${src}" width="320" height="240" allowfullscreen></iframe><iframe id="plain" src="${src}" width="320" height="240"></iframe>`);
+  const allowed = course.frameLocator('#allowed'), plain = course.frameLocator('#plain');
+  await plain.locator('.sl-help-button').waitFor();
+  await expect(plain.locator('.sl-fullscreen-button')).toBeHidden();
+  await allowed.locator('.sl-fullscreen-button').click();
+  await expect.poll(() => course.evaluate(() => document.fullscreenElement?.id)).toBe('allowed');
+  await course.evaluate(() => document.exitFullscreen());
+  await course.close();
 });
 
 test('without WebGL2 the element shows a message, not a blank box', async ({ page }) => {

@@ -30,7 +30,7 @@ describe('what the copy buttons copy', () => {
 
   it('an iframe line: the app with ?embed (after a query the page had), its hash the view, its & escaped', () => {
     const line = iframeLine('https://u.edu/tp4/index.html#shading=flat', tuned(), 'Shading Lab: a "b" & c.off');
-    expect(line).toMatch(/^<iframe src="[^"]+" width="640" height="480" style="border:0;max-width:100%" title="[^"]+"><\/iframe>$/);
+    expect(line).toMatch(/^<iframe src="[^"]+" width="640" height="480" style="border:0;max-width:100%" title="[^"]+" allowfullscreen><\/iframe>$/);
     expect(line).not.toMatch(/&(?!amp;|quot;|lt;)/); // every & of the URL written as &amp;
     const a = attributes(line);
     expect(a.get('title')).toBe('Shading Lab: a "b" & c.off');
