@@ -773,7 +773,7 @@ export class Viewer extends EventTarget {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     if (e.key === '?') this.help.toggle();
     else if (e.key === 'Escape') this.help.toggle(false);
-    else if (e.key === 'f') this.fullscreen.toggle((m) => this.report(m));
+    else if (e.key === 'f') this.fullscreen.toggle();
     else if (e.key === ' ') {
       if (!this.state.anim) return; // (the page's own Space)
       this.playPause();
@@ -863,7 +863,7 @@ export class Viewer extends EventTarget {
       return; // the page prints without this view's image rather than not at all
     }
     const copy = (this.printCopy ??= document.createElement('canvas'));
-    copy.className = 'sl-print';
+    copy.className = 'sl-print'; // (viewer.css shows it in print alone)
     copy.width = width;
     copy.height = height;
     const image = new ImageData(width, height);

@@ -8,7 +8,7 @@ const SVG = 'http://www.w3.org/2000/svg';
 export class FullscreenButton {
   readonly button: HTMLButtonElement;
 
-  constructor(parent: HTMLElement, private readonly target: HTMLElement, onError: (message: string) => void) {
+  constructor(parent: HTMLElement, private readonly target: HTMLElement, private readonly onError: (message: string) => void) {
     const b = (this.button = document.createElement('button'));
     b.type = 'button';
     b.className = 'sl-fullscreen-button';
@@ -24,7 +24,7 @@ export class FullscreenButton {
     path.setAttribute('d', 'M1 4V1h3M8 1h3v3M11 8v3H8M4 11H1V8');
     svg.append(path);
     b.append(svg);
-    b.addEventListener('click', () => this.toggle(onError));
+    b.addEventListener('click', () => this.toggle());
     document.addEventListener('fullscreenchange', this.changed);
     parent.append(b);
   }
@@ -34,9 +34,10 @@ export class FullscreenButton {
     return (this.target.getRootNode() as Document | ShadowRoot).fullscreenElement === this.target;
   }
 
-  toggle(onError: (message: string) => void): void {
+  /** Leaves full screen (whatever is shown so), or asks for it; a refusal is said (`onError`). */
+  toggle(): void {
     if (document.fullscreenElement) void document.exitFullscreen().catch(() => {});
-    else if (document.fullscreenEnabled) this.target.requestFullscreen().catch((e: Error) => onError(`Full screen was refused: ${e.message}`));
+    else if (document.fullscreenEnabled) this.target.requestFullscreen().catch((e: Error) => this.onError(`Full screen was refused: ${e.message}`));
   }
 
   private readonly changed = (): void => {

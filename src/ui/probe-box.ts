@@ -149,7 +149,6 @@ export class ProbeBox {
    */
   show(state: null | 'hint' | { text: string; x: number; y: number; pane: CssRect; tips: { x: number; y: number }[] }, labelled = false): void {
     this.box.hidden = state === null;
-    this.box.classList.toggle('sl-probe-low', labelled);
     this.box.classList.toggle('sl-probe-hint', state === 'hint');
     this.dot.hidden = state === null || state === 'hint';
     this.box.style.left = this.box.style.top = this.box.style.fontSize = '';
@@ -160,7 +159,8 @@ export class ProbeBox {
     const over = floatingOver(view);
     if (state === 'hint') {
       this.box.textContent = 'probe: click or drag on the model to see the formula at a point (key p ends it)';
-      // (it wraps to the view's width: see viewer.css) the top left, or below what floats there
+      // (it wraps to the view's width: see viewer.css) the top left, below the panes' labels, or
+      // below what floats there: no pane is probed yet, nor any point drawn to leave in sight
       const at = probeBoxCorner(size, { w: this.box.offsetWidth, h: this.box.offsetHeight }, { x: 0, y: 0, w: 0, h: 0 }, [{ x: -99, y: -99 }], labelled, over);
       this.box.style.left = `${at.x}px`;
       this.box.style.top = `${at.y}px`;
@@ -191,11 +191,6 @@ export class ProbeBox {
     }
     this.box.style.left = `${at.x}px`;
     this.box.style.top = `${at.y}px`;
-  }
-
-  /** The box's font size in CSS px (for tests: it shrinks to fit a narrow view). */
-  get fontPx(): number {
-    return parseFloat(getComputedStyle(this.box).fontSize);
   }
 
   /** Where the box is, in CSS pixels from the view's top left (for tests). */

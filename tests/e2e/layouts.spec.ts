@@ -239,5 +239,10 @@ test("in a narrow viewer a broken file's error shows over the panel opened to ch
   expect(onTop).toEqual([true, true, true]);
   const panel = await page.locator('.sl-panel').boundingBox(), box = await message.boundingBox();
   expect(box!.x + box!.width, 'the message reaches under the panel').toBeGreaterThan(panel!.x);
+  // and leaves the view's corner buttons (help, full screen) in sight
+  for (const button of ['.sl-help-button', '.sl-fullscreen-button']) {
+    const b = (await page.locator(button).boundingBox())!;
+    expect(box!.x + box!.width, button).toBeLessThanOrEqual(b.x);
+  }
   expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats.name)).toBe('sphere-low'); // the mesh shown stays
 });
