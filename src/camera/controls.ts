@@ -172,7 +172,7 @@ export class PointerControls {
     }
     e.preventDefault();
     const [yaw, pitch, dist] = this.target.settings().cam;
-    this.target.update({ cam: [yaw, pitch, round(clampDistance(dist * Math.exp(e.deltaY * 0.001)))] });
+    this.target.update({ cam: [yaw, pitch, zoomedDistance(dist, Math.exp(e.deltaY * 0.001))] });
   }
 
   private spread(): number {
@@ -193,6 +193,11 @@ const TOUCH_SLOP = 10;
 
 function clampDistance(d: number): number {
   return Math.max(1.05, Math.min(50, d));
+}
+
+/** The camera's distance (model radii) times `factor`, within its range (just outside the model to 50), as a setting holds it. */
+export function zoomedDistance(d: number, factor: number): number {
+  return round(clampDistance(d * factor));
 }
 
 function round(v: number): number {

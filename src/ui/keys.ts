@@ -1,5 +1,5 @@
 import { defaultSettings, type Settings } from '../settings';
-import { wrapDegrees } from '../camera/controls';
+import { wrapDegrees, zoomedDistance } from '../camera/controls';
 
 /**
  * One keyboard shortcut: the keys (KeyboardEvent.key; `Shift+` before an arrow held with Shift),
@@ -22,6 +22,8 @@ const ARROW_STEP = 5;
 const ARROWS: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 const ARROW_KEYS = Object.keys(ARROWS);
 const clamp = (v: number, lo: number, hi: number) => Math.max(lo, Math.min(hi, v));
+/** How much nearer or farther Page Up or Page Down takes the camera: a wheel's notch (100 lines of delta). */
+const ZOOM_STEP = Math.exp(0.1);
 
 export const SHORTCUTS: Shortcut[] = [
   { keys: ['+', '='], label: 'shininess up (smaller highlight)', apply: (s) => ({ shininess: Math.min(1024, Math.round(s.shininess * 1.25 + 1)) }) },
@@ -55,6 +57,7 @@ export const SHORTCUTS: Shortcut[] = [
   },
   { keys: ['f'], label: 'full screen on / off (the view and its panel; also the corner button, and Esc leaves it)' },
   { keys: [' '], shown: 'Space', label: 'pause / play the wave (anim): paused, it keeps its time, as a link does' },
+  { keys: ['PageUp', 'PageDown'], shown: 'Page Up / Page Down', label: 'zoom in / out (as a wheel\'s notch)', apply: (s, key) => ({ cam: [s.cam[0], s.cam[1], zoomedDistance(s.cam[2], key === 'PageUp' ? 1 / ZOOM_STEP : ZOOM_STEP)] }) },
   { keys: ['r'], label: 'reset camera and light', apply: () => ({ cam: defaultSettings().cam, light: defaultSettings().light }) },
   { keys: ['?'], label: 'this help' },
 ];

@@ -169,6 +169,17 @@ test('keys change the shininess (the highlight shrinks), the arrows move the lig
   await page.keyboard.press('Shift+ArrowDown');
   expect((await viewer(page)).cam.slice(0, 2)).toEqual([5, 5]);
   expect((await viewer(page)).light).toEqual([55, 40]);
+  // Page Up and Page Down zoom (a keyboard's wheel): the sphere grows, then is as it was
+  const far = await grab(page);
+  const d = (await viewer(page)).cam[2];
+  await page.keyboard.press('PageUp');
+  expect((await viewer(page)).cam[2]).toBeCloseTo(d / Math.exp(0.1), 2);
+  const near = await grab(page);
+  const covered = (g: Awaited<ReturnType<typeof grab>>) => { let n = 0; for (let i = 0; i < g.data.length; i += 4) if (g.data[i] + g.data[i + 1] + g.data[i + 2] > 0) n++; return n; };
+  expect(covered(near)).toBeGreaterThan(covered(far) * 1.1);
+  await page.keyboard.press('PageDown');
+  expect((await viewer(page)).cam[2]).toBeCloseTo(d, 1);
+  expect(await page.evaluate(() => window.scrollY)).toBe(0);
   await page.keyboard.press('s');
   expect((await viewer(page)).shading).toBe('flat');
   await page.keyboard.press('w');

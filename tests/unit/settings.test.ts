@@ -198,4 +198,15 @@ describe('arrow keys (shortcutFor)', () => {
     expect(shortcutFor('+', s, true)).toEqual(shortcutFor('+', s));
     expect(shortcutFor('x', s)).toBeNull();
   });
+  it('Page Up and Page Down zoom as a wheel notch does (e^±0.1), within the camera\'s range, as hash values', () => {
+    const s: Settings = { ...defaultSettings(), cam: [10, 20, 3] };
+    expect(shortcutFor('PageUp', s)).toEqual({ cam: [10, 20, Math.round((3 / Math.exp(0.1)) * 100) / 100] }); // 2.71
+    expect(shortcutFor('PageDown', s)).toEqual({ cam: [10, 20, 3.32] });
+    expect(shortcutFor('PageUp', { ...s, cam: [10, 20, 1.1] })).toEqual({ cam: [10, 20, 1.05] }); // just outside the model
+    expect(shortcutFor('PageDown', { ...s, cam: [10, 20, 48] })).toEqual({ cam: [10, 20, 50] });
+    const problems: string[] = [];
+    const cam = shortcutFor('PageDown', s)!;
+    expect(checkSettings(cam, problems)).toEqual(cam);
+    expect(problems).toEqual([]);
+  });
 });
