@@ -22,10 +22,13 @@ import { exportFileName, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
 import { PassingHint } from './ui/passing-hint';
 import { FullscreenButton } from './ui/fullscreen-button';
+import { describeView } from './ui/description';
 import { pickPoint, probeArrows, probeValues, PROBE_VECTOR_LENGTH, type ProbeArrows, type ProbePoint, type ProbeValues } from './shading/probe';
 
 /** How long the light's dot stays after an arrow key moved the light. */
 const GIZMO_AFTER_KEY_MS = 1000;
+/** Viewers made on this page (each canvas's description has an id of its own). */
+let descriptions = 0;
 /** What a wheel turn left to the page says (a view that shares its page: PointerControls). */
 export const WHEEL_HINT = 'Click the view to zoom with the wheel (or hold Ctrl)';
 
@@ -65,6 +68,7 @@ export class Viewer extends EventTarget {
   readonly help: HelpOverlay;
   private readonly labels: PaneLabels;
   private readonly passingHint: PassingHint;
+  private readonly description: HTMLElement;
   readonly fullscreen: FullscreenButton;
   private readonly sharesPage: boolean;
   private abort: AbortController | null = null;
@@ -107,10 +111,15 @@ export class Viewer extends EventTarget {
     this.canvas.setAttribute('role', 'application');
     this.canvas.setAttribute('aria-roledescription', '3D view');
     this.canvas.setAttribute('aria-label', 'Shaded 3D model: drag or the arrow keys move the light, right-drag, Shift+drag or Shift+arrows orbit, the wheel zooms, Space pauses a wave; ? lists the keys');
+    // what the view shows, in words, for a screen reader (updated with the frames: see frameShown)
+    this.description = document.createElement('div');
+    this.description.className = 'sl-sr-only';
+    this.description.id = `sl-description-${++descriptions}`;
+    this.canvas.setAttribute('aria-describedby', this.description.id);
     this.gizmo = document.createElement('div');
     this.gizmo.className = 'sl-gizmo';
     this.gizmo.hidden = true;
-    this.root.append(this.canvas, this.gizmo);
+    this.root.append(this.canvas, this.gizmo, this.description);
     container.append(this.root);
     const messages = document.createElement('div');
     messages.className = 'sl-messages';
@@ -648,6 +657,8 @@ export class Viewer extends EventTarget {
     this.canvas.style.display = '';
     this.frame++;
     this.root.dataset.frame = String(this.frame);
+    const words = describeView(this.state, this.stats);
+    if (this.description.textContent !== words) this.description.textContent = words;
     this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
     // `ready` waits for the frame that shows the current state: not one that changed while drawing
     if (!this.loading && !this.dirty) for (const w of this.idleWaiters.splice(0)) w();

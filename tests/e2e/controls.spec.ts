@@ -180,8 +180,11 @@ test('keys change the shininess (the highlight shrinks), the arrows move the lig
   await page.keyboard.press('PageDown');
   expect((await viewer(page)).cam[2]).toBeCloseTo(d, 1);
   expect(await page.evaluate(() => window.scrollY)).toBe(0);
+  // a screen reader reads what the view shows as its description, which follows the settings
+  await expect(view).toHaveAccessibleDescription(/^sphere: [\d,]+ triangles; Phong shading \(per fragment\), Phong highlight, shininess \d+, the specular term alone; light from azimuth 55°, elevation 40°\.$/);
   await page.keyboard.press('s');
   expect((await viewer(page)).shading).toBe('flat');
+  await expect(view).toHaveAccessibleDescription(/; flat shading, Phong highlight/);
   await page.keyboard.press('w');
   expect((await viewer(page)).wire).toBe('overlay');
   await page.keyboard.press('t');
