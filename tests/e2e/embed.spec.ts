@@ -21,6 +21,18 @@ async function elementPixels(page: Page, selector: string): Promise<{ w: number;
   }, selector);
 }
 
+/** Pixels of the app page's viewer (RGBA rows, bottom first) as base64, after its ready frame: a page's, or an iframe's. */
+async function appPixels(where: Pick<Page, 'evaluate'>): Promise<{ w: number; h: number; b64: string }> {
+  return where.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    await v.ready();
+    const { width, height, data } = v.readPixels();
+    let bin = '';
+    for (let i = 0; i < data.length; i += 0x8000) bin += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    return { w: width, h: height, b64: btoa(bin) };
+  });
+}
+
 function maxDiff(a: { b64: string }, b: { b64: string }): number {
   const x = Buffer.from(a.b64, 'base64');
   const y = Buffer.from(b.b64, 'base64');
@@ -54,14 +66,7 @@ test('embed.html from a sub-folder under a strict CSP: every viewer renders its 
     await single.setViewportSize({ width: px.w, height: px.h });
     await single.goto(`${SITE}index.html?embed#model=sphere-low&shading=${shading}&light=-40,35&shininess=24`);
     await single.waitForFunction(() => (window as any).shadingLab?.viewer?.stats);
-    const one = await single.evaluate(async () => {
-      const v = (window as any).shadingLab.viewer;
-      await v.ready();
-      const { width, height, data } = v.readPixels();
-      let bin = '';
-      for (let i = 0; i < data.length; i += 0x8000) bin += String.fromCharCode(...data.subarray(i, i + 0x8000));
-      return { w: width, h: height, b64: btoa(bin) };
-    });
+    const one = await appPixels(single);
     expect([one.w, one.h], id).toEqual([px.w, px.h]);
     expect(maxDiff(one, px), id).toBeLessThanOrEqual(1);
     await single.close();
@@ -703,14 +708,7 @@ test('printing the course page (or saving it as a PDF) prints each view as it sh
   const controls = await elementPixels(page, '#v-controls');
   expect(Math.min(...images.map((img) => printedDiff(img, controls))), 'the panel\'s view').toBeLessThanOrEqual(1);
   // the iframe's: the app's view, printed by the app's own page
-  const inFrame = await page.frameLocator('#frame').locator('body').evaluate(async () => {
-    const v = (window as any).shadingLab.viewer;
-    await v.ready();
-    const { width, height, data } = v.readPixels();
-    let bin = '';
-    for (let i = 0; i < data.length; i += 0x8000) bin += String.fromCharCode(...data.subarray(i, i + 0x8000));
-    return { w: width, h: height, b64: btoa(bin) };
-  });
+  const inFrame = await appPixels(page.frames().find((f) => f.url().includes('index.html?embed'))!);
   expect(Math.min(...images.map((img) => printedDiff(img, inFrame))), 'the iframe').toBeLessThanOrEqual(1);
 });
 
