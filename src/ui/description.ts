@@ -1,4 +1,5 @@
 import type { Settings } from '../settings';
+import { countText } from './units';
 
 const SHADING: Record<Settings['shading'], string> = {
   gouraud: 'Gouraud shading (per vertex)',
@@ -13,7 +14,7 @@ const SHADING: Record<Settings['shading'], string> = {
  * shading and its highlight, the light's direction and the layout. Pure: tested in Node.
  */
 export function describeView(s: Settings, model: { name: string; triangles: number } | null): string {
-  const parts = [model ? `${model.name}: ${model.triangles.toLocaleString('en')} triangles` : 'no model yet'];
+  const parts = [model ? `${model.name}: ${countText(model.triangles)} triangles` : 'no model yet'];
   const lit = s.shading !== 'unlit';
   let how = SHADING[s.shading];
   if (lit) how += `, ${s.specular === 'blinn' ? 'Blinn-Phong' : 'Phong'} highlight, shininess ${s.shininess}`;

@@ -1,6 +1,6 @@
 import { formatSetting, parseSetting, type Settings } from '../settings';
 import { elementLine, iframeLine, LOCAL_NOTE, servedLocally, viewLink } from './share';
-import { durationText, sizeText } from './units';
+import { countText, durationText, sizeText } from './units';
 import type { Viewer, ViewerStats } from '../viewer';
 import { PANE_NAMES, type PaneName } from '../layout';
 import { showsTranslucent } from '../shading/variants';
@@ -85,14 +85,14 @@ const GROUPS: [string, Control[]][] = [
 function surfaceNote(s: ViewerStats, v: Settings): string {
   // (their shared edges run the same way: they are not counted as faces wound opposite ways)
   const n = s.repeatedFaces;
-  const repeats = n > 0 ? `; ${n.toLocaleString('en')} face${n === 1 ? ' repeats' : 's repeat'} another (the same corners, the same way round): drawn twice, one over the other` : '';
+  const repeats = n > 0 ? `; ${countText(n)} face${n === 1 ? ' repeats' : 's repeat'} another (the same corners, the same way round): drawn twice, one over the other` : '';
   return repeats + windingNote(s, v);
 }
 
 /** How the faces are wound, and whether a sealed surface's hidden faces are culled (see surfaceNote). */
 function windingNote(s: ViewerStats, v: Settings): string {
   if (s.flippedEdges > 0) {
-    return `; ${s.flippedEdges.toLocaleString('en')} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
+    return `; ${countText(s.flippedEdges)} edge${s.flippedEdges === 1 ? ' joins' : 's join'} faces wound opposite ways (of each such pair one is lit from behind and looks dark: two-sided lighting, key t, lights both)`;
   }
   // the lab's culling of the faces wound clockwise on screen takes the near side of one wound inside out
   const nearSideCulled = v.cull && s.insideOut ? ': back-face culling takes its near side away' : '';
@@ -142,7 +142,7 @@ function creaseNote(s: ViewerStats, crease: number, v: Pick<Viewer, 'creasePendi
   if (v.creaseFailure !== null) return `crease angle ${crease}°: not applied, the normals could not be computed (the mesh is drawn as it was)`;
   const copies = v.creaseCopies;
   if (s.normalsFromFile) return `crease angle ${crease}°: not used, the file gives its own normals`;
-  if (copies > 0) return `crease angle ${crease}°: ${copies.toLocaleString('en')} vertex cop${copies === 1 ? 'y' : 'ies'} at creases`;
+  if (copies > 0) return `crease angle ${crease}°: ${countText(copies)} vertex cop${copies === 1 ? 'y' : 'ies'} at creases`;
   // face colours give every corner a vertex of its own already
   return `crease angle ${crease}°: no vertex split (${s.colors === 'face' ? 'each face has vertices of its own, for its colour' : 'no edge is sharper'})`;
 }
@@ -422,8 +422,8 @@ export class Panel {
     if (!s) return;
     const v = this.viewer.settings;
     const lines = [
-      `${s.name}: ${s.vertices.toLocaleString('en')} vertices, ${s.faces.toLocaleString('en')} faces,`,
-      `${s.triangles.toLocaleString('en')} triangles, ${s.edges.toLocaleString('en')} edges` + surfaceNote(s, v),
+      `${s.name}: ${countText(s.vertices)} vertices, ${countText(s.faces)} faces,`,
+      `${countText(s.triangles)} triangles, ${countText(s.edges)} edges` + surfaceNote(s, v),
       `${sizeText(s.bytes)} loaded in ${durationText(s.loadMs)}; colours: ${s.colors}${alphaNote(s, v)}`,
     ];
     if (v.crease >= 180 && s.sharpCorners >= SHARP_HINT) lines.push(sharpNote(s.sharpCorners));

@@ -9,3 +9,12 @@ export function sizeText(bytes: number): string {
 export function durationText(ms: number): string {
   return ms < 10000 ? `${ms.toFixed(0)} ms` : `${(ms / 1000).toFixed(1)} s`;
 }
+
+/**
+ * A count with its thousands grouped, as English writes it: `6,966`, `1,003,520`. Not
+ * `toLocaleString`: its first call loads the number formats of the browser's locale data, a
+ * task of 60–90 ms under a software GPU's load, in the task that shows a viewer's first frame.
+ */
+export function countText(n: number): string {
+  return String(Math.round(n)).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
+}

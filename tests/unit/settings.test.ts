@@ -2,7 +2,7 @@ import { describe, expect, it, vi } from 'vitest';
 import { checkSettings, defaultSettings, editDistance, lightDirection, nearestKey, parseHash, SETTING_KEYS, toHash, type Settings } from '../../src/settings';
 import { paneLayout } from '../../src/layout';
 import { exportFileName } from '../../src/ui/png-export';
-import { durationText, sizeText } from '../../src/ui/units';
+import { countText, durationText, sizeText } from '../../src/ui/units';
 import { shortcutFor } from '../../src/ui/keys';
 
 describe('settings ↔ hash', () => {
@@ -174,10 +174,13 @@ describe('Save PNG file names (exportFileName)', () => {
   });
 });
 
-describe("the panel's units (sizeText, durationText)", () => {
+describe("the panel's units (sizeText, durationText, countText)", () => {
   it('sizes in B, KiB, then MiB; durations in ms up to 10 s, then s', () => {
     expect([0, 1023, 1024, 226202, 1048575, 1048576, 154158341].map(sizeText)).toEqual(['0 B', '1023 B', '1.0 KiB', '220.9 KiB', '1.0 MiB', '1.0 MiB', '147.0 MiB']);
     expect([0.4, 467.2, 9999.4, 10000, 13155.1].map(durationText)).toEqual(['0 ms', '467 ms', '9999 ms', '10.0 s', '13.2 s']);
+    // counts grouped by thousands, as toLocaleString('en') writes them (without its locale data)
+    const counts = [0, 7, 999, 1000, 6966, 69451, 100000, 1003520, 4014080, 2147483647];
+    expect(counts.map(countText)).toEqual(counts.map((n) => n.toLocaleString('en')));
   });
 });
 
