@@ -18,7 +18,7 @@ import { ProgressBox } from './ui/progress-box';
 import { HelpOverlay } from './ui/help-overlay';
 import { shortcutFor } from './ui/keys';
 import { PaneLabels } from './ui/pane-labels';
-import { exportFileName, pixelsToPng } from './ui/png-export';
+import { exportFileName, pixelsToCanvas, pixelsToPng } from './ui/png-export';
 import { ProbeBox, probeText } from './ui/probe-box';
 import { PassingHint } from './ui/passing-hint';
 import { FullscreenButton } from './ui/fullscreen-button';
@@ -812,10 +812,14 @@ export class Viewer extends EventTarget {
     const w = this.canvas.width * scale;
     const h = this.canvas.height * scale;
     const dpr = (window.devicePixelRatio || 1) * scale;
-    const panes = this.panes(w, h);
-    const views = panes.map((p) => ({ ...p, matrices: this.matrices(p) }));
+    const views = this.offscreenViews(w, h);
     const pixels = this.renderer.drawOffscreen(views, w, h, this.animationTime(), dpr);
-    return pixelsToPng(pixels, w, h, panes.length > 1 ? panes : [], dpr);
+    return pixelsToPng(pixels, w, h, views.length > 1 ? views : [], dpr);
+  }
+
+  /** The panes of an image drawn offscreen at this size (Save PNG, print), with their matrices. */
+  private offscreenViews(width: number, height: number) {
+    return this.panes(width, height).map((p) => ({ ...p, matrices: this.matrices(p) }));
   }
 
   /** A file name for Save PNG: model and mode, e.g. `bunny-phong-blinn-toon3.png`. */
@@ -873,14 +877,8 @@ export class Viewer extends EventTarget {
     } catch {
       return; // the page prints without this view's image rather than not at all
     }
-    const copy = (this.printCopy ??= document.createElement('canvas'));
+    const copy = pixelsToCanvas(pixels, width, height, (this.printCopy ??= document.createElement('canvas')));
     copy.className = 'sl-print'; // (viewer.css shows it in print alone)
-    copy.width = width;
-    copy.height = height;
-    const image = new ImageData(width, height);
-    const row = width * 4;
-    for (let y = 0; y < height; y++) image.data.set(pixels.subarray((height - 1 - y) * row, (height - y) * row), y * row); // bottom row first
-    copy.getContext('2d')!.putImageData(image, 0, 0);
     if (!copy.isConnected) this.canvas.after(copy);
   };
 
@@ -891,7 +889,7 @@ export class Viewer extends EventTarget {
 
   /** The view's pixels at this size (RGBA, bottom row first), for print. */
   private printPixels(width: number, height: number): Uint8Array {
-    const views = this.panes(width, height).map((p) => ({ ...p, matrices: this.matrices(p) }));
+    const views = this.offscreenViews(width, height);
     const [time, dpr] = [this.animationTime(), window.devicePixelRatio || 1];
     const live = this.renderer && !this.suspended && !this.renderer.gl.isContextLost() ? this.renderer : null;
     if (live) {

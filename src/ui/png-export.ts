@@ -14,14 +14,8 @@ interface Labelled {
  * grid of a layout carries them, as the page does).
  */
 export function pixelsToPng(pixels: Uint8Array, w: number, h: number, labels: Labelled[], dpr: number): Promise<Blob> {
-  const out = document.createElement('canvas');
-  out.width = w;
-  out.height = h;
+  const out = pixelsToCanvas(pixels, w, h, document.createElement('canvas'));
   const ctx = out.getContext('2d')!;
-  const img = ctx.createImageData(w, h);
-  // readPixels rows run bottom-up; an image runs top-down
-  for (let y = 0; y < h; y++) img.data.set(pixels.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
-  ctx.putImageData(img, 0, 0);
   ctx.font = `${13 * dpr}px system-ui, sans-serif`;
   ctx.textBaseline = 'top';
   for (const p of labels) {
@@ -33,6 +27,18 @@ export function pixelsToPng(pixels: Uint8Array, w: number, h: number, labels: La
     ctx.fillText(p.label, p.x + 12 * dpr, top + 10 * dpr);
   }
   return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'));
+}
+
+/** RGBA rows from readPixels (bottom row first) drawn into a 2D canvas, sized to them (Save PNG's, and the view's copy for print). */
+export function pixelsToCanvas(pixels: Uint8Array, w: number, h: number, out: HTMLCanvasElement): HTMLCanvasElement {
+  out.width = w;
+  out.height = h;
+  const ctx = out.getContext('2d')!;
+  const img = ctx.createImageData(w, h);
+  // readPixels rows run bottom-up; an image runs top-down
+  for (let y = 0; y < h; y++) img.data.set(pixels.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+  ctx.putImageData(img, 0, 0);
+  return out;
 }
 
 /** A file name for Save PNG: model and mode, e.g. `bunny-phong-blinn-toon3-2x.png`. */
