@@ -69,6 +69,8 @@ export class Viewer extends EventTarget {
   private readonly labels: PaneLabels;
   private readonly passingHint: PassingHint;
   private readonly description: HTMLElement;
+  /** The settings and model the description was last written for (both replaced, never changed in place). */
+  private described: { state: Settings | null; stats: ViewerStats | null } = { state: null, stats: null };
   readonly fullscreen: FullscreenButton;
   private readonly sharesPage: boolean;
   private abort: AbortController | null = null;
@@ -657,8 +659,12 @@ export class Viewer extends EventTarget {
     this.canvas.style.display = '';
     this.frame++;
     this.root.dataset.frame = String(this.frame);
-    const words = describeView(this.state, this.stats);
-    if (this.description.textContent !== words) this.description.textContent = words;
+    // (written again only where the settings or the model changed: not for each frame of a wave)
+    if (this.described.state !== this.state || this.described.stats !== this.stats) {
+      this.described = { state: this.state, stats: this.stats };
+      const words = describeView(this.state, this.stats);
+      if (this.description.textContent !== words) this.description.textContent = words;
+    }
     this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
     // `ready` waits for the frame that shows the current state: not one that changed while drawing
     if (!this.loading && !this.dirty) for (const w of this.idleWaiters.splice(0)) w();
