@@ -13,7 +13,7 @@ export class PassingHint {
     this.el = document.createElement('div');
     this.el.className = 'sl-passing-hint';
     this.el.hidden = true;
-    this.el.setAttribute('aria-hidden', 'true'); // a pointer's hint: a keyboard user zooms with the keys' view focused
+    this.el.setAttribute('aria-hidden', 'true'); // a hint for the wheel: from the keyboard the view has focus, and Page Up / Down zoom
     parent.append(this.el);
   }
 
@@ -22,10 +22,5 @@ export class PassingHint {
     this.el.hidden = false;
     clearTimeout(this.timer);
     this.timer = window.setTimeout(() => (this.el.hidden = true), SHOWN_MS);
-  }
-
-  /** The text shown, or '' while hidden (for tests). */
-  get text(): string {
-    return this.el.hidden ? '' : this.el.textContent ?? '';
   }
 }
