@@ -933,6 +933,7 @@ export class Viewer extends EventTarget {
     window.removeEventListener('beforeprint', this.onBeforePrint);
     window.removeEventListener('afterprint', this.onAfterPrint);
     this.fullscreen.dispose();
+    this.passingHint.dispose();
     this.controls?.dispose();
     this.abort?.abort();
     this.creaseAbort?.abort();

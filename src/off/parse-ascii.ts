@@ -4,6 +4,7 @@ import type { VertexLayout } from './header';
 import type { WarningSet } from './off-mesh';
 import { DEFAULT_FACE_GREY, nanFaceColour, nanVertexColour, writeColormap, writeGrey, writeRgba } from './color';
 import { zeroed } from '../mem/zeroed';
+import { plainFaceLine, plainNumberLine, plainRecords } from './plain-records';
 
 /**
  * Parsed data before recentring. Positions are stored in float32 relative to `base` (the first
@@ -134,21 +135,26 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   // read from "the rest of the line"; every record is a fixed number of tokens.
   let stream = false;
   let prevLine = -1;
+  // "x y z" alone on each line, as most files write their vertices: the fast path's (see plain-records.ts)
+  const plainXyz = plainRecords.enabled && dim === 3 && need === 3 && !layout.color;
 
   for (let i = 0; i < nv; i++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}${nf > 0 ? `, and no faces after them (is the vertex count on line ${counts.line} right?)` : ''}`);
     let n = -2;
     if (!stream && s.line !== prevLine) {
       const save = s.pos;
-      n = s.readLine(line);
-      if (n < 0 || n < need) {
-        // a non-number on the line, or a record split across lines: read it token by token
-        s.pos = save;
-        n = -2;
-      } else if (n > need + 4) {
-        stream = true;
-        s.pos = save;
-        n = -2;
+      if (plainXyz && plainNumberLine(s, line, 3)) n = 3;
+      else {
+        n = s.readLine(line);
+        if (n < 0 || n < need) {
+          // a non-number on the line, or a record split across lines: read it token by token
+          s.pos = save;
+          n = -2;
+        } else if (n > need + 4) {
+          stream = true;
+          s.pos = save;
+          n = -2;
+        }
       }
     }
     if (n === -2) {
@@ -218,31 +224,33 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   }
 
   // faces
-  let cap = Math.max(nf * 3, 16);
-  // where the faces so far say how many corners all of them will need (see below)
-  const PROJECT_AT = Math.min(1024, nf - 1);
-  let indices = zeroed(Uint32Array, cap);
+  let indices: Uint32Array = zeroed(Uint32Array, Math.max(nf * 3, 16));
+  const projectAt = Math.min(PROJECT_AT, nf - 1);
   let len = 0;
   const starts = zeroed(Uint32Array, nf + 1);
   let faceColors: Float32Array | undefined;
   let kept = 0;
+  const plain = new Uint32Array(line.length);
   for (let f = 0; f < nf; f++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
+    // "3 i j k" alone on its line, as most files write their faces: the fast path's (see plain-records.ts)
+    const pn = stream || badVertex || !plainRecords.enabled ? -1 : plainFaceLine(s, plain, nv);
+    if (pn > 0) {
+      if (len + pn > indices.length || f === projectAt) indices = roomFor(indices, len, pn, f, nf);
+      for (let k = 0; k < pn; k++) indices[len + k] = plain[k];
+      len += pn;
+      starts[kept + 1] = len;
+      if (faceColors) writeGrey(faceColors, kept * 4);
+      kept++;
+      continue;
+    }
     const nval = s.readNumber();
     if (s.tokIsFloat || !Number.isInteger(nval)) {
       throw new OffParseError(s.tokLine, `face ${f}: ${badToken(s, 'is not a vertex count (expected an integer)')}`, s.tokColumn);
     }
     if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
     if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
-    if (len + nval > cap || (f === PROJECT_AT && len > cap * (f / nf))) {
-      // room for the corners the faces so far project for all of them: a quad mesh outgrows
-      // its room for triangles early on, and gets exactly what it needs then, with no second
-      // copy at the end; at least a quarter more, so mixed sizes do not grow it a little at a time
-      cap = Math.max(len + nval, Math.ceil(((len + nval) / (f + 1)) * nf), Math.ceil(cap * 1.25));
-      const grown = new Uint32Array(cap);
-      grown.set(indices.subarray(0, len));
-      indices = grown;
-    }
+    if (len + nval > indices.length || f === projectAt) indices = roomFor(indices, len, nval, f, nf);
     let dropped = false;
     for (let k = 0; k < nval; k++) {
       if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
@@ -306,6 +314,24 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     vertexNormals: normals,
     badVertex,
   };
+}
+
+/** Where the faces so far say how many corners all of them will need (see roomFor). */
+const PROJECT_AT = 1024;
+
+/**
+ * The face indices with room for face `f`'s `nval` corners after the `len` there are (called when
+ * they outgrow it, and at face PROJECT_AT to look ahead): room is made for triangles at first,
+ * then for the corners the faces so far project for all `nf` of them. A quad mesh outgrows its
+ * room for triangles early on and gets exactly what it needs then, with no second copy at the
+ * end; at least a quarter more, so that mixed sizes do not grow it a little at a time.
+ */
+function roomFor(indices: Uint32Array, len: number, nval: number, f: number, nf: number): Uint32Array {
+  const cap = indices.length;
+  if (len + nval <= cap && len <= cap * (f / nf)) return indices;
+  const grown = new Uint32Array(Math.max(len + nval, Math.ceil(((len + nval) / (f + 1)) * nf), Math.ceil(cap * 1.25)));
+  grown.set(indices.subarray(0, len));
+  return grown;
 }
 
 function vertexColor(out: Float32Array, i: number, v: Float64Array, n: number, anyFloat: boolean, line: number, warnings: WarningSet): void {

@@ -23,4 +23,8 @@ export class PassingHint {
     clearTimeout(this.timer);
     this.timer = window.setTimeout(() => (this.el.hidden = true), SHOWN_MS);
   }
+
+  dispose(): void {
+    clearTimeout(this.timer);
+  }
 }
