@@ -150,6 +150,22 @@ for (const [k, runs] of Object.entries(firstRuns)) {
 }
 console.log('  first frames done');
 
+// the parser where the app runs it: in a worker of the browser (its V8 is not Node's), rounds interleaved
+{
+  const p = await browser.newPage();
+  await p.goto(`${base}bench/pages/raw.html`);
+  const times = await p.evaluate(([url, rounds]) => new Promise((resolve) => {
+    const w = new Worker(new URL('/bench/pages/parse-worker.js', location.href), { type: 'module' });
+    w.onmessage = ({ data }) => { w.terminate(); resolve(data); };
+    w.postMessage({ url, rounds });
+  }), ['/bench/generated/ico-1m.off', quick ? 3 : 7]);
+  const row = (a) => { const t = [...a].sort((x, y) => x - y); return { median: t[t.length >> 1], min: t[0], max: t[t.length - 1] }; };
+  const ratios = times.ours.map((t, i) => t / times.minimal[i]).sort((x, y) => x - y);
+  browserRows.parseInBrowser = { ours: row(times.ours), minimal: row(times.minimal), ratio: ratios[ratios.length >> 1], chromium: browser.version() };
+  await p.close();
+  console.log('  parser in the browser done');
+}
+
 // frame times at 1M: raw constant colour; ours Phong, Gouraud, overlay; three.js Phong and wireframe
 {
   const raw = await page(`${base}bench/pages/raw.html`);
@@ -267,6 +283,8 @@ for (const r of parse) {
   out(`| ${r.name} | ${r.mb.toFixed(1)} MB | ${f(r.ours)} (${(r.mb / (r.ours.median / 1000)).toFixed(0)} MB/s) | ${f(r.minimal)} | ${r.minimal ? r.ratio.toFixed(2) + 'x' : '–'} | ${f(r.split)} | ${f(r.peer)} | ${r.peer ? (r.peer.median / r.ours.median).toFixed(1) + 'x' : '–'} |`);
 }
 const b = browserRows;
+const pb = b.parseInBrowser;
+out(`| 1M, in a worker of Chromium ${pb.chromium} (the app's parser's V8) | 36.7 MB | ${f(pb.ours)} | ${f(pb.minimal)} | ${pb.ratio.toFixed(2)}x | – | – | – |`);
 const solid = { median: Math.min(b.phong.median, b.phong2.median), min: Math.min(b.phong.min, b.phong2.min), max: Math.max(b.phong.max, b.phong2.max) };
 out('');
 out('| frame, 1M triangles, 1024x768 | time | vs raw constant colour |');
@@ -305,7 +323,7 @@ const r1m = parse.find((r) => r.name === '1M');
 const r4m = parse.find((r) => r.name === '4M');
 // the ratios a target compares are printed to 3 decimals: 1.1503 is over 1.15, and 1.15 would hide it
 const target = (ok, text) => out(`${ok ? 'PASS' : 'FAIL'}  ${text}`);
-target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (rounds interleaved): 1M ${r1m.ratio.toFixed(3)}x, 4M ${r4m.ratio.toFixed(3)}x`);
+target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3 && pb.ratio <= 1.3, `parser ≤ 1.3x minimal scanner (rounds interleaved): Node 1M ${r1m.ratio.toFixed(3)}x, 4M ${r4m.ratio.toFixed(3)}x; Chromium's worker 1M ${pb.ratio.toFixed(3)}x`);
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(3)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled; the minimal page with its scan in a worker: ${b.firstRawWorker.ratio.toFixed(2)}x)`);
