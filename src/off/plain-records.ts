@@ -11,9 +11,10 @@ import type { Scanner } from './scanner';
  * break, which it leaves for the next skip().
  *
  * Why: the general path keeps its place and the last token's line, column and kind in the
- * scanner's fields, for its messages, and stores them for every token. Newer V8 versions (Chrome's,
- * Node 22 on) no longer inline that reader into the record loops, and parsed a million-triangle
- * file in about 1.7x the minimal scanner's time there (0.9x on Node 20's V8).
+ * scanner's fields, for its messages, and stores them for every number. The V8 of Chromium 156
+ * (and of Node 26) no longer inlines that reader into the record loops: a million-triangle file
+ * took 1.4–2.1x the minimal scanner's time there, 0.9–1.1x on Node 20's V8 (bench/RESULTS.md,
+ * the twenty-sixth session).
  */
 
 /** Whether the parser takes the fast paths: tests turn them off to read the same bytes by the general path alone. */
