@@ -135,17 +135,20 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   // read from "the rest of the line"; every record is a fixed number of tokens.
   let stream = false;
   let prevLine = -1;
-  // "x y z" alone on each line, as most files write their vertices: the fast path's (see plain-records.ts)
-  const plainXyz = plainRecords.enabled && dim === 3 && need === 3 && !layout.color;
+  // how many plain numbers a vertex line alone holds, for the fast path (see plain-records.ts): the
+  // record's, with C its 4 colour numbers, then as many as the last line the general path read
+  // (a file's records are mostly alike: 3 colour numbers, or colours without C); 0: not taken
+  let plainCount = plainRecords.enabled ? need + (layout.color ? 4 : 0) : 0;
 
   for (let i = 0; i < nv; i++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}${nf > 0 ? `, and no faces after them (is the vertex count on line ${counts.line} right?)` : ''}`);
     let n = -2;
     if (!stream && s.line !== prevLine) {
       const save = s.pos;
-      if (plainXyz && plainNumberLine(s, line, 3)) n = 3;
+      if (plainCount > 0 && plainNumberLine(s, line, plainCount)) n = plainCount;
       else {
         n = s.readLine(line);
+        if (plainCount > 0 && n >= need && n <= need + 4) plainCount = n;
         if (n < 0 || n < need) {
           // a non-number on the line, or a record split across lines: read it token by token
           s.pos = save;

@@ -50,7 +50,7 @@ function lcg(seed: number): () => number {
 }
 
 /** A coordinate in one of the ways files write them, plain or not. */
-function coordinate(r: () => number): string {
+function coordinate(r: () => number, clean: boolean): string {
   const forms = [
     () => String(Math.round((r() - 0.5) * 2000) / 1000),
     () => (r() - 0.5).toFixed(6),
@@ -68,10 +68,13 @@ function coordinate(r: () => number): string {
     () => (r() * 1e6).toExponential(4), // an exponent: the general path's
     () => `${(r() * 10).toFixed(1)}E+2`,
     () => 'nan',
+  ];
+  const broken = [
     () => `${Math.floor(r() * 10)}-${Math.floor(r() * 10)}`, // two numbers run together: no number
     () => '0.5.5',
   ];
-  return forms[Math.floor(r() * forms.length)]();
+  const all = clean ? forms : [...forms, ...broken];
+  return all[Math.floor(r() * all.length)]();
 }
 
 const SPACES = [' ', ' ', ' ', '  ', '\t', ' \t ', '\v', '\f'];
@@ -84,15 +87,21 @@ function randomFile(seed: number): string {
   const nv = 4 + Math.floor(r() * 12);
   const nf = 1 + Math.floor(r() * 10);
   const br = pick(BREAKS);
-  let text = `OFF${br}${nv} ${nf} 0${br}`;
+  // half the files hold nothing that makes them an error
+  const clean = r() < 0.5;
+  // the header, and how many numbers its records hold before any colour
+  const [head, need, colour] = pick<[string, number, boolean]>([['OFF', 3, false], ['OFF', 3, false], ['COFF', 3, true], ['NOFF', 6, false], ['CNOFF', 6, true], ['4OFF', 4, false], ['STOFF', 5, false]]);
+  // most files write every record alike: with C, 4 colour numbers or 3; without, none (or 3, a colour the header does not say)
+  const usual = need + (colour ? pick([4, 3]) : pick([0, 0, 0, 3]));
+  let text = `${head}${br}${nv} ${nf} 0${br}`;
   for (let i = 0; i < nv; i++) {
-    const n = r() < 0.9 ? 3 : pick([2, 4, 6]);
-    const nums = Array.from({ length: n }, () => (r() < 0.85 ? String(Math.round((r() - 0.5) * 1e4) / 1e3) : coordinate(r)));
+    const n = r() < 0.9 ? usual : clean ? pick([need + 3, need + 4]) : pick([2, usual - 1, usual + 1, need + 4, 12]);
+    const nums = Array.from({ length: n }, (_, k) => (r() < 0.85 ? (k >= need && r() < 0.5 ? String(Math.floor(r() * 256)) : String(Math.round((r() - 0.5) * 1e4) / 1e3)) : coordinate(r, clean)));
     text += (r() < 0.2 ? pick(SPACES) : '') + nums.join(pick(SPACES)) + (r() < 0.2 ? pick(SPACES) : '') + (r() < 0.1 ? br + '  ' : '') + pick(BREAKS);
   }
   for (let f = 0; f < nf; f++) {
     const k = r() < 0.85 ? 3 : pick([1, 2, 4, 5, 40]);
-    const idx = Array.from({ length: k }, () => String(r() < 0.97 ? Math.floor(r() * nv) : pick([nv, nv + 3, -1, 1.5, '0x1', '+2', '007'])));
+    const idx = Array.from({ length: k }, () => String(clean || r() < 0.97 ? Math.floor(r() * nv) : pick([nv, nv + 3, -1, 1.5, '0x1', '+2', '007'])));
     let line = `${r() < 0.05 ? '0' : ''}${k}${pick(SPACES)}${idx.join(pick(SPACES))}`;
     if (r() < 0.1) line += ` ${Math.floor(r() * 255)} ${Math.floor(r() * 255)} ${Math.floor(r() * 255)}`;
     if (r() < 0.05) line = line.replace(' ', br); // a face split over two lines
@@ -119,8 +128,8 @@ describe('the fast paths for plain records read what the general path reads', ()
     expectSameAsGeneral('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2');
   });
 
-  it('2000 random files of mostly plain records, with every other kind among them', () => {
-    for (let seed = 1; seed <= 2000; seed++) expectSameAsGeneral(randomFile(seed));
+  it('3000 random files of mostly plain records (OFF, COFF, NOFF, CNOFF, 4OFF, STOFF), with every other kind among them', () => {
+    for (let seed = 1; seed <= 3000; seed++) expectSameAsGeneral(randomFile(seed));
   });
 
   it('take a line only when it is exactly what they read, and leave the scanner untouched otherwise', () => {
