@@ -1,4 +1,4 @@
-import type { Scanner } from './scanner';
+import { isSpace, POW10, type Scanner } from './scanner';
 
 /**
  * Fast paths for the records nearly every large file is made of: a vertex line of plain numbers
@@ -20,15 +20,6 @@ import type { Scanner } from './scanner';
 /** Whether the parser takes the fast paths: tests turn them off to read the same bytes by the general path alone. */
 export const plainRecords = { enabled: true };
 
-/** Powers of ten that are exact doubles (as Scanner's). */
-const POW10 = new Float64Array(23);
-for (let i = 0, p = 1; i < 23; i++, p *= 10) POW10[i] = p;
-
-/** Space, tab, \v, \f: what separates numbers on a line (as Scanner's isSpace). */
-function inlineSpace(c: number): boolean {
-  return c === 32 || c === 9 || c === 11 || c === 12;
-}
-
 /**
  * Reads the line at the scanner's position when it holds exactly `count` plain decimal numbers
  * (an optional sign, digits, an optional point and digits; at most 15 significant digits, no
@@ -44,7 +35,7 @@ export function plainNumberLine(s: Scanner, out: Float64Array, count: number): b
   for (let k = 0; k < count; k++) {
     if (k > 0) {
       // at least one space before each number after the first (the last one's end checked it)
-      while (p < n && inlineSpace(b[p])) p++;
+      while (p < n && isSpace(b[p])) p++;
     }
     let neg = false;
     let c = b[p];
@@ -86,12 +77,12 @@ export function plainNumberLine(s: Scanner, out: Float64Array, count: number): b
     // a '#', a letter) is the general path's
     if (p < n) {
       c = b[p];
-      if (!inlineSpace(c) && c !== 10 && c !== 13) return false;
+      if (!isSpace(c) && c !== 10 && c !== 13) return false;
     }
     const v = scale < 0 ? mant / POW10[-scale] : mant * POW10[scale];
     out[k] = neg ? -v : v;
   }
-  while (p < n && inlineSpace(b[p])) p++;
+  while (p < n && isSpace(b[p])) p++;
   if (p < n && b[p] !== 10 && b[p] !== 13) return false;
   s.pos = p;
   s.tokLine = s.line;
@@ -123,7 +114,7 @@ export function plainFaceLine(s: Scanner, out: Uint32Array, nv: number): number 
     if (p === start || p - start > 10) return -1;
     if (p < n) {
       const c = b[p];
-      if (!inlineSpace(c) && c !== 10 && c !== 13) return -1;
+      if (!isSpace(c) && c !== 10 && c !== 13) return -1;
     }
     if (count < 0) {
       if (v < 3 || v > out.length) return -1;
@@ -133,9 +124,9 @@ export function plainFaceLine(s: Scanner, out: Uint32Array, nv: number): number 
       out[k++] = v;
       if (k === count) break;
     }
-    while (p < n && inlineSpace(b[p])) p++;
+    while (p < n && isSpace(b[p])) p++;
   }
-  while (p < n && inlineSpace(b[p])) p++;
+  while (p < n && isSpace(b[p])) p++;
   if (p < n && b[p] !== 10 && b[p] !== 13) return -1;
   s.pos = p;
   s.tokLine = s.line;

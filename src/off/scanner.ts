@@ -9,10 +9,10 @@ const CR = 13;
 const HASH = 35;
 
 /** Powers of ten that are exact doubles: a mantissa below 2^53 divided by one of them rounds correctly. */
-const POW10 = new Float64Array(23);
+export const POW10 = new Float64Array(23);
 for (let i = 0, p = 1; i < 23; i++, p *= 10) POW10[i] = p;
 
-function isSpace(c: number): boolean {
+export function isSpace(c: number): boolean {
   // space, \t, \v, \f; \n and \r are handled apart because they count lines
   return c === 32 || c === 9 || c === 11 || c === 12;
 }
