@@ -284,7 +284,7 @@ for (const r of parse) {
 }
 const b = browserRows;
 const pb = b.parseInBrowser;
-out(`| 1M, in a worker of Chromium ${pb.chromium} (the app's parser's V8) | 36.7 MB | ${f(pb.ours)} | ${f(pb.minimal)} | ${pb.ratio.toFixed(2)}x | – | – | – |`);
+out(`| 1M, in a worker of Chromium ${pb.chromium} (the app's parser's V8) | ${parse.find((r) => r.name === '1M').mb.toFixed(1)} MB | ${f(pb.ours)} | ${f(pb.minimal)} | ${pb.ratio.toFixed(2)}x | – | – | – |`);
 const solid = { median: Math.min(b.phong.median, b.phong2.median), min: Math.min(b.phong.min, b.phong2.min), max: Math.max(b.phong.max, b.phong2.max) };
 out('');
 out('| frame, 1M triangles, 1024x768 | time | vs raw constant colour |');
