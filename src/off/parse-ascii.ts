@@ -4,7 +4,7 @@ import type { VertexLayout } from './header';
 import type { WarningSet } from './off-mesh';
 import { DEFAULT_FACE_GREY, nanFaceColour, nanVertexColour, writeColormap, writeGrey, writeRgba } from './color';
 import { zeroed } from '../mem/zeroed';
-import { plainFaceLine, plainNumberLine, plainRecords } from './plain-records';
+import { plainFace, plainFaceLine, plainNumberLine, plainRecords } from './plain-records';
 
 /**
  * Parsed data before recentring. Positions are stored in float32 relative to `base` (the first
@@ -236,14 +236,15 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   const plain = new Uint32Array(line.length);
   for (let f = 0; f < nf; f++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
-    // "3 i j k" alone on its line, as most files write their faces: the fast path's (see plain-records.ts)
-    const pn = stream || badVertex || !plainRecords.enabled ? -1 : plainFaceLine(s, plain, nv);
-    if (pn > 0) {
+    // "3 i j k" alone on its line (and maybe a colour), as most files write their faces: the fast
+    // path's (see plain-records.ts)
+    if (!stream && !badVertex && plainRecords.enabled && plainFaceLine(s, plain, nv, line)) {
+      const pn = plainFace.corners;
       if (len + pn > indices.length || f === projectAt) indices = roomFor(indices, len, pn, f, nf);
       for (let k = 0; k < pn; k++) indices[len + k] = plain[k];
       len += pn;
       starts[kept + 1] = len;
-      if (faceColors) writeGrey(faceColors, kept * 4);
+      faceColors = faceColour(faceColors, plainFace.colours, s, line, kept, nf, warnings);
       kept++;
       continue;
     }
@@ -279,18 +280,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     }
     len += nval;
     starts[kept + 1] = len;
-    if (cn === 1 || cn === 3 || cn === 4) {
-      faceColors ??= greyFaces(nf, kept);
-      if (cn === 1) {
-        if (s.lineFloat || !writeColormap(line[0], faceColors, kept * 4)) {
-          writeGrey(faceColors, kept * 4);
-          warnings.add('cmap', s.tokLine, (c) => `${c} face colour indices outside Geomview's colormap (0..147): grey used`);
-        }
-      } else if (!writeRgba(line, cn, s.lineFloat, faceColors, kept * 4, DEFAULT_FACE_GREY)) nanFaceColour(s.tokLine, warnings);
-    } else {
-      if (cn !== 0) warnings.add('fcolor', s.tokLine, (c) => `${c} faces have ${cn} colour numbers (expected 1, 3 or 4): ignored`);
-      if (faceColors) writeGrey(faceColors, kept * 4);
-    }
+    faceColors = faceColour(faceColors, cn, s, line, kept, nf, warnings);
     kept++;
   }
   if (s.skip()) {
@@ -317,6 +307,27 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     vertexNormals: normals,
     badVertex,
   };
+}
+
+/**
+ * Face `kept`'s colour from the `cn` numbers read after its indices into `line` (the scanner's
+ * `lineFloat` and `tokLine` are theirs): a colormap index, RGB or RGBA, or grey where it has none.
+ * The face colours are made when the first coloured face comes; returns them.
+ */
+function faceColour(faceColors: Float32Array | undefined, cn: number, s: Scanner, line: Float64Array, kept: number, nf: number, warnings: WarningSet): Float32Array | undefined {
+  if (cn === 1 || cn === 3 || cn === 4) {
+    faceColors ??= greyFaces(nf, kept);
+    if (cn === 1) {
+      if (s.lineFloat || !writeColormap(line[0], faceColors, kept * 4)) {
+        writeGrey(faceColors, kept * 4);
+        warnings.add('cmap', s.tokLine, (c) => `${c} face colour indices outside Geomview's colormap (0..147): grey used`);
+      }
+    } else if (!writeRgba(line, cn, s.lineFloat, faceColors, kept * 4, DEFAULT_FACE_GREY)) nanFaceColour(s.tokLine, warnings);
+  } else {
+    if (cn !== 0) warnings.add('fcolor', s.tokLine, (c) => `${c} faces have ${cn} colour numbers (expected 1, 3 or 4): ignored`);
+    if (faceColors) writeGrey(faceColors, kept * 4);
+  }
+  return faceColors;
 }
 
 /** Where the faces so far say how many corners all of them will need (see roomFor). */

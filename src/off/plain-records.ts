@@ -20,25 +20,26 @@ import { isSpace, POW10, type Scanner } from './scanner';
 /** Whether the parser takes the fast paths: tests turn them off to read the same bytes by the general path alone. */
 export const plainRecords = { enabled: true };
 
+/** Where plainNumbers stopped (the line's end), and whether a number it read had a point. */
+let plainEnd = 0;
+let plainFloat = false;
+
 /**
- * Reads the line at the scanner's position when it holds exactly `count` plain decimal numbers
- * (an optional sign, digits, an optional point and digits; at most 15 significant digits, no
- * exponent) and nothing else, into `out`. True when it did: the scanner then stands at the line's
- * end, with `tokLine` on this line and `lineFloat` set where a number had a point; false, with
- * the scanner untouched, for any other line.
+ * The plain decimal numbers from byte `p` to the line's end (an optional sign, digits, an optional
+ * point and digits; at most 15 significant digits, no exponent), at most `max` of them, into
+ * `out`: how many there were, the line's end in plainEnd; -1 where anything else is on the line
+ * (more than `max` numbers too).
  */
-export function plainNumberLine(s: Scanner, out: Float64Array, count: number): boolean {
-  const b = s.bytes;
+function plainNumbers(b: Uint8Array, p: number, out: Float64Array, max: number): number {
   const n = b.length;
-  let p = s.pos;
   let anyFloat = false;
-  for (let k = 0; k < count; k++) {
-    if (k > 0) {
-      // at least one space before each number after the first (the last one's end checked it)
-      while (p < n && isSpace(b[p])) p++;
-    }
-    let neg = false;
+  let k = 0;
+  for (;;) {
+    while (p < n && isSpace(b[p])) p++;
     let c = b[p];
+    if (p >= n || c === 10 || c === 13) break;
+    if (k === max) return -1;
+    let neg = false;
     if (c === 45 /* - */) {
       neg = true;
       c = b[++p];
@@ -72,30 +73,46 @@ export function plainNumberLine(s: Scanner, out: Float64Array, count: number): b
         p++;
       }
     }
-    if (!any || digits > 15 || scale < -22 || scale > 22) return false;
+    if (!any || digits > 15 || scale < -22 || scale > 22) return -1;
     // what ends the number: a space, the line's end, or the file's; anything else (an exponent,
     // a '#', a letter) is the general path's
     if (p < n) {
       c = b[p];
-      if (!isSpace(c) && c !== 10 && c !== 13) return false;
+      if (!isSpace(c) && c !== 10 && c !== 13) return -1;
     }
     const v = scale < 0 ? mant / POW10[-scale] : mant * POW10[scale];
-    out[k] = neg ? -v : v;
+    out[k++] = neg ? -v : v;
   }
-  while (p < n && isSpace(b[p])) p++;
-  if (p < n && b[p] !== 10 && b[p] !== 13) return false;
-  s.pos = p;
-  s.tokLine = s.line;
-  s.lineFloat = anyFloat;
-  return true;
+  plainEnd = p;
+  plainFloat = anyFloat;
+  return k;
 }
 
 /**
- * Reads the face line at the scanner's position when it is a vertex count of 3 to `out.length`
- * and that many indices below `nv`, all plain digits, and nothing else (no colour, no comment),
- * into `out`. Returns the count, the scanner then at the line's end; or -1, the scanner untouched.
+ * Reads the line at the scanner's position when it holds exactly `count` plain numbers (see
+ * plainNumbers) and nothing else, into `out`. True when it did: the scanner then stands at the
+ * line's end, with `tokLine` on this line and `lineFloat` set where a number had a point; false,
+ * with the scanner untouched, for any other line.
  */
-export function plainFaceLine(s: Scanner, out: Uint32Array, nv: number): number {
+export function plainNumberLine(s: Scanner, out: Float64Array, count: number): boolean {
+  if (plainNumbers(s.bytes, s.pos, out, count) !== count) return false;
+  s.pos = plainEnd;
+  s.tokLine = s.line;
+  s.lineFloat = plainFloat;
+  return true;
+}
+
+/** What plainFaceLine read: the face's corners, and how many colour numbers followed them. */
+export const plainFace = { corners: 0, colours: 0 };
+
+/**
+ * Reads the face line at the scanner's position when it is a vertex count of 3 to `out.length`,
+ * that many indices below `nv`, all plain digits, and at most 4 plain numbers after them (its
+ * colour), and nothing else (no comment): the indices into `out`, the colour into `colour`, their
+ * counts into plainFace. True when it did, the scanner then at the line's end with `tokLine` on
+ * this line and `lineFloat` set where a colour number had a point; false, the scanner untouched.
+ */
+export function plainFaceLine(s: Scanner, out: Uint32Array, nv: number, colour: Float64Array): boolean {
   const b = s.bytes;
   const n = b.length;
   let p = s.pos;
@@ -111,24 +128,27 @@ export function plainFaceLine(s: Scanner, out: Uint32Array, nv: number): number 
       p++;
     }
     // no digits, or more than an index below 2^31 can have
-    if (p === start || p - start > 10) return -1;
+    if (p === start || p - start > 10) return false;
     if (p < n) {
       const c = b[p];
-      if (!isSpace(c) && c !== 10 && c !== 13) return -1;
+      if (!isSpace(c) && c !== 10 && c !== 13) return false;
     }
     if (count < 0) {
-      if (v < 3 || v > out.length) return -1;
+      if (v < 3 || v > out.length) return false;
       count = v;
     } else {
-      if (v >= nv) return -1;
+      if (v >= nv) return false;
       out[k++] = v;
       if (k === count) break;
     }
     while (p < n && isSpace(b[p])) p++;
   }
-  while (p < n && isSpace(b[p])) p++;
-  if (p < n && b[p] !== 10 && b[p] !== 13) return -1;
-  s.pos = p;
+  const colours = plainNumbers(b, p, colour, 4);
+  if (colours < 0) return false;
+  plainFace.corners = count;
+  plainFace.colours = colours;
+  s.pos = plainEnd;
   s.tokLine = s.line;
-  return count;
+  s.lineFloat = plainFloat;
+  return true;
 }

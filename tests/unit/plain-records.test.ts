@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseOff } from '../../src/off/parse-off';
 import { Scanner } from '../../src/off/scanner';
-import { plainFaceLine, plainNumberLine, plainRecords } from '../../src/off/plain-records';
+import { plainFace, plainFaceLine, plainNumberLine, plainRecords } from '../../src/off/plain-records';
 
 // The fast paths of plain-records.ts must read what the general path reads: each file is parsed
 // twice, with them and without them (the general path alone), and the two must agree in every
@@ -99,11 +99,27 @@ function randomFile(seed: number): string {
     const nums = Array.from({ length: n }, (_, k) => (r() < 0.85 ? (k >= need && r() < 0.5 ? String(Math.floor(r() * 256)) : String(Math.round((r() - 0.5) * 1e4) / 1e3)) : coordinate(r, clean)));
     text += (r() < 0.2 ? pick(SPACES) : '') + nums.join(pick(SPACES)) + (r() < 0.2 ? pick(SPACES) : '') + (r() < 0.1 ? br + '  ' : '') + pick(BREAKS);
   }
+  // face colours: on most faces of some files, on a few of others, of the kinds files write
+  const colourRate = pick([0, 0, 0.1, 0.9]);
+  const byte = () => Math.floor(r() * 256);
+  const unit = () => (r() < 0.1 ? 1 : Math.round(r() * 1000) / 1000);
+  const faceColours = [
+    () => `${byte()} ${byte()} ${byte()}`,
+    () => `${unit()} ${unit()} ${unit()} ${unit()}`,
+    () => `${byte()} ${byte()} ${byte()} ${byte()}`,
+    () => String(Math.floor(r() * 160)), // a colormap index, some beyond Geomview's 148
+    () => `${unit()}`,
+    () => `${(r() * 3).toFixed(2)} ${unit()} ${byte()}`, // floats over 1 beside integers: clamped, not divided by 255
+    () => `${Math.floor(r() * 148)}.0`, // a colormap index written as a float: not an index
+    () => `${byte()} ${byte()}`, // 2: not a colour
+    () => `${unit()} ${unit()} ${unit()} ${unit()} ${unit()}`, // 5: not one either
+    () => (clean ? `${unit()} ${unit()} ${unit()}` : `${unit()} nan 0.5`),
+  ];
   for (let f = 0; f < nf; f++) {
     const k = r() < 0.85 ? 3 : pick([1, 2, 4, 5, 40]);
     const idx = Array.from({ length: k }, () => String(clean || r() < 0.97 ? Math.floor(r() * nv) : pick([nv, nv + 3, -1, 1.5, '0x1', '+2', '007'])));
     let line = `${r() < 0.05 ? '0' : ''}${k}${pick(SPACES)}${idx.join(pick(SPACES))}`;
-    if (r() < 0.1) line += ` ${Math.floor(r() * 255)} ${Math.floor(r() * 255)} ${Math.floor(r() * 255)}`;
+    if (r() < colourRate) line += ` ${pick(faceColours)()}`;
     if (r() < 0.05) line = line.replace(' ', br); // a face split over two lines
     text += line + (r() < 0.2 ? pick(SPACES) : '') + pick(BREAKS);
   }
@@ -146,15 +162,20 @@ describe('the fast paths for plain records read what the general path reads', ()
       expect(take(refused), refused).toEqual({ ok: false, pos: 0 });
     }
     const idx = new Uint32Array(32);
+    const colour = new Float64Array(4);
+    // [corners, colour numbers, where the scanner stands], or [-1, -1, 0]: refused, untouched
     const face = (line: string, nv = 10) => {
       const s = new Scanner(enc.encode(line));
-      return [plainFaceLine(s, idx, nv), s.pos];
+      return plainFaceLine(s, idx, nv, colour) ? [plainFace.corners, plainFace.colours, s.pos] : [-1, -1, s.pos];
     };
-    expect(face('3 0 1 2\n')).toEqual([3, 7]);
+    expect(face('3 0 1 2\n')).toEqual([3, 0, 7]);
     expect(Array.from(idx.subarray(0, 3))).toEqual([0, 1, 2]);
-    expect(face('4 9 8 7 6')).toEqual([4, 9]);
-    for (const refused of ['2 0 1\n', '3 0 1\n2\n', '3 0 1 2 255 0 0\n', '3 0 1 2 # c\n', '3 0 1 10\n', '3 0 -1 2\n', '3 0 1.0 2\n', '3 +0 1 2\n', '33 0 1 2\n', '3 0 1 99999999999\n', '3 0 1+2\n', '3 0 1-2 3\n']) {
-      expect(face(refused), refused).toEqual([-1, 0]);
+    expect(face('4 9 8 7 6')).toEqual([4, 0, 9]);
+    expect(face('3 0 1 2 255 0 0.5 \n')).toEqual([3, 3, 18]);
+    expect(Array.from(colour.subarray(0, 3))).toEqual([255, 0, 0.5]);
+    expect(face('3 0 1 2\t7\r\n')).toEqual([3, 1, 9]);
+    for (const refused of ['2 0 1\n', '3 0 1\n2\n', '3 0 1 2 1 2 3 4 5\n', '3 0 1 2 1e3\n', '3 0 1 2 0.5 # c\n', '3 0 1 2 # c\n', '3 0 1 10\n', '3 0 -1 2\n', '3 0 1.0 2\n', '3 +0 1 2\n', '33 0 1 2\n', '3 0 1 99999999999\n', '3 0 1+2\n', '3 0 1-2 3\n']) {
+      expect(face(refused), refused).toEqual([-1, -1, 0]);
     }
   });
 });
