@@ -2,9 +2,10 @@ import { isSpace, POW10, type Scanner } from './scanner';
 
 /**
  * Fast paths for the records nearly every large file is made of: a vertex line of plain numbers
- * (`-0.5 1.25 3`) and a face line of plain indices (`3 10 11 12`). Each reads one whole line from
+ * (`-0.5 1.25 3`, with its normal or colour numbers where the file has them) and a face line of
+ * plain indices (`3 10 11 12`, maybe with a colour after them). Each reads one whole line from
  * the scanner's position with nothing but local variables, and gives up at anything else (an
- * exponent, a comment, a colour, a record that goes on to the next line, a long number): it then
+ * exponent, a comment, `nan`, a record that goes on to the next line, a long number): it then
  * leaves the scanner as it was, and the general path (Scanner.readLine, readNumber) reads the same
  * record, with its warnings and errors. What a fast path reads, it reads as the general path
  * does: the same values (the same arithmetic, see Scanner.readNumber) and the same end, the line's
