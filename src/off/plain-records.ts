@@ -144,12 +144,18 @@ export function plainFaceLine(s: Scanner, out: Uint32Array, nv: number, colour: 
     }
     while (p < n && isSpace(b[p])) p++;
   }
-  const colours = plainNumbers(b, p, colour, 4);
-  if (colours < 0) return false;
+  while (p < n && isSpace(b[p])) p++;
+  let colours = 0;
+  if (p < n && b[p] !== 10 && b[p] !== 13) {
+    // more on the line: its colour, if it is one
+    colours = plainNumbers(b, p, colour, 4);
+    if (colours < 0) return false;
+    p = plainEnd;
+  }
   plainFace.corners = count;
   plainFace.colours = colours;
-  s.pos = plainEnd;
+  s.pos = p;
   s.tokLine = s.line;
-  s.lineFloat = plainFloat;
+  s.lineFloat = colours > 0 && plainFloat;
   return true;
 }
