@@ -236,47 +236,46 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   const plain = new Uint32Array(line.length);
   for (let f = 0; f < nf; f++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
+    let nval: number;
+    // the numbers after the last index, on that index's line: the face's colour
+    let cn: number;
     // "3 i j k" alone on its line (and maybe a colour), as most files write their faces: the fast
     // path's (see plain-records.ts)
     if (!stream && !badVertex && plainRecords.enabled && plainFaceLine(s, plain, nv, line)) {
-      const pn = plainFace.corners;
-      if (len + pn > indices.length || f === projectAt) indices = roomFor(indices, len, pn, f, nf);
-      for (let k = 0; k < pn; k++) indices[len + k] = plain[k];
-      len += pn;
-      starts[kept + 1] = len;
-      faceColors = faceColour(faceColors, plainFace.colours, s, line, kept, nf, warnings);
-      kept++;
-      continue;
-    }
-    const nval = s.readNumber();
-    if (s.tokIsFloat || !Number.isInteger(nval)) {
-      throw new OffParseError(s.tokLine, `face ${f}: ${badToken(s, 'is not a vertex count (expected an integer)')}`, s.tokColumn);
-    }
-    if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
-    if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
-    if (len + nval > indices.length || f === projectAt) indices = roomFor(indices, len, nval, f, nf);
-    let dropped = false;
-    for (let k = 0; k < nval; k++) {
-      if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
-      const v = s.readNumber();
-      if (s.tokIsFloat || !Number.isInteger(v)) {
-        throw new OffParseError(s.tokLine, `face ${f}: vertex index ${badToken(s, 'is not an integer')}`, s.tokColumn);
+      nval = plainFace.corners;
+      cn = plainFace.colours;
+      if (len + nval > indices.length || f === projectAt) indices = roomFor(indices, len, nval, f, nf);
+      for (let k = 0; k < nval; k++) indices[len + k] = plain[k];
+    } else {
+      nval = s.readNumber();
+      if (s.tokIsFloat || !Number.isInteger(nval)) {
+        throw new OffParseError(s.tokLine, `face ${f}: ${badToken(s, 'is not a vertex count (expected an integer)')}`, s.tokColumn);
       }
-      if (v < 0 || v >= nv) {
-        const why = v < 0
-          ? ' (negative indices come from an old converter bug, see the Princeton Shape Benchmark notes)'
-          : v === nv ? ' (OFF counts vertices from 0: a file that counts them from 1, as OBJ does, names the last one so)' : '';
-        throw new OffParseError(s.tokLine, `face ${f}: vertex index ${v} out of range 0..${nv - 1}${why}`, s.tokColumn);
+      if (nval <= 0) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} (a face needs at least 1 vertex, 3 to be drawn)`, s.tokColumn);
+      if (nval > s.bytes.length - s.pos) throw new OffParseError(s.tokLine, `face ${f}: vertex count ${nval} is larger than the rest of the file`, s.tokColumn);
+      if (len + nval > indices.length || f === projectAt) indices = roomFor(indices, len, nval, f, nf);
+      let dropped = false;
+      for (let k = 0; k < nval; k++) {
+        if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file in face ${f} (expected ${nval} vertex indices, found ${k})`);
+        const v = s.readNumber();
+        if (s.tokIsFloat || !Number.isInteger(v)) {
+          throw new OffParseError(s.tokLine, `face ${f}: vertex index ${badToken(s, 'is not an integer')}`, s.tokColumn);
+        }
+        if (v < 0 || v >= nv) {
+          const why = v < 0
+            ? ' (negative indices come from an old converter bug, see the Princeton Shape Benchmark notes)'
+            : v === nv ? ' (OFF counts vertices from 0: a file that counts them from 1, as OBJ does, names the last one so)' : '';
+          throw new OffParseError(s.tokLine, `face ${f}: vertex index ${v} out of range 0..${nv - 1}${why}`, s.tokColumn);
+        }
+        if (badVertex && badVertex[v]) dropped = true;
+        indices[len + k] = v;
       }
-      if (badVertex && badVertex[v]) dropped = true;
-      indices[len + k] = v;
-    }
-    // colour: the numbers after the last index, on that index's line
-    const cn = stream ? 0 : s.readLine(line);
-    if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour ${badToken(s, 'is not a number')}`, s.tokColumn);
-    if (nval < 3 || dropped) {
-      skippedFaceWarning(nval < 3, s.tokLine, warnings);
-      continue;
+      cn = stream ? 0 : s.readLine(line);
+      if (cn < 0) throw new OffParseError(s.tokLine, `face ${f}: colour ${badToken(s, 'is not a number')}`, s.tokColumn);
+      if (nval < 3 || dropped) {
+        skippedFaceWarning(nval < 3, s.tokLine, warnings);
+        continue;
+      }
     }
     len += nval;
     starts[kept + 1] = len;
