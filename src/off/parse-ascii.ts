@@ -234,6 +234,9 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   let faceColors: Float32Array | undefined;
   let kept = 0;
   const plain = new Uint32Array(line.length);
+  // the fast path reads whole lines of a file whose vertices it can trust: not a token stream (a
+  // record over several lines), nor one with a nan vertex (whose faces are dropped, see below)
+  const fastFaces = !stream && !badVertex && plainRecords.enabled;
   for (let f = 0; f < nf; f++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
     let nval: number;
@@ -241,7 +244,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     let cn: number;
     // "3 i j k" alone on its line (and maybe a colour), as most files write their faces: the fast
     // path's (see plain-records.ts)
-    if (!stream && !badVertex && plainRecords.enabled && plainFaceLine(s, plain, nv, line)) {
+    if (fastFaces && plainFaceLine(s, plain, nv, line)) {
       nval = plainFace.corners;
       cn = plainFace.colours;
       if (len + nval > indices.length || f === projectAt) indices = roomFor(indices, len, nval, f, nf);
