@@ -24,15 +24,18 @@ function crossOrigin(url: string): boolean {
  * large file over to a worker once it has the response, calls the two halves). Failures throw an
  * Error whose message says what went wrong (the caller prefixes the file name).
  */
-export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?: OnProgress): Promise<ArrayBuffer> {
-  return readResponse(await request(url, signal), signal, onProgress);
+export async function fetchBytes(url: string, signal?: AbortSignal, onProgress?: OnProgress, requested?: Promise<Response>): Promise<ArrayBuffer> {
+  return readResponse(await request(url, signal, requested), signal, onProgress);
 }
 
-/** The response for a model's URL, its headers checked (fetchBytes's first half: the caller may read the size before the body). */
-export async function request(url: string, signal?: AbortSignal): Promise<Response> {
+/**
+ * The response for a model's URL, its headers checked (fetchBytes's first half: the caller may
+ * read the size before the body). `requested`: the fetch of that URL, made already.
+ */
+export async function request(url: string, signal?: AbortSignal, requested?: Promise<Response>): Promise<Response> {
   let res: Response;
   try {
-    res = await fetch(url, { signal });
+    res = await (requested ?? fetch(url, { signal }));
   } catch (e) {
     if (signal?.aborted) throw new Error('loading cancelled');
     throw new Error(`could not fetch ${url} (${(e as Error).message}${crossOrigin(url) ? CROSS_ORIGIN_HINT : ''})`);

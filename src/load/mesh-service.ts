@@ -31,10 +31,19 @@ const PREFAULT_STEP = 1 << 20;
 const post = (reply: WorkerReply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(reply, transfer);
 const fail = (message: string) => post({ ok: false, line: 0, column: 0, detail: message, message });
 
-/** Answers the page's requests (WorkerRequest) on this worker's thread. */
-export function serveMeshRequests(): void {
+/**
+ * Answers the page's requests (WorkerRequest) on this worker's thread: those that came before this
+ * code was loaded (`early`, in order) and those after. `started`: the request for the first one's
+ * URL, made already (see mesh-worker.ts).
+ */
+export function serveMeshRequests(early: WorkerRequest[] = [], started?: { url: string; response: Promise<Response> }): void {
+  prefetched = started;
   self.onmessage = (ev: MessageEvent<WorkerRequest>) => void answer(ev.data);
+  for (const req of early.splice(0)) void answer(req);
 }
+
+/** A download requested before this code was loaded, until its load takes it. */
+let prefetched: { url: string; response: Promise<Response> } | undefined;
 
 async function answer(req: WorkerRequest): Promise<void> {
   if ('edgesOf' in req) {
@@ -61,7 +70,7 @@ async function answer(req: WorkerRequest): Promise<void> {
     // a dropped file is read as a download is: a piece at a time, with progress and the reservation
     bytes = 'file' in req
       ? await readBody(req.file.stream(), req.file.size, onPiece())
-      : await fetchBytes(req.url, undefined, onPiece());
+      : await fetchBytes(req.url, undefined, onPiece(), takePrefetched(req.url));
   } catch (e) {
     releaseReserved();
     return fail('file' in req ? `could not read the file (${(e as Error).message})` : (e as Error).message);
@@ -75,6 +84,12 @@ async function answer(req: WorkerRequest): Promise<void> {
  * file's counts, the arrays the parse will need are reserved and their pages brought in a step a
  * piece, and the page hears of the progress every 1% or so.
  */
+function takePrefetched(url: string): Promise<Response> | undefined {
+  const p = prefetched?.url === url ? prefetched.response : undefined;
+  prefetched = undefined;
+  return p;
+}
+
 function onPiece(): OnProgress {
   let shown = 0;
   // undefined: the file's counts not known yet; null: no reservation (see reserveForFile)

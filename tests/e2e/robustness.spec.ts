@@ -115,29 +115,53 @@ test("the app's code that cannot be loaded (a site updated since the page was ca
   expect(await page.evaluate(() => (window as any).shadingLab)).toBeUndefined();
 });
 
-test("a mesh worker whose script cannot be loaded (a server that answers 404 for it): every load and crease is done on the page's thread, with the same image, and the panel says why", async ({ page, context }) => {
-  const reference = await context.newPage();
-  await openApp(reference, 'model=bunny&wire=overlay');
-  const expected = await grab(reference);
-  await reference.close();
-  let asked = 0;
-  await page.route(/\/assets\/mesh-worker-[^/]*\.js$/, (r) => (asked++, r.fulfill({ status: 404, body: 'gone' })));
-  await openApp(page, 'model=bunny&wire=overlay');
-  expect(asked).toBeGreaterThan(0);
-  const g = await grab(page);
-  expect(Buffer.from(g.data).equals(Buffer.from(expected.data))).toBe(true);
-  await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
-  const stats = page.locator('.sl-stats');
-  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread");
-  await expect(page.locator('.sl-message')).toBeHidden();
-  // a file of 2 MB, which a worker would parse, and its crease angle, which a worker would compute
-  await loadText(page, latticeCubeOff(75), 'lattice-cube.off');
-  await page.evaluate(() => (window as any).shadingLab.viewer.set({ crease: 30 }));
-  await page.evaluate(() => (window as any).shadingLab.viewer.ready());
-  await expect(stats).toContainText('lattice-cube.off: 33,752 vertices');
-  await expect(stats).toContainText("the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread");
-  await expect(stats).toContainText('crease angle 30°: 904 vertex copies at creases');
-  await expect(page.locator('.sl-message')).toBeHidden();
+// The worker's first module (mesh-worker.ts, a few hundred bytes) requests a download at once and
+// imports the rest of its code (mesh-service's chunk): either may fail to load.
+const workerScripts = [
+  { what: 'script', url: /\/assets\/mesh-worker-[^/]*\.js$/, why: "its script was not loaded, or the page's policy refused it" },
+  { what: 'code beyond its first module', url: /\/assets\/mesh-service-[^/]*\.js$/, why: 'its script failed as it started: Uncaught TypeError: Failed to fetch dynamically imported module: ' },
+];
+for (const { what, url, why } of workerScripts) {
+  test(`a mesh worker whose ${what} cannot be loaded (a server that answers 404 for it): every load and crease is done on the page's thread, with the same image, and the panel says why`, async ({ page, context }) => {
+    const reference = await context.newPage();
+    await openApp(reference, 'model=bunny&wire=overlay');
+    const expected = await grab(reference);
+    await reference.close();
+    let asked = 0;
+    await page.route(url, (r) => (asked++, r.fulfill({ status: 404, body: 'gone' })));
+    await openApp(page, 'model=bunny&wire=overlay');
+    expect(asked).toBeGreaterThan(0);
+    const g = await grab(page);
+    expect(Buffer.from(g.data).equals(Buffer.from(expected.data))).toBe(true);
+    await page.locator('.sl-panel-toggle').click(); // the panel starts collapsed in a small viewport
+    const stats = page.locator('.sl-stats');
+    const said = `the mesh worker could not start (${why}`;
+    await expect(stats).toContainText(said);
+    await expect(stats).toContainText("): the file was read on the page's thread");
+    await expect(page.locator('.sl-message')).toBeHidden();
+    // a file of 2 MB, which a worker would parse, and its crease angle, which a worker would compute
+    await loadText(page, latticeCubeOff(75), 'lattice-cube.off');
+    await page.evaluate(() => (window as any).shadingLab.viewer.set({ crease: 30 }));
+    await page.evaluate(() => (window as any).shadingLab.viewer.ready());
+    await expect(stats).toContainText('lattice-cube.off: 33,752 vertices');
+    await expect(stats).toContainText(said);
+    await expect(stats).toContainText('crease angle 30°: 904 vertex copies at creases');
+    await expect(page.locator('.sl-message')).toBeHidden();
+  });
+}
+
+test("the mesh worker requests the page's model before the rest of its code has come", async ({ page }) => {
+  const events: string[] = [];
+  await page.route(/\/assets\/mesh-service-[^/]*\.js$/, async (r) => {
+    events.push('code asked');
+    await new Promise((w) => setTimeout(w, 500));
+    events.push('code sent');
+    await r.continue();
+  });
+  await page.route('**/models/bunny.off', (r) => (events.push('model asked'), r.continue()));
+  await openApp(page, 'model=bunny');
+  expect(await page.evaluate(() => (window as any).shadingLab.viewer.stats)).toMatchObject({ name: 'bunny', worker: true });
+  expect(events.slice(0, 3)).toEqual(['code asked', 'model asked', 'code sent']);
 });
 
 test('a missing model URL is an error in the page, and the previous mesh stays', async ({ page }) => {
