@@ -45,6 +45,13 @@ export function serveMeshRequests(early: WorkerRequest[] = [], started?: { url: 
 /** A download requested before this code was loaded, until its load takes it. */
 let prefetched: { url: string; response: Promise<Response> } | undefined;
 
+/** That download's response, for the load of its URL (the first load only: later ones fetch their own). */
+function takePrefetched(url: string): Promise<Response> | undefined {
+  const p = prefetched?.url === url ? prefetched.response : undefined;
+  prefetched = undefined;
+  return p;
+}
+
 async function answer(req: WorkerRequest): Promise<void> {
   if ('edgesOf' in req) {
     try {
@@ -84,12 +91,6 @@ async function answer(req: WorkerRequest): Promise<void> {
  * file's counts, the arrays the parse will need are reserved and their pages brought in a step a
  * piece, and the page hears of the progress every 1% or so.
  */
-function takePrefetched(url: string): Promise<Response> | undefined {
-  const p = prefetched?.url === url ? prefetched.response : undefined;
-  prefetched = undefined;
-  return p;
-}
-
 function onPiece(): OnProgress {
   let shown = 0;
   // undefined: the file's counts not known yet; null: no reservation (see reserveForFile)
