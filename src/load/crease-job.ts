@@ -55,6 +55,7 @@ async function inWorker(start: () => Worker, mesh: MeshData, degrees: number, si
     };
     // (its one message is the reply: an error event comes before it)
     worker.onerror = (ev) => {
+      ev.preventDefault(); // (handled: the page computes the normals itself)
       done();
       startFailed(ev);
       reject(new WorkerStartError());

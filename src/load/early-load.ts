@@ -31,7 +31,11 @@ export function startEarlyLoad(url: string): void {
   }
   const e: Early = { url, worker, events: [], target: null, startedAt: performance.now() };
   worker.onmessage = (ev) => (e.target ? e.target.message(ev) : e.events.push({ message: ev }));
-  worker.onerror = (ev) => (e.target ? e.target.error(ev) : e.events.push({ error: ev }));
+  worker.onerror = (ev) => {
+    ev.preventDefault(); // (handled: by the load, which says what went wrong; not the page's error)
+    if (e.target) e.target.error(ev);
+    else e.events.push({ error: ev });
+  };
   worker.postMessage({ url } satisfies WorkerRequest);
   early = e;
 }

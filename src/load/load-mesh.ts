@@ -159,6 +159,7 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
         else onReply(r);
       };
       const onError = (ev: ErrorEvent) => {
+        ev.preventDefault(); // (handled here, and said in the panel: not an error of the page's)
         // a worker that never started: the load goes on without workers (see loadMesh)
         if (!heard && !mesh && workers[0] === w) {
           startFailed(ev);
