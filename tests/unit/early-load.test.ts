@@ -21,8 +21,12 @@ class FakeWorker {
   reply(data: unknown) {
     this.onmessage?.({ data } as MessageEvent);
   }
+  /** The error events sent, and whether the handler kept each from being reported as the page's own. */
+  failures: { message: string; defaultPrevented: boolean }[] = [];
   fail(message: string) {
-    this.onerror?.({ message } as ErrorEvent);
+    const ev = { message, defaultPrevented: false, preventDefault: () => void (ev.defaultPrevented = true) };
+    this.failures.push(ev);
+    this.onerror?.(ev as unknown as ErrorEvent);
   }
 }
 vi.mock('../../src/load/start-worker', () => ({ startWorker: () => new FakeWorker(), downloadsInWorker: true, noWorkerWhy: null }));
@@ -48,6 +52,8 @@ describe('a download started by the page\'s entry, taken over by the load of its
     await Promise.resolve();
     w.reply(3);
     expect(got).toEqual([1, 'error: boom', 2, 3]);
+    // handled when it came (the load says what went wrong), not left to be reported as the page's error
+    expect(w.failures).toEqual([{ message: 'boom', defaultPrevented: true, preventDefault: expect.any(Function) }]);
     expect(w.terminated).toBe(false);
     // taken once: a second load of the same URL starts its own
     expect(takeEarlyLoad(url)).toBeNull();
