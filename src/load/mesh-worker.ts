@@ -1,7 +1,7 @@
 /// <reference lib="webworker" />
 // The app's mesh worker (started by start-worker.ts): see mesh-service.ts. This first module is
 // small, so that a download it is asked for is requested at once, while the rest of its code
-// (mesh-service's chunk, about 47 kB) loads and compiles, rather than after that (about 10 ms).
+// (mesh-service's chunk, about 49 kB) loads and compiles, rather than after that (about 10 ms).
 import type { WorkerRequest } from './worker-protocol';
 
 /** The requests that came before the rest of the code, answered in order once it is here. */
