@@ -5,6 +5,7 @@ import type { WarningSet } from './off-mesh';
 import { DEFAULT_FACE_GREY, nanFaceColour, nanVertexColour, writeColormap, writeGrey, writeRgba } from './color';
 import { zeroed } from '../mem/zeroed';
 import { plainFace, plainFaceLine, plainNumberLine, plainRecords } from './plain-records';
+import { PlainKernel } from './plain-kernel';
 
 /**
  * Parsed data before recentring. Positions are stored in float32 relative to `base` (the first
@@ -139,9 +140,26 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   // record's, with C its 4 colour numbers, then as many as the last line the general path read
   // (a file's records are mostly alike: 3 colour numbers, or colours without C); 0: not taken
   let plainCount = plainRecords.enabled ? need + (layout.color ? 4 : 0) : 0;
+  // a large file's plain records read thousands at a time (plain-kernel.ts): vertices of three
+  // numbers alone, faces without colours; given up after KERNEL_MISSES records in a row it could
+  // not read (a file written with exponents, say)
+  const kernel = plainRecords.enabled ? PlainKernel.over(s) : undefined;
+  let kernelVertices = kernel !== undefined && need === 3 && dim === 3 && !layout.color;
+  let misses = 0;
 
   for (let i = 0; i < nv; i++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}${nf > 0 ? `, and no faces after them (is the vertex count on line ${counts.line} right?)` : ''}`);
+    // (vertex 0 sets the base, below)
+    if (kernelVertices && i > 0 && plainCount === 3 && !stream && s.line !== prevLine) {
+      const r = kernel!.vertices(s, positions, i, nv - i, base);
+      if (r > 0) {
+        misses = 0;
+        prevLine = s.tokLine;
+        i += r - 1;
+        continue;
+      }
+      if (++misses > KERNEL_MISSES) kernelVertices = false;
+    }
     let n = -2;
     if (!stream && s.line !== prevLine) {
       const save = s.pos;
@@ -237,8 +255,27 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   // the fast path reads whole lines of a file whose vertices it can trust: not a token stream (a
   // record over several lines), nor one with a nan vertex (whose faces are dropped, see below)
   const fastFaces = !stream && !badVertex && plainRecords.enabled;
+  let kernelFaces = kernel !== undefined && fastFaces;
+  misses = 0;
   for (let f = 0; f < nf; f++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nf} faces, found ${f}`);
+    // (not once a face has a colour: each face after it needs one, grey where it has none)
+    if (kernelFaces && !faceColors) {
+      const r = kernel!.faces(s, nf - f, nv, len);
+      if (r > 0) {
+        misses = 0;
+        const ends = kernel!.ends(r);
+        const added = ends[r - 1] - len;
+        if (len + added > indices.length || (f <= projectAt && projectAt < f + r)) indices = roomFor(indices, len, added, f + r - 1, nf);
+        indices.set(kernel!.indices(added), len);
+        starts.set(ends, kept + 1);
+        len += added;
+        kept += r;
+        f += r - 1;
+        continue;
+      }
+      if (++misses > KERNEL_MISSES) kernelFaces = false;
+    }
     let nval: number;
     // the numbers after the last index, on that index's line: the face's colour
     let cn: number;
@@ -331,6 +368,9 @@ function faceColour(faceColors: Float32Array | undefined, cn: number, s: Scanner
   }
   return faceColors;
 }
+
+/** How many records in a row the kernel may fail to read before the parse stops asking it. */
+const KERNEL_MISSES = 16;
 
 /** Where the faces so far say how many corners all of them will need (see roomFor). */
 const PROJECT_AT = 1024;

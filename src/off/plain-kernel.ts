@@ -1,0 +1,140 @@
+import kernelBase64 from './wasm/plain-records.as.ts?wasm';
+import type { Scanner } from './scanner';
+
+/**
+ * The fast paths of plain-records.ts compiled to WebAssembly (wasm/plain-records.as.ts), over
+ * thousands of records a call: the parse of a large plain file (a million triangles: 36.7 MB) takes
+ * about a third of its time in TypeScript, where V8's JIT runs plainNumberLine and plainFaceLine
+ * at about the minimal byte scanner's speed (bench/RESULTS.md, the twenty-ninth session). The
+ * kernel reads what those read, the same way (the same values, the same lines), and stops at the
+ * first record that is not plain; parseAsciiBody then reads that one as it reads any, and goes on.
+ *
+ * Where WebAssembly cannot run (a Content-Security-Policy without 'wasm-unsafe-eval', an old
+ * engine), or for a small file, there is no kernel and the parse takes the TypeScript paths alone.
+ */
+
+/**
+ * Whether parses use the kernel (tests turn it off to read the same bytes without it), from how
+ * many bytes after the counts (below, it is not worth its set-up: a copy of the bytes, an
+ * instance), and how many records it has read (for tests).
+ */
+export const plainKernelUse = { enabled: true, minBytes: 1 << 18, records: 0 };
+
+/** Records a call reads at most: V8 runs a WebAssembly function as first compiled until it is called again, so calls are kept short enough for the optimised code to take over early in a large file. */
+export const KERNEL_CHUNK = 16384;
+
+/** The kernel's own data (its constants and globals) lies below this address; the file's bytes start here. */
+const BYTES_AT = 1 << 16;
+
+/** Room for one call's indices: KERNEL_CHUNK triangles or quads (a call of larger faces stops where it ends). */
+const INDEX_ROOM = KERNEL_CHUNK * 4;
+
+interface Exports {
+  vertices(p: number, n: number, line: number, lineStart: number, count: number, out: number, bx: number, by: number, bz: number): number;
+  faces(p: number, n: number, line: number, lineStart: number, count: number, nv: number, indices: number, room: number, starts: number, len: number): number;
+  stopPos(): number;
+  stopLine(): number;
+  stopLineStart(): number;
+  lastLine(): number;
+}
+
+let module: WebAssembly.Module | null | undefined;
+
+function compiled(): WebAssembly.Module | null {
+  if (module === undefined) {
+    try {
+      const bin = atob(kernelBase64);
+      const bytes = new Uint8Array(bin.length);
+      for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+      module = new WebAssembly.Module(bytes);
+    } catch {
+      // no WebAssembly, or a policy that forbids compiling it
+      module = null;
+    }
+  }
+  return module;
+}
+
+/** Where a kernel call left off, for the scanner. */
+function resume(s: Scanner, x: Exports): void {
+  s.pos = x.stopPos() - BYTES_AT;
+  s.line = x.stopLine();
+  s.lineStart = x.stopLineStart() - BYTES_AT;
+  s.tokLine = x.lastLine();
+}
+
+/**
+ * The kernel over the scanner's bytes, or undefined (see above). Its memory holds a copy of the
+ * bytes and room for one call's records; it is dropped with the kernel when the parse ends.
+ */
+export class PlainKernel {
+  private readonly x: Exports;
+  private readonly mem: WebAssembly.Memory;
+  private readonly n: number;
+  private readonly out: number;
+  private readonly starts: number;
+
+  static over(s: Scanner): PlainKernel | undefined {
+    if (!plainKernelUse.enabled || s.bytes.length - s.pos < plainKernelUse.minBytes) return undefined;
+    const m = compiled();
+    if (!m) return undefined;
+    try {
+      return new PlainKernel(m, s.bytes);
+    } catch {
+      // out of memory for the copy, or an instance refused
+      return undefined;
+    }
+  }
+
+  private constructor(m: WebAssembly.Module, bytes: Uint8Array) {
+    this.n = BYTES_AT + bytes.length;
+    this.out = (this.n + 7) & ~7;
+    this.starts = this.out + INDEX_ROOM * 4;
+    const end = this.starts + KERNEL_CHUNK * 4;
+    this.mem = new WebAssembly.Memory({ initial: Math.ceil(end / 65536) });
+    const instance = new WebAssembly.Instance(m, { env: { memory: this.mem, abort() {} } });
+    this.x = instance.exports as unknown as Exports;
+    new Uint8Array(this.mem.buffer, BYTES_AT, bytes.length).set(bytes);
+  }
+
+  /**
+   * Reads up to `count` plain vertex lines of three numbers from the scanner's place (a record's
+   * start, after skip) into `positions` from vertex `i`, less `base`, as parseAsciiBody stores
+   * them; the scanner then stands where the first record not read starts. Returns how many.
+   */
+  vertices(s: Scanner, positions: Float32Array, i: number, count: number, base: readonly number[]): number {
+    const r = this.x.vertices(BYTES_AT + s.pos, this.n, s.line, BYTES_AT + s.lineStart, Math.min(count, KERNEL_CHUNK), this.out, base[0], base[1], base[2]);
+    if (r > 0) {
+      plainKernelUse.records += r;
+      positions.set(new Float32Array(this.mem.buffer, this.out, r * 3), i * 3);
+      resume(s, this.x);
+    }
+    return r;
+  }
+
+  /**
+   * Reads up to `count` plain face lines without a colour (corner counts of 3 to 32, indices
+   * below `nv`) from the scanner's place. Their indices are then at the start of `indices()`,
+   * the running corner totals from `len` (the end of each face, as parseAsciiBody's `starts`
+   * holds them) in `ends()`; the scanner stands where the first record not read starts. Returns
+   * how many.
+   */
+  faces(s: Scanner, count: number, nv: number, len: number): number {
+    const r = this.x.faces(BYTES_AT + s.pos, this.n, s.line, BYTES_AT + s.lineStart, Math.min(count, KERNEL_CHUNK), nv, this.out, INDEX_ROOM, this.starts, len);
+    if (r > 0) {
+      plainKernelUse.records += r;
+      resume(s, this.x);
+    }
+    return r;
+  }
+
+  /** The indices of the last faces() call, `count` of them. */
+  indices(count: number): Uint32Array {
+    return new Uint32Array(this.mem.buffer, this.out, count);
+  }
+
+  /** The face ends of the last faces() call, `count` of them. */
+  ends(count: number): Uint32Array {
+    return new Uint32Array(this.mem.buffer, this.starts, count);
+  }
+}
