@@ -4,6 +4,8 @@ import { normalizeAll, vertexNormals } from './normals';
 import { edgeSets, triangleSideFlags, withoutRepeats } from './edges';
 import { fractalNoise } from './noise';
 import { packAndQuantizeNormals } from './pack-normals';
+import { prepareTriangles, type PreparedTriangles } from './prepare-kernel';
+import { dropKernelMemory } from '../mem/kernel-memory';
 import { Arena } from '../mem/arena';
 
 /** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
@@ -134,12 +136,18 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   let degenerate = 0;
   // whether some vertices may be in no face (a file's own normals do not tell)
   let faceless = 1;
+  // a large triangle mesh's normals and volume in WebAssembly, where it runs (the same bits)
+  let fast: PreparedTriangles | undefined;
   if (off.vertexNormals) {
     normals = off.vertexNormals.slice();
     normalizeAll(normals);
+  } else if (tri && tri.indices === off.faceIndices && (fast = prepareTriangles(off.positions, tri.indices))) {
+    ({ normals, degenerate, faceless } = fast);
   } else {
     ({ normals, degenerate, faceless } = vertexNormals(off.positions, off.faceStarts, off.faceIndices));
   }
+  // (the parse's kernel memory, where no kernel took it over)
+  dropKernelMemory();
   let positions = off.positions;
   let indices: Uint32Array;
   let fileColors: Uint8Array | undefined;
@@ -186,12 +194,12 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
     colors = 'face';
   }
   // packed for the GPU, and the floats snapped to what those 10:10:10 words decode to
-  const packedNormals = packAndQuantizeNormals(normals);
+  const packedNormals = fast ? fast.packedNormals : packAndQuantizeNormals(normals);
   // the view frames what is drawn: a vertex in no face (a file's leftover, far from its faces,
   // would make the model a dot) is left out of the bounds where there are faces
   const { center, radius } = faceless > 0 && !split && indices.length > 0 ? bounds(positions, indices) : bounds(positions);
   const none = new Uint32Array(0);
-  const sign = volumeSign(positions, indices);
+  const sign = fast ? fast.volumeSign : volumeSign(positions, indices);
   const mesh: MeshData = {
     positions, normals, packedNormals, fileColors, indices,
     edges: none, boundaryEdges: none, sealed: false, flippedEdges: 0, repeatedFaces: 0, volumeSign: sign, sideFlags, center, radius,

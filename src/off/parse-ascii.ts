@@ -322,6 +322,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     faceColors = faceColour(faceColors, cn, s, line, kept, nf, warnings);
     kept++;
   }
+  kernel?.done();
   if (s.skip()) {
     let extra = 0;
     let padding = true; // zero bytes or Ctrl-Z alone, as a tool that pads a file, or DOS's end of file, leaves

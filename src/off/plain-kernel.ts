@@ -1,5 +1,6 @@
 import kernelBase64 from './wasm/plain-records.as.ts?wasm';
 import type { Scanner } from './scanner';
+import { kernelMemory, leaveKernelMemory } from '../mem/kernel-memory';
 
 /**
  * The fast paths of plain-records.ts compiled to WebAssembly (wasm/plain-records.as.ts), over
@@ -91,7 +92,7 @@ export class PlainKernel {
     this.out = (this.n + 7) & ~7;
     this.starts = this.out + INDEX_ROOM * 4;
     const end = this.starts + KERNEL_CHUNK * 4;
-    this.mem = new WebAssembly.Memory({ initial: Math.ceil(end / 65536) });
+    this.mem = kernelMemory(end);
     const instance = new WebAssembly.Instance(m, { env: { memory: this.mem, abort() {} } });
     this.x = instance.exports as unknown as Exports;
     new Uint8Array(this.mem.buffer, BYTES_AT, bytes.length).set(bytes);
@@ -126,6 +127,11 @@ export class PlainKernel {
       resume(s, this.x);
     }
     return r;
+  }
+
+  /** The parse is done: its memory is left for the preparation's kernel (see kernel-memory.ts). */
+  done(): void {
+    leaveKernelMemory(this.mem);
   }
 
   /** The indices of the last faces() call, `count` of them. */

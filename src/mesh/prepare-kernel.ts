@@ -1,0 +1,107 @@
+import kernelBase64 from './wasm/prepare.as.ts?wasm';
+import { dropKernelMemory, kernelMemory } from '../mem/kernel-memory';
+import { zeroed } from '../mem/zeroed';
+
+/**
+ * A large triangle mesh's normals, packed normals and volume sign computed in WebAssembly
+ * (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals and volumeSign,
+ * in about half their time under V8 (bench/RESULTS.md, the twenty-ninth session). The first frame
+ * waits for them. Undefined where WebAssembly cannot run (see off/plain-kernel.ts), or for a
+ * small mesh.
+ */
+
+/** Whether the preparation uses the kernel (tests turn it off), from how many triangles, and how many meshes it prepared (for tests). */
+export const prepareKernelUse = { enabled: true, minTriangles: 1 << 15, runs: 0 };
+
+/** Triangles (or vertices) a call: short calls, so that V8's optimised code takes over early (see plain-kernel.ts). */
+const CHUNK = 1 << 15;
+
+/** The kernel's own data lies below this address. */
+const ARRAYS_AT = 1 << 16;
+
+interface Exports {
+  reset(): void;
+  sumNormals(p: number, t: number, n: number, from: number, to: number): number;
+  normalize(n: number, from: number, to: number): number;
+  pack(n: number, out: number, from: number, to: number): void;
+  volume(p: number, t: number, from: number, to: number, v: number): number;
+}
+
+let module: WebAssembly.Module | null | undefined;
+
+function compiled(): WebAssembly.Module | null {
+  if (module === undefined) {
+    try {
+      const bin = atob(kernelBase64);
+      const bytes = new Uint8Array(bin.length);
+      for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+      module = new WebAssembly.Module(bytes);
+    } catch {
+      module = null;
+    }
+  }
+  return module;
+}
+
+export interface PreparedTriangles {
+  normals: Float32Array;
+  packedNormals: Int32Array;
+  degenerate: number;
+  faceless: number;
+  volumeSign: number;
+}
+
+/**
+ * For a mesh of triangles alone (`indices`, three a face, as the file's faces are): the vertex
+ * normals (area-weighted, unit, snapped to their packed words), the packed words, the count of
+ * zero-area triangles and of vertices no triangle gave a normal, and the sign of the volume.
+ */
+export function prepareTriangles(positions: Float32Array, indices: Uint32Array): PreparedTriangles | undefined {
+  const nt = indices.length / 3;
+  const nv = positions.length / 3;
+  if (!prepareKernelUse.enabled || nt < prepareKernelUse.minTriangles) {
+    dropKernelMemory();
+    return undefined;
+  }
+  const m = compiled();
+  if (!m) return undefined;
+  let mem: WebAssembly.Memory;
+  let x: Exports;
+  const p = ARRAYS_AT;
+  const t = p + positions.byteLength;
+  const n = t + indices.byteLength;
+  const k = n + positions.byteLength;
+  try {
+    mem = kernelMemory(k + nv * 4);
+    x = new WebAssembly.Instance(m, { env: { memory: mem, abort() {} } }).exports as unknown as Exports;
+  } catch {
+    dropKernelMemory();
+    return undefined;
+  }
+  const heap = mem.buffer;
+  new Float32Array(heap, p, nv * 3).set(positions);
+  new Uint32Array(heap, t, nt * 3).set(indices);
+  // (a memory passed on holds the last kernel's data: the normals are sums, so start them at zero)
+  new Float32Array(heap, n, nv * 3).fill(0);
+  x.reset();
+  let degenerate = 0;
+  let v = 0;
+  for (let i = 0; i < nt; i += CHUNK) {
+    const to = Math.min(nt, i + CHUNK);
+    degenerate += x.sumNormals(p, t, n, i, to);
+    v = x.volume(p, t, i, to, v);
+  }
+  let faceless = 0;
+  for (let i = 0; i < nv; i += CHUNK) {
+    const to = Math.min(nv, i + CHUNK);
+    faceless += x.normalize(n, i, to);
+    x.pack(n, k, i, to);
+  }
+  const normals = zeroed(Float32Array, nv * 3);
+  normals.set(new Float32Array(heap, n, nv * 3));
+  const packedNormals = zeroed(Int32Array, nv);
+  packedNormals.set(new Int32Array(heap, k, nv));
+  dropKernelMemory();
+  prepareKernelUse.runs++;
+  return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0 };
+}

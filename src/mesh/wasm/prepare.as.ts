@@ -1,0 +1,104 @@
+// AssemblyScript (compiled to WebAssembly by scripts/assemblyscript.ts, see ../prepare-kernel.ts):
+// the loops of a triangle mesh's preparation that the first frame waits for, computed as
+// vertexNormals (its triangle path), normalizeAll, packAndQuantizeNormals and volumeSign compute
+// them: the same float64 arithmetic on the same float32 values, in the same order, so the same
+// bits (tests/unit/prepare-kernel.test.ts holds them to it). Each works on a range, so that the
+// caller can call it often enough for V8's optimised code to take over (it replaces a function's
+// code only between calls).
+//
+// Memory: positions (3 float32 a vertex), triangles (3 uint32 each), normals (3 float32 a vertex,
+// zero before the first call of sumNormals), packed normals (1 int32 a vertex), at addresses the
+// caller gives.
+
+/** The first nonzero triangle normal's 1 / length, which every normal is scaled by (see vertexNormals); 0 until one is found. */
+let gScale: f64 = 0;
+
+export function reset(): void {
+  gScale = 0;
+}
+
+/** Adds the normals of triangles [from, to) to their corners; returns how many had none (zero area). */
+export function sumNormals(p: u32, t: u32, n: u32, from: u32, to: u32): u32 {
+  let degenerate: u32 = 0;
+  for (let i = from; i < to; i++) {
+    const q = t + i * 12;
+    const ia = load<u32>(q), ib = load<u32>(q, 4), ic = load<u32>(q, 8);
+    const a = p + ia * 12, b = p + ib * 12, c = p + ic * 12;
+    const ax = <f64>load<f32>(a), ay = <f64>load<f32>(a, 4), az = <f64>load<f32>(a, 8);
+    const ux = <f64>load<f32>(b) - ax, uy = <f64>load<f32>(b, 4) - ay, uz = <f64>load<f32>(b, 8) - az;
+    const vx = <f64>load<f32>(c) - ax, vy = <f64>load<f32>(c, 4) - ay, vz = <f64>load<f32>(c, 8) - az;
+    let nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    if (nx == 0 && ny == 0 && nz == 0) {
+      degenerate++;
+      continue;
+    }
+    if (gScale == 0) gScale = 1 / Math.sqrt(nx * nx + ny * ny + nz * nz);
+    nx *= gScale;
+    ny *= gScale;
+    nz *= gScale;
+    add(n + ia * 12, nx, ny, nz);
+    add(n + ib * 12, nx, ny, nz);
+    add(n + ic * 12, nx, ny, nz);
+  }
+  return degenerate;
+}
+
+@inline function add(at: u32, x: f64, y: f64, z: f64): void {
+  store<f32>(at, <f32>(<f64>load<f32>(at) + x));
+  store<f32>(at, <f32>(<f64>load<f32>(at, 4) + y), 4);
+  store<f32>(at, <f32>(<f64>load<f32>(at, 8) + z), 8);
+}
+
+/** normalizeAll over vertices [from, to): returns how many were zero (or not finite) and became +Z. */
+export function normalize(n: u32, from: u32, to: u32): u32 {
+  let zero: u32 = 0;
+  for (let i = from; i < to; i++) {
+    const q = n + i * 12;
+    const x = <f64>load<f32>(q), y = <f64>load<f32>(q, 4), z = <f64>load<f32>(q, 8);
+    const l = Math.sqrt(x * x + y * y + z * z);
+    if (l > 0 && l < Infinity) {
+      store<f32>(q, <f32>(x / l));
+      store<f32>(q, <f32>(y / l), 4);
+      store<f32>(q, <f32>(z / l), 8);
+    } else {
+      store<f32>(q, 0);
+      store<f32>(q, 0, 4);
+      store<f32>(q, 1, 8);
+      zero++;
+    }
+  }
+  return zero;
+}
+
+/** JavaScript's Math.round of a component times 511 (half up; -0 for -0.5 ≤ x < 0), as snorm in pack-normals.ts. */
+@inline function snorm(v: f64): f64 {
+  const x = Math.max(-1, Math.min(1, v)) * 511;
+  // x holds at most 33 significant bits, so x + 0.5 is exact and its floor is Math.round's
+  const r = Math.floor(x + 0.5);
+  return r == 0 ? copysign<f64>(0, x) : r;
+}
+
+/** packAndQuantizeNormals over vertices [from, to): the words to `out`, the normals snapped to them. */
+export function pack(n: u32, out: u32, from: u32, to: u32): void {
+  for (let i = from; i < to; i++) {
+    const q = n + i * 12;
+    const x = snorm(<f64>load<f32>(q)), y = snorm(<f64>load<f32>(q, 4)), z = snorm(<f64>load<f32>(q, 8));
+    store<f32>(q, <f32>(x / 511));
+    store<f32>(q, <f32>(y / 511), 4);
+    store<f32>(q, <f32>(z / 511), 8);
+    store<i32>(out + i * 4, (<i32>x & 1023) | ((<i32>y & 1023) << 10) | ((<i32>z & 1023) << 20));
+  }
+}
+
+/** volumeSign's sum over triangles [from, to), added to `v`. */
+export function volume(p: u32, t: u32, from: u32, to: u32, v: f64): f64 {
+  for (let i = from; i < to; i++) {
+    const q = t + i * 12;
+    const a = p + load<u32>(q) * 12, b = p + load<u32>(q, 4) * 12, c = p + load<u32>(q, 8) * 12;
+    const ax = <f64>load<f32>(a), ay = <f64>load<f32>(a, 4), az = <f64>load<f32>(a, 8);
+    const bx = <f64>load<f32>(b), by = <f64>load<f32>(b, 4), bz = <f64>load<f32>(b, 8);
+    const cx = <f64>load<f32>(c), cy = <f64>load<f32>(c, 4), cz = <f64>load<f32>(c, 8);
+    v += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+  }
+  return v;
+}
