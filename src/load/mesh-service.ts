@@ -8,9 +8,12 @@ import { OffParseError } from '../off/off-error';
 import { copyFaces, facesOf, findEdges, prepareMeshInStages, type FaceLists } from '../mesh/mesh-data';
 import { fetchBytes, readBody, type OnProgress } from './fetch-bytes';
 import { reserveForFile } from './reserve-mesh';
+import { copyWhileDownloading } from '../off/plain-kernel';
 import { releaseReserved, type Prefault } from '../mem/zeroed';
 import { unpack } from './unpack';
 import { creaseArrays } from '../mesh/crease';
+import { edgesKernelRuns, kernelEdges } from '../mesh/edges-kernel';
+import { takeTriangles, type KernelTriangles } from '../mesh/prepare-kernel';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
 /**
@@ -73,12 +76,15 @@ async function answer(req: WorkerRequest): Promise<void> {
   }
   if ('bytes' in req) return parse(req.bytes);
   let bytes: ArrayBuffer;
+  const piece = onPiece();
   try {
     // a dropped file is read as a download is: a piece at a time, with progress and the reservation
     bytes = 'file' in req
-      ? await readBody(req.file.stream(), req.file.size, onPiece())
-      : await fetchBytes(req.url, undefined, onPiece(), takePrefetched(req.url));
+      ? await readBody(req.file.stream(), req.file.size, piece)
+      : await fetchBytes(req.url, undefined, piece, takePrefetched(req.url));
+    piece.downloaded(bytes);
   } catch (e) {
+    piece.downloaded(undefined);
     releaseReserved();
     return fail('file' in req ? `could not read the file (${(e as Error).message})` : (e as Error).message);
   }
@@ -91,21 +97,28 @@ async function answer(req: WorkerRequest): Promise<void> {
  * file's counts, the arrays the parse will need are reserved and their pages brought in a step a
  * piece, and the page hears of the progress every 1% or so.
  */
-function onPiece(): OnProgress {
+function onPiece(): OnProgress & { downloaded(bytes: ArrayBuffer | undefined): void } {
   let shown = 0;
   // undefined: the file's counts not known yet; null: no reservation (see reserveForFile)
   let prefault: Prefault | null | undefined;
-  return (loaded, total, received) => {
+  // the bytes copied for the parse's kernel as they come (a text file's, once its counts are read)
+  let copy: ReturnType<typeof copyWhileDownloading>;
+  const onProgress: OnProgress = (loaded, total, received) => {
     if (prefault === undefined) {
       const r = reserveForFile(received, total);
       if (r || loaded >= HEAD_BYTES) prefault = r?.prefault ?? null;
-      if (r) post({ sizes: r.sizes });
+      if (r) {
+        post({ sizes: r.sizes });
+        copy = copyWhileDownloading(total);
+      }
     }
     // a few milliseconds a piece: the download goes on meanwhile
     prefault?.step(PREFAULT_STEP);
+    copy?.piece(received);
     // a message every 1% or so is plenty for a progress bar
     if (loaded - shown >= Math.max(1 << 18, total / 100)) post({ progress: 'fetch', loaded: (shown = loaded), total });
   };
+  return Object.assign(onProgress, { downloaded: (bytes: ArrayBuffer | undefined) => copy?.downloaded(bytes) });
 }
 
 async function parse(bytes: ArrayBuffer): Promise<void> {
@@ -118,21 +131,40 @@ async function parse(bytes: ArrayBuffer): Promise<void> {
     const off = parseOff(new Uint8Array(bytes));
     const t1 = performance.now();
     // The edges are found from a copy of the faces, for a triangle mesh's index list is its face
-    // list, and goes to the page with the mesh. A large mesh's copy goes to the second worker now.
-    // The copy is written over the file's bytes, which the parse is done with (see copyFaces).
-    const faces = copyFaces(facesOf(off), bytes);
-    const helped = faces.faceIndices.length >= HELPER_CORNERS;
-    if (helped) post({ faces }, faceTransferables(faces));
-    const { mesh } = prepareMeshInStages(off);
+    // list, and goes to the page with the mesh. A large triangle mesh's copy is the one the
+    // preparation's kernel makes in its memory, where this worker then finds the edges in
+    // WebAssembly (edges-kernel.ts), in about the time a second worker takes in JavaScript.
+    // Otherwise a large mesh's copy goes to the second worker now, written over the file's bytes,
+    // which the parse is done with (see copyFaces).
+    const inKernel = off.faceIndices.length >= HELPER_CORNERS && allTriangles(off) && edgesKernelRuns();
+    let faces = inKernel ? undefined : copyFaces(facesOf(off), bytes);
+    const helped = !!faces && faces.faceIndices.length >= HELPER_CORNERS;
+    if (helped) post({ faces: faces! }, faceTransferables(faces!));
+    const { mesh } = prepareMeshInStages(off, inKernel);
+    const kept = inKernel ? takeTriangles() : undefined;
+    // (the kernel did not run after all: the faces are still here to copy)
+    if (inKernel && !kept) faces = copyFaces(facesOf(off), bytes);
     releaseReserved(); // what the file's counts did not call for
     post({ ok: true, mesh, warnings: [...notes, ...off.warnings], bytes: size, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
     // the page draws the mesh meanwhile; the wireframe's edges follow
-    if (!helped) edges(faces);
+    if (kept) kernelEdgesPosted(kept);
+    else if (!helped) edges(faces!);
   } catch (e) {
     releaseReserved();
     if (e instanceof OffParseError) post({ ok: false, line: e.line, column: e.column, detail: e.detail, message: e.message });
     else fail(String((e as Error)?.message ?? e));
   }
+}
+
+/** Whether every face of `off` is a triangle (its faces are then its triangles, in the same order). */
+function allTriangles(off: { faceIndices: Uint32Array; faceCount: number }): boolean {
+  return off.faceIndices.length === off.faceCount * 3;
+}
+
+function kernelEdgesPosted(k: KernelTriangles): void {
+  const t0 = performance.now();
+  const e = kernelEdges(k, (sealed) => post({ sealed }))!;
+  post({ edges: e, edgesMs: performance.now() - t0 }, [e.edges.buffer as ArrayBuffer, e.boundaryEdges.buffer as ArrayBuffer]);
 }
 
 function edges(f: FaceLists): void {

@@ -95,6 +95,14 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
   for (let i = 0; i < uses.length; i++) if (uses[i] === 1) nb++;
   sealed = sealed && nb === 0 && connected(nv, start, other, uses, arena);
   opts.onSealed?.(sealed);
+  return { ...edgeLists(nv, start, other, uses, count, nb), sealed, flipped, overused };
+}
+
+/**
+ * The edge lists from edgeSets's buckets: `count` unique edges, `nb` of them boundary edges (used
+ * once), each as its smaller vertex v and `other[i]` for the entries of v's bucket in use.
+ */
+export function edgeLists(nv: number, start: Uint32Array, other: Uint32Array, uses: Uint8Array, count: number, nb: number): { edges: Uint32Array; boundary: Uint32Array } {
   const edges = new Uint32Array(count * 2);
   const boundary = new Uint32Array(nb * 2);
   for (let v = 0, k = 0, q = 0; v < nv; v++) {
@@ -108,7 +116,7 @@ export function edgeSets(faceStarts: Uint32Array, faceIndices: Uint32Array, opts
       }
     }
   }
-  return { edges, boundary, sealed, flipped, overused };
+  return { edges, boundary };
 }
 
 /**

@@ -127,7 +127,7 @@ export function addEdges(mesh: MeshData, e: EdgeData): MeshData {
  * only the OffMesh, so it still runs after the first step's arrays were transferred away. The worker posts the first before it computes the second, so a large
  * file shows a quarter of a second sooner; the viewer adds the edges when they arrive.
  */
-export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () => EdgeData } {
+export function prepareMeshInStages(off: OffMesh, keepTriangles = false): { mesh: MeshData; edges: () => EdgeData } {
   // face colours split the corners (below), and the triangles are made over those instead
   const split = !off.vertexColors && !!off.faceColors;
   const tri = split ? null : triangulate(off.positions, off.faceStarts, off.faceIndices);
@@ -141,7 +141,7 @@ export function prepareMeshInStages(off: OffMesh): { mesh: MeshData; edges: () =
   if (off.vertexNormals) {
     normals = off.vertexNormals.slice();
     normalizeAll(normals);
-  } else if (tri && tri.indices === off.faceIndices && (fast = prepareTriangles(off.positions, tri.indices))) {
+  } else if (tri && tri.indices === off.faceIndices && (fast = prepareTriangles(off.positions, tri.indices, keepTriangles))) {
     ({ normals, degenerate, faceless } = fast);
   } else {
     ({ normals, degenerate, faceless } = vertexNormals(off.positions, off.faceStarts, off.faceIndices));
@@ -268,7 +268,7 @@ export function copyFaces(f: FaceLists, into?: ArrayBuffer): FaceLists {
 }
 
 /** The polygon starts of a list of triangles. */
-function triangleStarts(corners: number, arena: Arena): Uint32Array {
+export function triangleStarts(corners: number, arena = new Arena()): Uint32Array {
   const s = arena.u32(corners / 3 + 1);
   s[0] = 0;
   for (let i = 1; i < s.length; i++) s[i] = i * 3;
@@ -283,19 +283,26 @@ export function findEdges(f: FaceLists, onSealed?: (sealed: boolean) => void): E
   const arena = new Arena(f.scratchFrom === undefined ? undefined : (f.faceIndices.buffer as ArrayBuffer), f.scratchFrom);
   const starts = f.faceStarts ?? triangleStarts(f.faceIndices.length, arena);
   const { edges, boundary, sealed, flipped, overused } = edgeSets(starts, f.faceIndices, { arena, vertexCount: f.vertexCount, onSealed });
-  // edges that run the same way in two faces (neighbours wound opposite ways), or used by more than
-  // two: a face the file repeats may be why (rare: only then are repeats looked for, and the
-  // edges counted again without them)
-  let flippedEdges = flipped;
-  let repeatedFaces = 0;
-  if (flipped > 0 || overused > 0) {
-    const once = withoutRepeats(starts, f.faceIndices);
-    repeatedFaces = once.repeated;
-    if (repeatedFaces > 0) flippedEdges = edgeSets(once.faceStarts, once.faceIndices, { vertexCount: f.vertexCount }).flipped;
-  }
+  const { flippedEdges, repeatedFaces } = countRepeats(flipped, overused, starts, f.faceIndices, f.vertexCount);
   if (!f.perCorner) return { edges, boundaryEdges: boundary, sealed, flippedEdges, repeatedFaces };
   const firstCorner = cornerOfVertex(f.faceIndices, f.vertexCount, arena);
   return { edges: edges.map((v) => firstCorner[v]), boundaryEdges: boundary.map((v) => firstCorner[v]), sealed, flippedEdges, repeatedFaces };
+}
+
+/**
+ * Edges that run the same way in two faces (`flipped`: neighbours wound opposite ways), or used
+ * by more than two (`overused`): a face the file repeats may be why (rare: only then are repeats
+ * looked for, and the edges counted again without them).
+ */
+export function countRepeats(flipped: number, overused: number, faceStarts: Uint32Array, faceIndices: Uint32Array, vertexCount: number): { flippedEdges: number; repeatedFaces: number } {
+  let flippedEdges = flipped;
+  let repeatedFaces = 0;
+  if (flipped > 0 || overused > 0) {
+    const once = withoutRepeats(faceStarts, faceIndices);
+    repeatedFaces = once.repeated;
+    if (repeatedFaces > 0) flippedEdges = edgeSets(once.faceStarts, once.faceIndices, { vertexCount }).flipped;
+  }
+  return { flippedEdges, repeatedFaces };
 }
 
 /**

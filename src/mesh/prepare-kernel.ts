@@ -1,3 +1,4 @@
+import { kernelInstance, kernelModule } from '../mem/kernel-module';
 import kernelBase64 from './wasm/prepare.as.ts?wasm';
 import { dropKernelMemory, kernelMemory } from '../mem/kernel-memory';
 import { zeroed } from '../mem/zeroed';
@@ -27,20 +28,28 @@ interface Exports {
   volume(p: number, t: number, from: number, to: number, v: number): number;
 }
 
-let module: WebAssembly.Module | null | undefined;
+const compiled = () => kernelModule(kernelBase64);
 
-function compiled(): WebAssembly.Module | null {
-  if (module === undefined) {
-    try {
-      const bin = atob(kernelBase64);
-      const bytes = new Uint8Array(bin.length);
-      for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-      module = new WebAssembly.Module(bytes);
-    } catch {
-      module = null;
-    }
-  }
-  return module;
+/** The triangles of the last preparation asked to keep them, in its memory (see takeTriangles). */
+let kept: KernelTriangles | undefined;
+
+/** A list of triangles in a kernel's memory: `count` of them from byte `at`, over `vertexCount` vertices. */
+export interface KernelTriangles {
+  mem: WebAssembly.Memory;
+  at: number;
+  count: number;
+  vertexCount: number;
+}
+
+/**
+ * The triangles the last prepareTriangles kept (`keepTriangles`), once: a copy of the mesh's
+ * indices in WebAssembly memory, for the edges' kernel (edges-kernel.ts) once the mesh itself has
+ * gone to the page. Undefined where it kept none.
+ */
+export function takeTriangles(): KernelTriangles | undefined {
+  const k = kept;
+  kept = undefined;
+  return k;
 }
 
 export interface PreparedTriangles {
@@ -56,7 +65,8 @@ export interface PreparedTriangles {
  * normals (area-weighted, unit, snapped to their packed words), the packed words, the count of
  * zero-area triangles and of vertices no triangle gave a normal, and the sign of the volume.
  */
-export function prepareTriangles(positions: Float32Array, indices: Uint32Array): PreparedTriangles | undefined {
+export function prepareTriangles(positions: Float32Array, indices: Uint32Array, keepTriangles = false): PreparedTriangles | undefined {
+  kept = undefined;
   const nt = indices.length / 3;
   const nv = positions.length / 3;
   if (!prepareKernelUse.enabled || nt < prepareKernelUse.minTriangles) {
@@ -73,7 +83,7 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array):
   const k = n + positions.byteLength;
   try {
     mem = kernelMemory(k + nv * 4);
-    x = new WebAssembly.Instance(m, { env: { memory: mem, abort() {} } }).exports as unknown as Exports;
+    x = kernelInstance<Exports>(m, mem);
   } catch {
     dropKernelMemory();
     return undefined;
@@ -102,6 +112,7 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array):
   const packedNormals = zeroed(Int32Array, nv);
   packedNormals.set(new Int32Array(heap, k, nv));
   dropKernelMemory();
+  if (keepTriangles) kept = { mem, at: t, count: nt, vertexCount: nv };
   prepareKernelUse.runs++;
   return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0 };
 }

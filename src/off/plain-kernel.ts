@@ -1,3 +1,4 @@
+import { kernelInstance, kernelModule } from '../mem/kernel-module';
 import kernelBase64 from './wasm/plain-records.as.ts?wasm';
 import type { Scanner } from './scanner';
 import { kernelMemory, leaveKernelMemory } from '../mem/kernel-memory';
@@ -17,9 +18,9 @@ import { kernelMemory, leaveKernelMemory } from '../mem/kernel-memory';
 /**
  * Whether parses use the kernel (tests turn it off to read the same bytes without it), from how
  * many bytes after the counts (below, it is not worth its set-up: a copy of the bytes, an
- * instance), and how many records it has read (for tests).
+ * instance), and how many records it has read and whole files it has copied (for tests).
  */
-export const plainKernelUse = { enabled: true, minBytes: 1 << 18, records: 0 };
+export const plainKernelUse = { enabled: true, minBytes: 1 << 18, records: 0, copies: 0 };
 
 /** Records a call reads at most: V8 runs a WebAssembly function as first compiled until it is called again, so calls are kept short enough for the optimised code to take over early in a large file. */
 export const KERNEL_CHUNK = 16384;
@@ -39,21 +40,51 @@ interface Exports {
   lastLine(): number;
 }
 
-let module: WebAssembly.Module | null | undefined;
+const compiled = () => kernelModule(kernelBase64);
 
-function compiled(): WebAssembly.Module | null {
-  if (module === undefined) {
-    try {
-      const bin = atob(kernelBase64);
-      const bytes = new Uint8Array(bin.length);
-      for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-      module = new WebAssembly.Module(bytes);
-    } catch {
-      // no WebAssembly, or a policy that forbids compiling it
-      module = null;
-    }
+/** The memory the kernel needs over a file of `n` bytes: its data, the bytes, room for one call's records (see PlainKernel's constructor). */
+function memoryFor(n: number): number {
+  return ((BYTES_AT + n + 7) & ~7) + INDEX_ROOM * 4 + KERNEL_CHUNK * 4;
+}
+
+/** A download's bytes, copied into a kernel's memory as they came (see copyWhileDownloading). */
+interface FileCopy {
+  mem: WebAssembly.Memory;
+  copied: number;
+  of?: ArrayBuffer;
+}
+let copy: FileCopy | undefined;
+
+/**
+ * Copies a download of `total` bytes into a memory for the kernel as its pieces come (`received`:
+ * all the bytes so far), so that the parse need not copy the whole file when it starts: the
+ * worker's thread mostly waits for the pieces meanwhile. `downloaded` then says which buffer the
+ * bytes ended in; the parse of that buffer takes the memory over. Undefined where the kernel
+ * would not read the file (too small, or no WebAssembly).
+ */
+export function copyWhileDownloading(total: number): { piece(received: Uint8Array): void; downloaded(bytes: ArrayBuffer | undefined): void } | undefined {
+  copy = undefined;
+  if (!plainKernelUse.enabled || total < plainKernelUse.minBytes || !compiled()) return undefined;
+  let mem: WebAssembly.Memory;
+  try {
+    mem = new WebAssembly.Memory({ initial: Math.ceil(memoryFor(total) / 65536) });
+  } catch {
+    return undefined;
   }
-  return module;
+  const c: FileCopy = { mem, copied: 0 };
+  copy = c;
+  return {
+    piece(received) {
+      if (copy !== c || received.length > total) return;
+      new Uint8Array(mem.buffer, BYTES_AT + c.copied, received.length - c.copied).set(received.subarray(c.copied));
+      c.copied = received.length;
+    },
+    downloaded(bytes) {
+      if (copy !== c) return;
+      if (bytes && bytes.byteLength === c.copied) c.of = bytes;
+      else copy = undefined;
+    },
+  };
 }
 
 /** Where a kernel call left off, for the scanner. */
@@ -91,11 +122,15 @@ export class PlainKernel {
     this.n = BYTES_AT + bytes.length;
     this.out = (this.n + 7) & ~7;
     this.starts = this.out + INDEX_ROOM * 4;
-    const end = this.starts + KERNEL_CHUNK * 4;
-    this.mem = kernelMemory(end);
-    const instance = new WebAssembly.Instance(m, { env: { memory: this.mem, abort() {} } });
-    this.x = instance.exports as unknown as Exports;
-    new Uint8Array(this.mem.buffer, BYTES_AT, bytes.length).set(bytes);
+    const copied = copy?.of === bytes.buffer && bytes.byteOffset === 0 && copy.copied === bytes.length ? copy.mem : undefined;
+    copy = undefined;
+    this.mem = copied ?? kernelMemory(memoryFor(bytes.length));
+    const instance = kernelInstance<Exports>(m, this.mem);
+    this.x = instance;
+    if (!copied) {
+      new Uint8Array(this.mem.buffer, BYTES_AT, bytes.length).set(bytes);
+      plainKernelUse.copies++;
+    }
   }
 
   /**

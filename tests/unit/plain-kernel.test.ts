@@ -1,6 +1,6 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { parseOff } from '../../src/off/parse-off';
-import { KERNEL_CHUNK, plainKernelUse } from '../../src/off/plain-kernel';
+import { KERNEL_CHUNK, copyWhileDownloading, plainKernelUse } from '../../src/off/plain-kernel';
 import { BREAKS, SPACES, coordinate, lcg, randomFile } from './random-off';
 
 // The WebAssembly kernel (src/off/wasm/plain-records.as.ts) must read what the TypeScript paths
@@ -131,5 +131,35 @@ describe('the WebAssembly kernel reads what the TypeScript paths read', () => {
     expectSameWithoutKernel(`COFF\n3000 3000 0\n${verts.map((v) => v.join(' ') + ' 1 0 0 1').join('\n')}\n${faces}\n`);
     const read = expectSameWithoutKernel(`OFF\n3000 3000 0\n${verts.map((v) => v.map((x) => x.toExponential(5)).join(' ')).join('\n')}\n${faces}\n`);
     expect(read).toBe(3000); // the faces
+  });
+
+  it('takes over the bytes a download copied as they came, and copies them itself for any other buffer', () => {
+    const text = largeFile(9, 30000, 60000, 0.001, false);
+    const file = new TextEncoder().encode(text);
+    const expected = parseOff(file.slice());
+    const download = (cut: number[]) => {
+      const buffer = file.slice().buffer;
+      const copy = copyWhileDownloading(buffer.byteLength)!;
+      for (const at of [...cut, buffer.byteLength]) copy.piece(new Uint8Array(buffer, 0, at));
+      copy.downloaded(buffer);
+      return buffer;
+    };
+    const copies = plainKernelUse.copies;
+    const mesh = parseOff(new Uint8Array(download([70000, 70001, 900000])));
+    expect(plainKernelUse.copies).toBe(copies);
+    expect(Buffer.from(mesh.positions.buffer).equals(Buffer.from(expected.positions.buffer))).toBe(true);
+    expect(Buffer.from(mesh.faceIndices.buffer).equals(Buffer.from(expected.faceIndices.buffer))).toBe(true);
+    // a buffer other than the one downloaded (unpacked, say): copied
+    download([70000]);
+    parseOff(file.slice());
+    expect(plainKernelUse.copies).toBe(copies + 1);
+    // a body longer than its announced size (the pieces past it are not copied): copied at the parse
+    const buffer = file.slice().buffer;
+    const copy = copyWhileDownloading(buffer.byteLength - 10)!;
+    copy.piece(new Uint8Array(buffer, 0, buffer.byteLength - 10));
+    copy.piece(new Uint8Array(buffer));
+    copy.downloaded(buffer);
+    parseOff(new Uint8Array(buffer));
+    expect(plainKernelUse.copies).toBe(copies + 2);
   });
 });
