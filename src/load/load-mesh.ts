@@ -201,10 +201,12 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
       edges = r.edges;
       settle();
     };
-    // the edges' worker, started while the file downloads when it is large enough to need one
+    // the edges' worker, started while the file downloads when it is large enough to need one,
+    // unless the mesh's worker finds them itself (sizes' edgesHere): then when face lists come
     let helper: Worker | null = null;
+    let edgesHere = false;
     const expect = (bytes: number) => {
-      if (helper || bytes < HELPER_BYTES) return;
+      if (helper || bytes < HELPER_BYTES || (edgesHere && bytes !== Infinity)) return;
       try {
         helper = spawn(onEdges, edgesFailed);
       } catch {
@@ -216,7 +218,10 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
         expect(r.total);
         return onProgress?.(r.progress, r.loaded, r.total);
       }
-      if ('sizes' in r) return opts.onSizes?.(r.sizes);
+      if ('sizes' in r) {
+        edgesHere = r.edgesHere;
+        return opts.onSizes?.(r.sizes);
+      }
       if ('faces' in r) {
         expect(Infinity);
         if (helper) return helper.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));

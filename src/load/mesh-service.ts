@@ -108,7 +108,7 @@ function onPiece(): OnProgress & { downloaded(bytes: ArrayBuffer | undefined): v
       const r = reserveForFile(received, total);
       if (r || loaded >= HEAD_BYTES) prefault = r?.prefault ?? null;
       if (r) {
-        post({ sizes: r.sizes });
+        post({ sizes: r.sizes, edgesHere: edgesKernelRuns() });
         copy = copyWhileDownloading(total);
       }
     }

@@ -16,11 +16,13 @@ export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: str
  * lists (`faces`), which the page hands to a second worker (request `edgesOf`), which replies
  * with the edges. Those can come before the mesh. Whichever worker finds the edges first says
  * whether the surface is sealed (`sealed`), which is known sooner and is all a first frame needs
- * of them (to be culled).
+ * of them (to be culled). Where WebAssembly runs, the first worker finds a large triangle mesh's
+ * edges itself, after the mesh (see mesh-service.ts), and says so with the file's counts
+ * (`sizes`, `edgesHere`): no second worker is started then unless face lists come.
  */
 export type WorkerReply =
   | { progress: 'fetch' | 'parse'; loaded: number; total: number }
-  | { sizes: MeshSizes }
+  | { sizes: MeshSizes; edgesHere: boolean }
   | { faces: FaceLists }
   | { ok: true; mesh: MeshData; warnings: string[]; bytes: number; parseMs: number; prepareMs: number }
   | { sealed: boolean }
