@@ -18,7 +18,8 @@ const files = await generateAll();
 console.log('Building parseOff for Node, the app, and the three.js peer…');
 mkdirSync(GENERATED, { recursive: true });
 const quiet = { logLevel: 'warn', configFile: false };
-await build({ ...quiet, build: { outDir: new URL('lib', GENERATED).pathname, emptyOutDir: true, copyPublicDir: false, lib: { entry: `${root}src/off/parse-off.ts`, formats: ['es'], fileName: () => 'parse-off.mjs' } } });
+// (with the app's config, for its plugin: the parser's WebAssembly kernel, scripts/assemblyscript.ts)
+await build({ ...quiet, configFile: `${root}vite.config.ts`, root, build: { outDir: new URL('lib', GENERATED).pathname, emptyOutDir: true, copyPublicDir: false, lib: { entry: `${root}src/off/parse-off.ts`, formats: ['es'], fileName: () => 'parse-off.mjs' } } });
 await build({ ...quiet, configFile: `${root}vite.config.ts`, root }); // the app as it is now
 await build({ ...quiet, build: { outDir: GENERATED.pathname, emptyOutDir: false, copyPublicDir: false, lib: { entry: `${root}bench/pages/three-peer.js`, formats: ['es'], fileName: () => 'three-peer.js' } } });
 const { parseOff } = await import(new URL('lib/parse-off.mjs', GENERATED));
@@ -313,7 +314,7 @@ out(`| raw, its fetch and scan in a worker (arrays transferred) | ${f(b.firstRaw
 out(`| ours (worker parse, Phong) | ${f(b.firstOurs)} | ${b.firstOurs.ratio.toFixed(2)}x (${x(b.firstOurs, b.firstRaw).toFixed(2)}x) | ${b.firstOurs.longest.toFixed(0)} ms |`);
 out(`| three.js + split-based parse | ${f(b.firstThree)} | ${b.firstThree.ratio.toFixed(2)}x (${x(b.firstThree, b.firstRaw).toFixed(2)}x) | ${b.firstThree.longest.toFixed(0)} ms |`);
 out('');
-out(`Longest main-thread task per navigation of ours: ${b.firstOurs.each.map((t) => t.toFixed(0)).join(', ')} ms. Its first frame was culled (the edges, found by a second worker, came before its draw) in ${b.firstOurs.culled} of ${b.firstOurs.each.length} navigations. While the light is dragged on the loaded 1M mesh (5 moves, ${b.dragTasks.frameMs.toFixed(0)} ms a frame): longest task ${b.dragTasks.longest.toFixed(0)} ms.`);
+out(`Longest main-thread task per navigation of ours: ${b.firstOurs.each.map((t) => t.toFixed(0)).join(', ')} ms. Its first frame was culled (the sealed verdict, from the edge sort in its worker, came before its draw) in ${b.firstOurs.culled} of ${b.firstOurs.each.length} navigations. While the light is dragged on the loaded 1M mesh (5 moves, ${b.dragTasks.frameMs.toFixed(0)} ms a frame): longest task ${b.dragTasks.longest.toFixed(0)} ms.`);
 const bpt = b.switching.surfaceBytes / b.switching.triangles;
 out('');
 out(`GPU memory, surface: ${bpt.toFixed(2)} bytes/triangle (three.js indexed geometry: ${b.threeBytes.toFixed(1)}). JS heap after load: ${(b.heap / 1e6).toFixed(0)} MB.`);

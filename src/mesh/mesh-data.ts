@@ -197,7 +197,7 @@ export function prepareMeshInStages(off: OffMesh, keepTriangles = false): { mesh
   const packedNormals = fast ? fast.packedNormals : packAndQuantizeNormals(normals);
   // the view frames what is drawn: a vertex in no face (a file's leftover, far from its faces,
   // would make the model a dot) is left out of the bounds where there are faces
-  const { center, radius } = faceless > 0 && !split && indices.length > 0 ? bounds(positions, indices) : bounds(positions);
+  const { center, radius } = faceless > 0 && !split && indices.length > 0 ? bounds(positions, indices) : fast ? fast.bounds : bounds(positions);
   const none = new Uint32Array(0);
   const sign = fast ? fast.volumeSign : volumeSign(positions, indices);
   const mesh: MeshData = {

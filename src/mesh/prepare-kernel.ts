@@ -4,8 +4,8 @@ import { dropKernelMemory, kernelMemory } from '../mem/kernel-memory';
 import { zeroed } from '../mem/zeroed';
 
 /**
- * A large triangle mesh's normals, packed normals and volume sign computed in WebAssembly
- * (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals and volumeSign,
+ * A large triangle mesh's normals, packed normals, volume sign and bounds computed in WebAssembly
+ * (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals, volumeSign and bounds,
  * in about half their time under V8 (bench/RESULTS.md, the twenty-ninth session). The first frame
  * waits for them. Undefined where WebAssembly cannot run (see off/plain-kernel.ts), or for a
  * small mesh.
@@ -26,6 +26,11 @@ interface Exports {
   normalize(n: number, from: number, to: number): number;
   pack(n: number, out: number, from: number, to: number): void;
   volume(p: number, t: number, from: number, to: number, v: number): number;
+  resetBox(): void;
+  box(i: number): number;
+  r2(): number;
+  extend(p: number, from: number, to: number): void;
+  reach(p: number, from: number, to: number, cx: number, cy: number, cz: number): void;
 }
 
 const compiled = () => kernelModule(kernelBase64);
@@ -58,6 +63,8 @@ export interface PreparedTriangles {
   degenerate: number;
   faceless: number;
   volumeSign: number;
+  /** bounds(positions): the box's centre and the farthest vertex's distance from it, over every vertex. */
+  bounds: { center: [number, number, number]; radius: number };
 }
 
 /**
@@ -102,11 +109,21 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
     v = x.volume(p, t, i, to, v);
   }
   let faceless = 0;
+  x.resetBox();
   for (let i = 0; i < nv; i += CHUNK) {
     const to = Math.min(nv, i + CHUNK);
     faceless += x.normalize(n, i, to);
     x.pack(n, k, i, to);
+    x.extend(p, i, to);
   }
+  // bounds(positions) (mesh-data.ts), for the caller to take where every vertex is in a face
+  let box: PreparedTriangles['bounds'];
+  const lo = [x.box(0), x.box(1), x.box(2)], hi = [x.box(3), x.box(4), x.box(5)];
+  if (lo[0] <= hi[0]) {
+    const center: [number, number, number] = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
+    for (let i = 0; i < nv; i += CHUNK) x.reach(p, i, Math.min(nv, i + CHUNK), center[0], center[1], center[2]);
+    box = { center, radius: Math.sqrt(x.r2()) || 1 };
+  } else box = { center: [0, 0, 0], radius: 1 };
   const normals = zeroed(Float32Array, nv * 3);
   normals.set(new Float32Array(heap, n, nv * 3));
   const packedNormals = zeroed(Int32Array, nv);
@@ -114,5 +131,5 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   dropKernelMemory();
   if (keepTriangles) kept = { mem, at: t, count: nt, vertexCount: nv };
   prepareKernelUse.runs++;
-  return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0 };
+  return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0, bounds: box };
 }

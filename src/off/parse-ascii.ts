@@ -22,6 +22,14 @@ export interface RawMesh {
   vertexNormals?: Float32Array;
   /** 1 for a vertex with a nan/inf coordinate (left out of bounds, its faces dropped). */
   badVertex?: Uint8Array;
+  /** The box of the positions kept (not the bad ones), as stored; the binary reader leaves it to finish. */
+  box?: Box;
+}
+
+/** Lower and upper corners, each found with `<` and `>` over the values in order (as finish's loop finds them). */
+export interface Box {
+  lo: [number, number, number];
+  hi: [number, number, number];
 }
 
 export interface Counts {
@@ -146,12 +154,13 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   const kernel = plainRecords.enabled ? PlainKernel.over(s) : undefined;
   let kernelVertices = kernel !== undefined && need === 3 && dim === 3 && !layout.color;
   let misses = 0;
+  const box: Box = { lo: [Infinity, Infinity, Infinity], hi: [-Infinity, -Infinity, -Infinity] };
 
   for (let i = 0; i < nv; i++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}${nf > 0 ? `, and no faces after them (is the vertex count on line ${counts.line} right?)` : ''}`);
     // (vertex 0 sets the base, below)
     if (kernelVertices && i > 0 && plainCount === 3 && !stream && s.line !== prevLine) {
-      const r = kernel!.vertices(s, positions, i, nv - i, base);
+      const r = kernel!.vertices(s, positions, i, nv - i, base, box);
       if (r > 0) {
         misses = 0;
         prevLine = s.tokLine;
@@ -216,6 +225,12 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
       badVertex ??= new Uint8Array(nv);
       badVertex[i] = 1;
       badVertexWarning(s.tokLine, warnings);
+    } else {
+      for (let c = 0; c < 3; c++) {
+        const v = positions[i * 3 + c];
+        if (v < box.lo[c]) box.lo[c] = v;
+        if (v > box.hi[c]) box.hi[c] = v;
+      }
     }
     // the rest of the record, in data order (the reverse of the header letters)
     let k = dim;
@@ -346,6 +361,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
     faceColors: faceColors && kept < nf ? faceColors.slice(0, kept * 4) : faceColors,
     vertexNormals: normals,
     badVertex,
+    box,
   };
 }
 

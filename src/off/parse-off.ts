@@ -88,14 +88,17 @@ export function peekCounts(head: Uint8Array): { layout: VertexLayout; nv: number
 function finish(raw: RawMesh, header: string, binary: boolean, warnings: WarningSet): OffMesh {
   const positions = raw.positions;
   const nv = raw.vertexCount;
-  const min = [Infinity, Infinity, Infinity];
-  const max = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < nv; i++) {
-    if (raw.badVertex && raw.badVertex[i]) continue;
-    for (let c = 0; c < 3; c++) {
-      const v = positions[i * 3 + c];
-      if (v < min[c]) min[c] = v;
-      if (v > max[c]) max[c] = v;
+  // (the ASCII reader finds the box as it stores the positions)
+  const min = raw.box?.lo ?? [Infinity, Infinity, Infinity];
+  const max = raw.box?.hi ?? [-Infinity, -Infinity, -Infinity];
+  if (!raw.box) {
+    for (let i = 0; i < nv; i++) {
+      if (raw.badVertex && raw.badVertex[i]) continue;
+      for (let c = 0; c < 3; c++) {
+        const v = positions[i * 3 + c];
+        if (v < min[c]) min[c] = v;
+        if (v > max[c]) max[c] = v;
+      }
     }
   }
   const shift = [0, 0, 0];

@@ -1,6 +1,7 @@
 import { kernelInstance, kernelModule } from '../mem/kernel-module';
 import kernelBase64 from './wasm/plain-records.as.ts?wasm';
 import type { Scanner } from './scanner';
+import type { Box } from './parse-ascii';
 import { kernelMemory, leaveKernelMemory } from '../mem/kernel-memory';
 
 /**
@@ -34,6 +35,8 @@ const INDEX_ROOM = KERNEL_CHUNK * 4;
 interface Exports {
   vertices(p: number, n: number, line: number, lineStart: number, count: number, out: number, bx: number, by: number, bz: number): number;
   faces(p: number, n: number, line: number, lineStart: number, count: number, nv: number, indices: number, room: number, starts: number, len: number): number;
+  setBox(lx: number, ly: number, lz: number, hx: number, hy: number, hz: number): void;
+  box(i: number): number;
   stopPos(): number;
   stopLine(): number;
   stopLineStart(): number;
@@ -136,12 +139,18 @@ export class PlainKernel {
   /**
    * Reads up to `count` plain vertex lines of three numbers from the scanner's place (a record's
    * start, after skip) into `positions` from vertex `i`, less `base`, as parseAsciiBody stores
-   * them; the scanner then stands where the first record not read starts. Returns how many.
+   * them, and adds them to `box`; the scanner then stands where the first record not read
+   * starts. Returns how many.
    */
-  vertices(s: Scanner, positions: Float32Array, i: number, count: number, base: readonly number[]): number {
+  vertices(s: Scanner, positions: Float32Array, i: number, count: number, base: readonly number[], box: Box): number {
+    this.x.setBox(box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2]);
     const r = this.x.vertices(BYTES_AT + s.pos, this.n, s.line, BYTES_AT + s.lineStart, Math.min(count, KERNEL_CHUNK), this.out, base[0], base[1], base[2]);
     if (r > 0) {
       plainKernelUse.records += r;
+      for (let c = 0; c < 3; c++) {
+        box.lo[c] = this.x.box(c);
+        box.hi[c] = this.x.box(c + 3);
+      }
       positions.set(new Float32Array(this.mem.buffer, this.out, r * 3), i * 3);
       resume(s, this.x);
     }

@@ -102,3 +102,48 @@ export function volume(p: u32, t: u32, from: u32, to: u32, v: f64): f64 {
   }
   return v;
 }
+
+/** The bounds' box so far (bounds in ../mesh-data.ts): lower and upper corners. */
+let gMinX: f64 = Infinity;
+let gMinY: f64 = Infinity;
+let gMinZ: f64 = Infinity;
+let gMaxX: f64 = -Infinity;
+let gMaxY: f64 = -Infinity;
+let gMaxZ: f64 = -Infinity;
+let gR2: f64 = 0;
+
+export function resetBox(): void {
+  gMinX = gMinY = gMinZ = Infinity;
+  gMaxX = gMaxY = gMaxZ = -Infinity;
+  gR2 = 0;
+}
+export function box(i: u32): f64 {
+  return i == 0 ? gMinX : i == 1 ? gMinY : i == 2 ? gMinZ : i == 3 ? gMaxX : i == 4 ? gMaxY : gMaxZ;
+}
+export function r2(): f64 {
+  return gR2;
+}
+
+/** The box of vertices [from, to), as bounds's first loop: `<` and `>` on float32 values (a NaN changes nothing). */
+export function extend(p: u32, from: u32, to: u32): void {
+  for (let i = from; i < to; i++) {
+    const q = p + i * 12;
+    const x = <f64>load<f32>(q), y = <f64>load<f32>(q, 4), z = <f64>load<f32>(q, 8);
+    if (x < gMinX) gMinX = x;
+    if (x > gMaxX) gMaxX = x;
+    if (y < gMinY) gMinY = y;
+    if (y > gMaxY) gMaxY = y;
+    if (z < gMinZ) gMinZ = z;
+    if (z > gMaxZ) gMaxZ = z;
+  }
+}
+
+/** bounds's second loop over vertices [from, to): the largest squared distance from (cx, cy, cz). */
+export function reach(p: u32, from: u32, to: u32, cx: f64, cy: f64, cz: f64): void {
+  for (let i = from; i < to; i++) {
+    const q = p + i * 12;
+    const dx = <f64>load<f32>(q) - cx, dy = <f64>load<f32>(q, 4) - cy, dz = <f64>load<f32>(q, 8) - cz;
+    const d = dx * dx + dy * dy + dz * dz;
+    if (d > gR2) gR2 = d;
+  }
+}

@@ -19,6 +19,16 @@ let gLineStart: u32 = 0;
 /** The line of the last record read. */
 let gLastLine: u32 = 0;
 
+/** The box of the positions stored so far (their float32 values), as finish (../parse-off.ts) finds it: set by the caller before a call, read after. */
+let gLoX: f64 = 0, gLoY: f64 = 0, gLoZ: f64 = 0, gHiX: f64 = 0, gHiY: f64 = 0, gHiZ: f64 = 0;
+
+export function setBox(lx: f64, ly: f64, lz: f64, hx: f64, hy: f64, hz: f64): void {
+  gLoX = lx; gLoY = ly; gLoZ = lz; gHiX = hx; gHiY = hy; gHiZ = hz;
+}
+export function box(i: u32): f64 {
+  return i == 0 ? gLoX : i == 1 ? gLoY : i == 2 ? gLoZ : i == 3 ? gHiX : i == 4 ? gHiY : gHiZ;
+}
+
 export function stopPos(): u32 { return gPos; }
 export function stopLine(): u32 { return gLine; }
 export function stopLineStart(): u32 { return gLineStart; }
@@ -121,7 +131,7 @@ function plainLine3(p: u32, n: u32): u32 {
 /**
  * Up to `count` vertex lines of exactly three plain numbers from `p` (a record's start, after
  * skip; `line` and `lineStart` the scanner's there), each stored at `out` as float32 of the number
- * less the base (bx, by, bz), as parseAsciiBody stores it. Returns how many it read.
+ * less the base (bx, by, bz), as parseAsciiBody stores it, and added to the box. Returns how many it read.
  */
 export function vertices(p: u32, n: u32, line: u32, lineStart: u32, count: u32, out: u32, bx: f64, by: f64, bz: f64): u32 {
   gLine = line;
@@ -130,9 +140,16 @@ export function vertices(p: u32, n: u32, line: u32, lineStart: u32, count: u32, 
   while (r < count && p < n) {
     const e = plainLine3(p, n);
     if (e == 0) break;
-    store<f32>(out, <f32>(gX - bx));
-    store<f32>(out, <f32>(gY - by), 4);
-    store<f32>(out, <f32>(gZ - bz), 8);
+    const x = <f64><f32>(gX - bx), y = <f64><f32>(gY - by), z = <f64><f32>(gZ - bz);
+    store<f32>(out, <f32>x);
+    store<f32>(out, <f32>y, 4);
+    store<f32>(out, <f32>z, 8);
+    if (x < gLoX) gLoX = x;
+    if (x > gHiX) gHiX = x;
+    if (y < gLoY) gLoY = y;
+    if (y > gHiY) gHiY = y;
+    if (z < gLoZ) gLoZ = z;
+    if (z > gHiZ) gHiZ = z;
     out += 12;
     gLastLine = gLine;
     r++;
