@@ -1,5 +1,4 @@
 import { defineConfig } from 'vite';
-import { assemblyScript } from './scripts/assemblyscript.ts';
 
 // Relative asset URLs: dist/ works from any folder of a web server (e.g. /courses/tp4/).
 export default defineConfig({
@@ -7,8 +6,7 @@ export default defineConfig({
   server: { port: 5173 },
   preview: { port: 4173, strictPort: true },
   build: { target: 'es2022' },
-  plugins: [assemblyScript()],
-  worker: { format: 'es', plugins: () => [assemblyScript()] },
+  worker: { format: 'es' },
   // the dev server's dependency scan starts from the app page only (not bench/ or public/ pages)
   optimizeDeps: { entries: ['index.html'] },
 });

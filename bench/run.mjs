@@ -18,8 +18,7 @@ const files = await generateAll();
 console.log('Building parseOff for Node, the app, and the three.js peer…');
 mkdirSync(GENERATED, { recursive: true });
 const quiet = { logLevel: 'warn', configFile: false };
-// (with the app's config, for its plugin: the parser's WebAssembly kernel, scripts/assemblyscript.ts)
-await build({ ...quiet, configFile: `${root}vite.config.ts`, root, build: { outDir: new URL('lib', GENERATED).pathname, emptyOutDir: true, copyPublicDir: false, lib: { entry: `${root}src/off/parse-off.ts`, formats: ['es'], fileName: () => 'parse-off.mjs' } } });
+await build({ ...quiet, build: { outDir: new URL('lib', GENERATED).pathname, emptyOutDir: true, copyPublicDir: false, lib: { entry: `${root}src/off/parse-off.ts`, formats: ['es'], fileName: () => 'parse-off.mjs' } } });
 await build({ ...quiet, configFile: `${root}vite.config.ts`, root }); // the app as it is now
 await build({ ...quiet, build: { outDir: GENERATED.pathname, emptyOutDir: false, copyPublicDir: false, lib: { entry: `${root}bench/pages/three-peer.js`, formats: ['es'], fileName: () => 'three-peer.js' } } });
 const { parseOff } = await import(new URL('lib/parse-off.mjs', GENERATED));

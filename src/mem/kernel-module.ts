@@ -1,5 +1,5 @@
 /**
- * A kernel's WebAssembly module from its base64 bytes (see scripts/assemblyscript.ts), compiled
+ * A kernel's WebAssembly module from its base64 bytes (see scripts/build-kernels.mjs), compiled
  * once; null where WebAssembly cannot run: an engine without it, or a Content-Security-Policy
  * that forbids compiling it (one without 'wasm-unsafe-eval'). The kernels' callers then take their
  * TypeScript paths.

@@ -1,4 +1,4 @@
-import kernelBase64 from './wasm/edges.as.ts?wasm';
+import kernelBase64 from './wasm/edges.wasm';
 import { kernelInstance, kernelModule } from '../mem/kernel-module';
 import { edgeLists } from './edges';
 import { countRepeats, triangleStarts, type EdgeData } from './mesh-data';

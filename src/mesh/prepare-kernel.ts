@@ -1,5 +1,5 @@
 import { kernelInstance, kernelModule } from '../mem/kernel-module';
-import kernelBase64 from './wasm/prepare.as.ts?wasm';
+import kernelBase64 from './wasm/prepare.wasm';
 import { dropKernelMemory, kernelMemory } from '../mem/kernel-memory';
 import { zeroed } from '../mem/zeroed';
 

@@ -1,5 +1,5 @@
 import { kernelInstance, kernelModule } from '../mem/kernel-module';
-import kernelBase64 from './wasm/plain-records.as.ts?wasm';
+import kernelBase64 from './wasm/plain-records.wasm';
 import type { Scanner } from './scanner';
 import type { Box } from './parse-ascii';
 import { kernelMemory, leaveKernelMemory } from '../mem/kernel-memory';

@@ -1,4 +1,4 @@
-// AssemblyScript (compiled to WebAssembly by scripts/assemblyscript.ts, see ../edges-kernel.ts):
+// AssemblyScript, compiled to WebAssembly by scripts/build-kernels.mjs into edges.wasm.ts (see ../edges-kernel.ts):
 // edgeSets (../edges.ts) up to its sealed verdict, for a list of triangles: the same counting sort,
 // the same buckets in the same order, the same counts, the same union-find. Each pass works on a
 // range, so that the caller can call it often enough for V8's optimised code to take over.

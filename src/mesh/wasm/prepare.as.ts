@@ -1,4 +1,4 @@
-// AssemblyScript (compiled to WebAssembly by scripts/assemblyscript.ts, see ../prepare-kernel.ts):
+// AssemblyScript, compiled to WebAssembly by scripts/build-kernels.mjs into prepare.wasm.ts (see ../prepare-kernel.ts):
 // the loops of a triangle mesh's preparation that the first frame waits for, computed as
 // vertexNormals (its triangle path), normalizeAll, packAndQuantizeNormals and volumeSign compute
 // them: the same float64 arithmetic on the same float32 values, in the same order, so the same

@@ -1,4 +1,4 @@
-// AssemblyScript (compiled to WebAssembly by scripts/assemblyscript.mjs, see plain-kernel.ts): the
+// AssemblyScript, compiled to WebAssembly by scripts/build-kernels.mjs into plain-records.wasm.ts (see ../plain-kernel.ts): the
 // fast paths of ../plain-records.ts over many records at once. Each function reads records from a
 // byte address for as long as they are plain, and stops at the first one that is not, which the
 // TypeScript parser then reads as it reads every record (with its warnings and errors). What it

@@ -1,0 +1,3 @@
+export function kernelSources(): string[];
+export function kernelModuleText(source: string): Promise<string>;
+export function builtPath(source: string): string;
