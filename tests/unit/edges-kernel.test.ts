@@ -4,7 +4,7 @@ import type { OffMesh } from '../../src/off/off-mesh';
 import { facesOf, findEdges } from '../../src/mesh/mesh-data';
 import { kernelEdges } from '../../src/mesh/edges-kernel';
 import { prepareKernelUse, prepareTriangles, takeTriangles } from '../../src/mesh/prepare-kernel';
-import { lcg } from './random-off';
+import { lcg, sphereFaces } from './random-off';
 
 // The WebAssembly edges (src/mesh/wasm/edges.as.ts) must be findEdges's: the same lists in the
 // same order, the same counts and the same sealed verdict, told as early.
@@ -29,25 +29,6 @@ function expectSameAsFindEdges(off: OffMesh): boolean {
   expect(Buffer.from(got.edges.buffer).equals(Buffer.from(expected.edges.buffer))).toBe(true);
   expect(Buffer.from(got.boundaryEdges.buffer).equals(Buffer.from(expected.boundaryEdges.buffer))).toBe(true);
   return expected.sealed;
-}
-
-/** A subdivided octahedron (closed, wound outwards), its faces as lists of three. */
-function sphereFaces(levels: number): { v: number[][]; faces: number[][] } {
-  const v: number[][] = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
-  let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
-  const mid = new Map<string, number>();
-  const at = (a: number, b: number) => {
-    const key = a < b ? `${a},${b}` : `${b},${a}`;
-    let m = mid.get(key);
-    if (m === undefined) {
-      const p = v[a].map((x, i) => (x + v[b][i]) / 2);
-      const l = Math.hypot(...p);
-      mid.set(key, (m = v.push(p.map((x) => x / l)) - 1));
-    }
-    return m;
-  };
-  for (let level = 0; level < levels; level++) faces = faces.flatMap(([a, b, c]) => { const ab = at(a, b), bc = at(b, c), ca = at(c, a); return [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]; });
-  return { v, faces };
 }
 
 function off(v: number[][], faces: number[][]): OffMesh {

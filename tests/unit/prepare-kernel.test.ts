@@ -4,7 +4,7 @@ import type { OffMesh } from '../../src/off/off-mesh';
 import { plainKernelUse } from '../../src/off/plain-kernel';
 import { prepareMeshInStages } from '../../src/mesh/mesh-data';
 import { prepareKernelUse } from '../../src/mesh/prepare-kernel';
-import { lcg } from './random-off';
+import { lcg, sphereFaces } from './random-off';
 
 // The WebAssembly preparation (src/mesh/wasm/prepare.as.ts) must give what the TypeScript one
 // gives, bit for bit: each mesh is prepared with it and without it.
@@ -62,23 +62,8 @@ describe('the WebAssembly preparation gives what the TypeScript one gives', () =
 
   it('a closed surface either way round, over more triangles than one call takes', () => {
     // an octahedron's faces, split again and again, over 2^15 triangles: volume +1, then inside out -1
-    const sphere = (flip: boolean) => {
-      const v: number[][] = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
-      let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
-      const mid = new Map<string, number>();
-      const at = (a: number, b: number) => {
-        const key = a < b ? `${a},${b}` : `${b},${a}`;
-        let m = mid.get(key);
-        if (m === undefined) {
-          const p = v[a].map((x, i) => (x + v[b][i]) / 2);
-          const l = Math.hypot(...p);
-          mid.set(key, (m = v.push(p.map((x) => x / l)) - 1));
-        }
-        return m;
-      };
-      for (let level = 0; level < 6; level++) faces = faces.flatMap(([a, b, c]) => { const ab = at(a, b), bc = at(b, c), ca = at(c, a); return [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]; });
-      return parseOff(`OFF\n${v.length} ${faces.length} 0\n${v.map((p) => p.map((x) => x.toFixed(6)).join(' ')).join('\n')}\n${faces.map((f) => `3 ${(flip ? [...f].reverse() : f).join(' ')}`).join('\n')}\n`);
-    };
+    const { v, faces } = sphereFaces(6);
+    const sphere = (flip: boolean) => parseOff(`OFF\n${v.length} ${faces.length} 0\n${v.map((p) => p.map((x) => x.toFixed(6)).join(' ')).join('\n')}\n${faces.map((f) => `3 ${(flip ? [...f].reverse() : f).join(' ')}`).join('\n')}\n`);
     for (const flip of [false, true]) {
       const off = sphere(flip);
       expect(off.faceCount).toBe(32768);

@@ -1,5 +1,5 @@
-// Random OFF files for the tests that hold two ways of reading to the same output
-// (plain-records.test.ts, plain-kernel.test.ts): the same files every run.
+// Random OFF files, and a closed mesh, for the tests that hold two ways of computing the same
+// thing to the same output (the fast paths, the WebAssembly kernels): the same every run.
 
 /** A little generator of the same numbers every run. */
 export function lcg(seed: number): () => number {
@@ -83,4 +83,23 @@ export function randomFile(seed: number): string {
   }
   if (r() < 0.2) text = text.replace(/\s+$/, ''); // no break after the last face
   return text;
+}
+
+/** A subdivided octahedron (closed, wound outwards), its faces as lists of three. */
+export function sphereFaces(levels: number): { v: number[][]; faces: number[][] } {
+  const v: number[][] = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
+  let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+  const mid = new Map<string, number>();
+  const at = (a: number, b: number) => {
+    const key = a < b ? `${a},${b}` : `${b},${a}`;
+    let m = mid.get(key);
+    if (m === undefined) {
+      const p = v[a].map((x, i) => (x + v[b][i]) / 2);
+      const l = Math.hypot(...p);
+      mid.set(key, (m = v.push(p.map((x) => x / l)) - 1));
+    }
+    return m;
+  };
+  for (let level = 0; level < levels; level++) faces = faces.flatMap(([a, b, c]) => { const ab = at(a, b), bc = at(b, c), ca = at(c, a); return [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]; });
+  return { v, faces };
 }
