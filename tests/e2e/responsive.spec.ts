@@ -297,6 +297,8 @@ function torus(n: number, triangles = false): string {
 async function openWithTorus(page: Page): Promise<void> {
   const body = torus(200);
   await page.route('**/torus-200.off', (route) => route.fulfill({ body, contentType: 'application/octet-stream' }));
+  const triangles = torus(200, true);
+  await page.route('**/torus-200-triangles.off', (route) => route.fulfill({ body: triangles, contentType: 'application/octet-stream' }));
   await openApp(page, 'model=cube');
 }
 
@@ -454,8 +456,10 @@ test('the edge worker says the surface is sealed before it sends the edges: a me
  * frames were drawn in all, the time from the mesh's delivery to the first frame, and the
  * workers made.
  */
-async function loadTorus(page: Page, opts: { waitMs?: number; lateMs?: number } = {}) {
-  return page.evaluate(async ({ waitMs, lateMs }) => {
+/** Loads the torus of quads (or of `triangles`), with the replies held as holdReplies says: what came in what order, each frame's culling, the workers made. */
+async function loadTorus(page: Page, opts: { waitMs?: number; lateMs?: number; triangles?: boolean } = {}) {
+  return page.evaluate(async ({ waitMs, lateMs, triangles }) => {
+    const [file, faces] = triangles ? ['torus-200-triangles.off', 80000] : ['torus-200.off', 40000];
     const v = (window as any).shadingLab.viewer;
     const w = window as any;
     if (waitMs !== undefined) {
@@ -475,13 +479,13 @@ async function loadTorus(page: Page, opts: { waitMs?: number; lateMs?: number } 
     }, 1);
     v.addEventListener('frame', () => {
       frames++;
-      if (!v.showsMesh || v.meshData?.stats.faces !== 40000) return;
+      if (!v.showsMesh || v.meshData?.stats.faces !== faces) return;
       firstAt ||= performance.now();
       culled.push(v.renderStats.autoCulled);
       w.order.push('frame');
       w.signal('frame');
     });
-    await v.load('torus-200.off');
+    await v.load(file);
     await v.ready();
     clearInterval(poll);
     return { order: w.order, culled, frames, waited: firstAt - meshAt, made: w.workersMade, software: v.renderStats.software, stats: v.stats };
@@ -523,6 +527,18 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
   expect(r.order).toEqual(['sealed true', 'edges', 'mesh', 'frame']);
   expect(r.stats).toMatchObject({ name: 'torus-200.off', faces: 40000, triangles: 80000, edges: 80000, sealed: true, worker: true });
   // the first frame of the torus culled its faces turned away, and it is the only frame drawn
+  expect(r.culled).toEqual([1]);
+  expect(r.frames).toBe(1);
+});
+
+test('a large triangle mesh\'s edges are found by its own worker, in WebAssembly, after the mesh: no second worker, and its first frame waits for the verdict and is culled', async ({ page }) => {
+  await holdReplies(page, {});
+  await openWithTorus(page);
+  const r = await loadTorus(page, { waitMs: 5000, triangles: true });
+  // one worker (the code before sent the faces on, and the page started a second one for them)
+  expect(r.made).toBe(1);
+  expect(r.order).toEqual(['mesh', 'sealed true', 'edges', 'frame']);
+  expect(r.stats).toMatchObject({ name: 'torus-200-triangles.off', faces: 80000, triangles: 80000, edges: 120000, sealed: true, worker: true, warnings: [] });
   expect(r.culled).toEqual([1]);
   expect(r.frames).toBe(1);
 });
