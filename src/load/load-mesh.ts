@@ -205,8 +205,8 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
     // unless the mesh's worker finds them itself (sizes' edgesHere): then when face lists come
     let helper: Worker | null = null;
     let edgesHere = false;
-    const expect = (bytes: number) => {
-      if (helper || bytes < HELPER_BYTES || (edgesHere && bytes !== Infinity)) return;
+    const expect = (bytes: number, facesCame = false) => {
+      if (helper || bytes < HELPER_BYTES || (edgesHere && !facesCame)) return;
       try {
         helper = spawn(onEdges, edgesFailed);
       } catch {
@@ -223,7 +223,7 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
         return opts.onSizes?.(r.sizes);
       }
       if ('faces' in r) {
-        expect(Infinity);
+        expect(Infinity, true);
         if (helper) return helper.postMessage({ edgesOf: r.faces } satisfies WorkerRequest, faceTransferables(r.faces));
         return onEdges({ edges: findEdges(r.faces, (s) => onEdges({ sealed: s })), edgesMs: 0 });
       }

@@ -1,6 +1,6 @@
 import { kernelInstance, kernelModule } from '../mem/kernel-module';
 import kernelBase64 from './wasm/prepare.wasm';
-import { dropKernelMemory, kernelMemory } from '../mem/kernel-memory';
+import { kernelMemory } from '../mem/kernel-memory';
 import { zeroed } from '../mem/zeroed';
 
 /**
@@ -76,10 +76,7 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   kept = undefined;
   const nt = indices.length / 3;
   const nv = positions.length / 3;
-  if (!prepareKernelUse.enabled || nt < prepareKernelUse.minTriangles) {
-    dropKernelMemory();
-    return undefined;
-  }
+  if (!prepareKernelUse.enabled || nt < prepareKernelUse.minTriangles) return undefined;
   const m = compiled();
   if (!m) return undefined;
   let mem: WebAssembly.Memory;
@@ -89,10 +86,10 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   const n = t + indices.byteLength;
   const k = n + positions.byteLength;
   try {
+    // (the parse's memory, which this takes over: see kernel-memory.ts)
     mem = kernelMemory(k + nv * 4);
     x = kernelInstance<Exports>(m, mem);
   } catch {
-    dropKernelMemory();
     return undefined;
   }
   const heap = mem.buffer;
@@ -128,7 +125,6 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   normals.set(new Float32Array(heap, n, nv * 3));
   const packedNormals = zeroed(Int32Array, nv);
   packedNormals.set(new Int32Array(heap, k, nv));
-  dropKernelMemory();
   if (keepTriangles) kept = { mem, at: t, count: nt, vertexCount: nv };
   prepareKernelUse.runs++;
   return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0, bounds: box };

@@ -6,9 +6,9 @@ import { kernelMemory, leaveKernelMemory } from '../mem/kernel-memory';
 
 /**
  * The fast paths of plain-records.ts compiled to WebAssembly (wasm/plain-records.as.ts), over
- * thousands of records a call: the parse of a large plain file (a million triangles: 36.7 MB) takes
- * about a third of its time in TypeScript, where V8's JIT runs plainNumberLine and plainFaceLine
- * at about the minimal byte scanner's speed (bench/RESULTS.md, the twenty-ninth session). The
+ * thousands of records a call: a large plain file (a million triangles: 36.7 MB) is parsed in
+ * 0.52–0.61x the minimal byte scanner's time in a worker of Chromium, where plainNumberLine and
+ * plainFaceLine under V8's JIT took 0.94x (bench/RESULTS.md, the twenty-ninth session). The
  * kernel reads what those read, the same way (the same values, the same lines), and stops at the
  * first record that is not plain; parseAsciiBody then reads that one as it reads any, and goes on.
  *
@@ -100,7 +100,8 @@ function resume(s: Scanner, x: Exports): void {
 
 /**
  * The kernel over the scanner's bytes, or undefined (see above). Its memory holds a copy of the
- * bytes and room for one call's records; it is dropped with the kernel when the parse ends.
+ * bytes and room for one call's records; when the parse is done (done()), the preparation's kernel
+ * takes it over.
  */
 export class PlainKernel {
   private readonly x: Exports;
@@ -128,8 +129,7 @@ export class PlainKernel {
     const copied = copy?.of === bytes.buffer && bytes.byteOffset === 0 && copy.copied === bytes.length ? copy.mem : undefined;
     copy = undefined;
     this.mem = copied ?? kernelMemory(memoryFor(bytes.length));
-    const instance = kernelInstance<Exports>(m, this.mem);
-    this.x = instance;
+    this.x = kernelInstance<Exports>(m, this.mem);
     if (!copied) {
       new Uint8Array(this.mem.buffer, BYTES_AT, bytes.length).set(bytes);
       plainKernelUse.copies++;
