@@ -433,14 +433,17 @@ test("a library taken from another site (as from a CDN) cannot start a worker fr
   expect(r.crease.made).toBe(0);
 });
 
-test("a course page whose policy forbids workers (worker-src 'none'): the library's worker fails to start, and the page reads the large files and creases them itself, and says why", async ({ page }) => {
+test("a course page whose policy forbids workers (worker-src 'none') and WebAssembly (no 'wasm-unsafe-eval'): the library's worker fails to start, and the page reads the large files and creases them itself, with its TypeScript paths, and says why", async ({ page }) => {
   const text = latticeCubeOff(75);
-  const vertices = prepareMesh(parseOff(new TextEncoder().encode(text))).stats.vertices;
+  // (in Node, the WebAssembly kernels read and prepare it)
+  const { vertices, triangles, edges, sealed } = prepareMesh(parseOff(new TextEncoder().encode(text))).stats;
   const r = await libraryLoads(page, text, `${SITE}shading-viewer.js`, "default-src 'self'; worker-src 'none'");
+  // the page's policy refuses to compile WebAssembly, so the kernels do not run there
+  expect(await page.evaluate(() => { try { new WebAssembly.Module(new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0])); return 'compiled'; } catch (e) { return (e as Error).name; } })).not.toBe('compiled');
   const why = "the mesh worker could not start (its script was not loaded, or the page's policy refused it): the file was read on the page's thread";
   expect(r.small).toMatchObject({ made: 0, worker: false, vertices: 8, warnings: [] });
-  expect(r.url).toMatchObject({ made: 1, worker: false, vertices, warnings: [why] });
-  expect(r.buffer).toMatchObject({ made: 1, worker: false, vertices, warnings: [why] });
+  expect(r.url).toMatchObject({ made: 1, worker: false, vertices, triangles, edges, sealed, warnings: [why] });
+  expect(r.buffer).toMatchObject({ made: 1, worker: false, vertices, triangles, edges, sealed, warnings: [why] });
   expect(r.crease).toMatchObject({ made: 1, copies: 904, failure: null });
 });
 
