@@ -2,8 +2,9 @@
  * The WebAssembly memory the kernels work in (off/plain-kernel.ts, mesh/prepare-kernel.ts), passed
  * from one to the next: the parse copies a large file into one, and the preparation that follows
  * takes it over for the mesh's arrays, where a fresh one would have every page mapped and cleared
- * again by the system (about as long as the copy itself). It is dropped once the preparation has
- * read its results out of it, so a worker keeps none between loads.
+ * again by the system (about as long as the copy itself). Once the preparation has read its results
+ * out, no one keeps it, unless it keeps the triangles for the edges' kernel (takeTriangles), whose
+ * caller lets it go when the edges are found: a worker keeps none between loads.
  */
 const PAGE = 65536;
 

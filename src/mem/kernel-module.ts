@@ -26,3 +26,11 @@ export function kernelModule(base64: string): WebAssembly.Module | null {
 export function kernelInstance<T>(m: WebAssembly.Module, memory: WebAssembly.Memory): T {
   return new WebAssembly.Instance(m, { env: { memory, abort() {} } }).exports as unknown as T;
 }
+
+/** Items (triangles, vertices) a kernel call takes at most: short calls, so that V8's optimised code takes over early (it replaces a WebAssembly function's first code only between calls; see off/plain-kernel.ts). */
+export const KERNEL_CALL_ITEMS = 1 << 15;
+
+/** Calls `f(from, to)` over [0, n) in pieces of KERNEL_CALL_ITEMS. */
+export function inCalls(n: number, f: (from: number, to: number) => void): void {
+  for (let i = 0; i < n; i += KERNEL_CALL_ITEMS) f(i, Math.min(n, i + KERNEL_CALL_ITEMS));
+}

@@ -1,5 +1,5 @@
 import kernelBase64 from './wasm/edges.wasm';
-import { kernelInstance, kernelModule } from '../mem/kernel-module';
+import { inCalls, kernelInstance, kernelModule } from '../mem/kernel-module';
 import { edgeLists } from './edges';
 import { countRepeats, triangleStarts, type EdgeData } from './mesh-data';
 import type { KernelTriangles } from './prepare-kernel';
@@ -12,9 +12,6 @@ import type { KernelTriangles } from './prepare-kernel';
  * lists are then read out of the buckets as edgeSets reads them. The same EdgeData as findEdges
  * gives (tests/unit/edges-kernel.test.ts).
  */
-
-/** Vertices or triangles a call (see prepare-kernel.ts). */
-const CHUNK = 1 << 15;
 
 interface Exports {
   reset(faces: number): void;
@@ -36,11 +33,6 @@ export function edgesKernelRuns(): boolean {
   return kernelModule(kernelBase64) !== null;
 }
 
-/** Calls `f(from, to)` over [0, n) in CHUNK pieces. */
-function chunked(n: number, f: (from: number, to: number) => void): void {
-  for (let i = 0; i < n; i += CHUNK) f(i, Math.min(n, i + CHUNK));
-}
-
 /** The edges of the triangles `k` (see takeTriangles); undefined where the kernel cannot run. */
 export function kernelEdges(k: KernelTriangles, onSealed?: (sealed: boolean) => void): EdgeData | undefined {
   const m = kernelModule(kernelBase64);
@@ -60,20 +52,20 @@ export function kernelEdges(k: KernelTriangles, onSealed?: (sealed: boolean) => 
   const heap = mem.buffer;
   const startView = new Uint32Array(heap, start, nv + 1).fill(0);
   x.reset(nt);
-  chunked(nt, (a, b) => x.countSides(t, start, a, b));
-  chunked(nv, (a, b) => x.sum(start, a, b));
+  inCalls(nt, (a, b) => x.countSides(t, start, a, b));
+  inCalls(nv, (a, b) => x.sum(start, a, b));
   new Uint32Array(heap, fill, nv).set(startView.subarray(0, nv));
-  chunked(nt, (a, b) => x.fillBuckets(t, fill, other, a, b));
-  chunked(nv, (a, b) => x.dedupe(start, other, uses, firstBack, a, b));
+  inCalls(nt, (a, b) => x.fillBuckets(t, fill, other, a, b));
+  inCalls(nv, (a, b) => x.dedupe(start, other, uses, firstBack, a, b));
   const used = startView[nv];
   let nb = 0;
-  chunked(used, (a, b) => (nb += x.boundaryCount(uses, a, b)));
+  inCalls(used, (a, b) => (nb += x.boundaryCount(uses, a, b)));
   let sealed = x.sealed() !== 0 && nb === 0;
   if (sealed) {
     new Int32Array(heap, parent, nv).fill(-1);
-    chunked(nv, (a, b) => x.unite(start, other, uses, parent, a, b));
+    inCalls(nv, (a, b) => x.unite(start, other, uses, parent, a, b));
     let pieces = 0;
-    chunked(nv, (a, b) => (pieces += x.roots(parent, a, b)));
+    inCalls(nv, (a, b) => (pieces += x.roots(parent, a, b)));
     sealed = pieces === 1;
   }
   onSealed?.(sealed);

@@ -1,4 +1,4 @@
-import { kernelInstance, kernelModule } from '../mem/kernel-module';
+import { inCalls, kernelInstance, kernelModule } from '../mem/kernel-module';
 import kernelBase64 from './wasm/prepare.wasm';
 import { kernelMemory } from '../mem/kernel-memory';
 import { zeroed } from '../mem/zeroed';
@@ -13,9 +13,6 @@ import { zeroed } from '../mem/zeroed';
 
 /** Whether the preparation uses the kernel (tests turn it off), from how many triangles, and how many meshes it prepared (for tests). */
 export const prepareKernelUse = { enabled: true, minTriangles: 1 << 15, runs: 0 };
-
-/** Triangles (or vertices) a call: short calls, so that V8's optimised code takes over early (see plain-kernel.ts). */
-const CHUNK = 1 << 15;
 
 /** The kernel's own data lies below this address. */
 const ARRAYS_AT = 1 << 16;
@@ -100,25 +97,23 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   x.reset();
   let degenerate = 0;
   let v = 0;
-  for (let i = 0; i < nt; i += CHUNK) {
-    const to = Math.min(nt, i + CHUNK);
-    degenerate += x.sumNormals(p, t, n, i, to);
-    v = x.volume(p, t, i, to, v);
-  }
+  inCalls(nt, (from, to) => {
+    degenerate += x.sumNormals(p, t, n, from, to);
+    v = x.volume(p, t, from, to, v);
+  });
   let faceless = 0;
   x.resetBox();
-  for (let i = 0; i < nv; i += CHUNK) {
-    const to = Math.min(nv, i + CHUNK);
-    faceless += x.normalize(n, i, to);
-    x.pack(n, k, i, to);
-    x.extend(p, i, to);
-  }
+  inCalls(nv, (from, to) => {
+    faceless += x.normalize(n, from, to);
+    x.pack(n, k, from, to);
+    x.extend(p, from, to);
+  });
   // bounds(positions) (mesh-data.ts), for the caller to take where every vertex is in a face
   let box: PreparedTriangles['bounds'];
   const lo = [x.box(0), x.box(1), x.box(2)], hi = [x.box(3), x.box(4), x.box(5)];
   if (lo[0] <= hi[0]) {
     const center: [number, number, number] = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
-    for (let i = 0; i < nv; i += CHUNK) x.reach(p, i, Math.min(nv, i + CHUNK), center[0], center[1], center[2]);
+    inCalls(nv, (from, to) => x.reach(p, from, to, center[0], center[1], center[2]));
     box = { center, radius: Math.sqrt(x.r2()) || 1 };
   } else box = { center: [0, 0, 0], radius: 1 };
   const normals = zeroed(Float32Array, nv * 3);
