@@ -543,6 +543,42 @@ test('a large triangle mesh\'s edges are found by its own worker, in WebAssembly
   expect(r.frames).toBe(1);
 });
 
+test('when the edges\' kernel fails in the mesh\'s worker, after the mesh: the mesh shown stays, drawn at once without the verdict, with a warning and no wireframe', async ({ page }) => {
+  // the worker's code, served with a wrapper that makes the edges' kernel (the module whose exports
+  // include countSides) throw as its first call runs; the parse's and the preparation's kernels run
+  await page.route(/\/assets\/mesh-service-[^/]*\.js$/, async (route) => {
+    const res = await route.fetch();
+    const wrap = `{ const I = WebAssembly.Instance;
+      WebAssembly.Instance = function (m, imports) {
+        const i = new I(m, imports);
+        if (!WebAssembly.Module.exports(m).some((e) => e.name === 'countSides')) return i;
+        return { exports: { ...i.exports, countSides() { throw new RangeError('a test made the edges kernel fail'); } } };
+      }; }\n`;
+    await route.fulfill({ response: res, body: wrap + (await res.text()) });
+  });
+  await holdReplies(page, {});
+  await openWithTorus(page);
+  const r = await loadTorus(page, { waitMs: 5000, triangles: true });
+  expect(r.made).toBe(1);
+  // no verdict and no edges came: the failure ended the first frame's wait for them
+  expect(r.order).toEqual(['mesh', 'frame']);
+  expect(r.waited).toBeLessThan(2500);
+  expect(r.culled).toEqual([0]);
+  expect(r.frames).toBe(1);
+  expect(r.stats).toMatchObject({ name: 'torus-200-triangles.off', faces: 80000, triangles: 80000, edges: 0, worker: true });
+  expect(r.stats.warnings).toEqual(['the polygon edges could not be found (a test made the edges kernel fail): no wireframe']);
+  await expect(page.locator('.sl-message')).toBeHidden();
+  await expect(page.locator('.sl-stats')).toContainText('polygon edges could not be found');
+  // the mesh stays shown, and asking for its wireframe draws it as it is
+  const after = await page.evaluate(async () => {
+    const v = (window as any).shadingLab.viewer;
+    v.set({ wire: 'overlay' });
+    await v.ready();
+    return { shows: v.showsMesh, name: v.stats.name, frame: v.renderStats };
+  });
+  expect(after).toMatchObject({ shows: true, name: 'torus-200-triangles.off' });
+});
+
 test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
   // the second worker gets face lists it cannot read, so it fails: before the mesh comes (the mesh
   // is held until then, once armed), or after it where its failure is held back (delayFailures)
