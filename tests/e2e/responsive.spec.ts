@@ -569,14 +569,17 @@ test('when the edges\' kernel fails in the mesh\'s worker, after the mesh: the m
   expect(r.stats.warnings).toEqual(['the polygon edges could not be found (a test made the edges kernel fail): no wireframe']);
   await expect(page.locator('.sl-message')).toBeHidden();
   await expect(page.locator('.sl-stats')).toContainText('polygon edges could not be found');
-  // the mesh stays shown, and asking for its wireframe draws it as it is
+  // the mesh stays shown, and asking for its wireframe draws it again as it is, with no edges
   const after = await page.evaluate(async () => {
     const v = (window as any).shadingLab.viewer;
+    let frames = 0;
+    v.addEventListener('frame', () => frames++);
     v.set({ wire: 'overlay' });
     await v.ready();
-    return { shows: v.showsMesh, name: v.stats.name, frame: v.renderStats };
+    return { shows: v.showsMesh, name: v.stats.name, edges: v.stats.edges, frames };
   });
-  expect(after).toMatchObject({ shows: true, name: 'torus-200-triangles.off' });
+  expect(after).toMatchObject({ shows: true, name: 'torus-200-triangles.off', edges: 0 });
+  expect(after.frames).toBeGreaterThan(0);
 });
 
 test('when a large mesh\'s edges cannot be found, the mesh shown stays, with a warning and no wireframe', async ({ page }) => {
