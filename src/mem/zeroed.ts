@@ -2,9 +2,9 @@
  * Zero-filled typed arrays, taken from ones reserved (and touched) ahead of time where there are
  * some of that type and length, else fresh.
  *
- * Why: fresh memory costs about 3 ms a megabyte here the first time it is written (the system maps
- * and clears every page), and a million-triangle file's parse and preparation ask for about 30 MB:
- * a fifth of a cold parse. The worker knows those sizes from the file's counts, which come with its
+ * Why: fresh memory costs 0.4–4.5 ms a megabyte the first time it is written, on the machines
+ * measured (the system maps and clears every page; bench/RESULTS.md), and a million-triangle
+ * file's parse and preparation ask for about 30 MB: 12–135 ms. The worker knows those sizes from the file's counts, which come with its
  * first bytes, and reserves the arrays while the rest downloads (its thread is idle meanwhile); the
  * parse and the preparation then write into memory already mapped. A reserved array is zeros, as
  * a fresh one is, so what they compute does not depend on whether there was a reservation.
