@@ -3,9 +3,10 @@
  * worker: the rest of the file's bytes after the face lists copied over them, see copyFaces), and
  * fresh ones once it is full, or without a buffer.
  *
- * Why: fresh memory costs 0.4–4.5 ms a megabyte the first time it is touched, on the
- * machines measured (the system maps and clears every page; bench/RESULTS.md), and finding a million triangles' edges needs 24 MB of scratch: in
- * memory already touched it takes about two thirds of the time. Only for arrays that do not
+ * Why: fresh memory costs 0.4–4.5 ms a megabyte the first time it is touched, on the machines
+ * measured (the system maps and clears every page; bench/RESULTS.md), and finding a million
+ * triangles' edges needs 24 MB of scratch: in memory already touched it takes about two thirds of
+ * the time. Only for arrays that do not
  * outlive the job: each is a view of the spent buffer, so keeping one keeps all of it.
  */
 export class Arena {

@@ -4,10 +4,11 @@
  *
  * Why: fresh memory costs 0.4–4.5 ms a megabyte the first time it is written, on the machines
  * measured (the system maps and clears every page; bench/RESULTS.md), and a million-triangle
- * file's parse and preparation ask for about 30 MB: 12–135 ms. The worker knows those sizes from the file's counts, which come with its
- * first bytes, and reserves the arrays while the rest downloads (its thread is idle meanwhile); the
- * parse and the preparation then write into memory already mapped. A reserved array is zeros, as
- * a fresh one is, so what they compute does not depend on whether there was a reservation.
+ * file's parse and preparation ask for about 30 MB: 12–135 ms. The worker knows those sizes from
+ * the file's counts, which come with its first bytes, and reserves the arrays while the rest
+ * downloads (its thread is idle meanwhile); the parse and the preparation then write into memory
+ * already mapped. A reserved array is zeros, as a fresh one is, so what they compute does not
+ * depend on whether there was a reservation.
  */
 type Zeroable = Float32Array | Uint32Array | Int32Array | Uint8Array;
 type Kind<T extends Zeroable> = { new (n: number): T };

@@ -43,7 +43,8 @@ export function triangulate(positions: Float32Array, faceStarts: Uint32Array, fa
   if (triangles) {
     // A triangle mesh (most large files): its index list is the file's. The same array, not a
     // copy: fresh memory costs 0.4–4.5 ms a megabyte to touch on the machines measured, and the
-    // copy of a million triangles' 12 MB was a fifth of the preparation when it was measured. So the caller owns both as one.
+    // copy of a million triangles' 12 MB was a fifth of the preparation when it was measured. So
+    // the caller owns both as one.
     const s = faceStarts[0] ?? 0, n = faces * 3;
     return { indices: s === 0 && faceIndices.length === n ? faceIndices : faceIndices.slice(s, s + n) };
   }
