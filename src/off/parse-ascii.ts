@@ -26,10 +26,24 @@ export interface RawMesh {
   box?: Box;
 }
 
-/** Lower and upper corners, each found with `<` and `>` over the values in order (as finish's loop finds them). */
+/** Lower and upper corners, each found with `<` and `>` over the values in order (see addToBox). */
 export interface Box {
   lo: [number, number, number];
   hi: [number, number, number];
+}
+
+/** A box that holds nothing yet. */
+export function emptyBox(): Box {
+  return { lo: [Infinity, Infinity, Infinity], hi: [-Infinity, -Infinity, -Infinity] };
+}
+
+/** Widens `box` to position `i` of `p` (a NaN widens nothing). */
+export function addToBox(box: Box, p: Float32Array, i: number): void {
+  for (let c = 0; c < 3; c++) {
+    const v = p[i * 3 + c];
+    if (v < box.lo[c]) box.lo[c] = v;
+    if (v > box.hi[c]) box.hi[c] = v;
+  }
 }
 
 export interface Counts {
@@ -154,7 +168,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
   const kernel = plainRecords.enabled ? PlainKernel.over(s) : undefined;
   let kernelVertices = kernel !== undefined && need === 3 && dim === 3 && !layout.color;
   let misses = 0;
-  const box: Box = { lo: [Infinity, Infinity, Infinity], hi: [-Infinity, -Infinity, -Infinity] };
+  const box = emptyBox();
 
   for (let i = 0; i < nv; i++) {
     if (!s.skip()) throw new OffParseError(s.eofLine(), `unexpected end of file: expected ${nv} vertices, found ${i}${nf > 0 ? `, and no faces after them (is the vertex count on line ${counts.line} right?)` : ''}`);
@@ -225,13 +239,7 @@ export function parseAsciiBody(s: Scanner, layout: VertexLayout, counts: Counts,
       badVertex ??= new Uint8Array(nv);
       badVertex[i] = 1;
       badVertexWarning(s.tokLine, warnings);
-    } else {
-      for (let c = 0; c < 3; c++) {
-        const v = positions[i * 3 + c];
-        if (v < box.lo[c]) box.lo[c] = v;
-        if (v > box.hi[c]) box.hi[c] = v;
-      }
-    }
+    } else addToBox(box, positions, i);
     // the rest of the record, in data order (the reverse of the header letters)
     let k = dim;
     const colorCount = layout.color ? n - need : 0;

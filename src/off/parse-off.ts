@@ -3,7 +3,7 @@ import { packedKind } from './packed';
 import { type OffMesh, WarningSet } from './off-mesh';
 import { Scanner } from './scanner';
 import { readHeader, type VertexLayout } from './header';
-import { parseAsciiBody, readCount, readCounts, type RawMesh } from './parse-ascii';
+import { addToBox, emptyBox, parseAsciiBody, readCount, readCounts, type RawMesh } from './parse-ascii';
 import { parseBinaryBody } from './parse-binary';
 
 /**
@@ -89,18 +89,12 @@ function finish(raw: RawMesh, header: string, binary: boolean, warnings: Warning
   const positions = raw.positions;
   const nv = raw.vertexCount;
   // (the ASCII reader finds the box as it stores the positions)
-  const min = raw.box?.lo ?? [Infinity, Infinity, Infinity];
-  const max = raw.box?.hi ?? [-Infinity, -Infinity, -Infinity];
-  if (!raw.box) {
-    for (let i = 0; i < nv; i++) {
-      if (raw.badVertex && raw.badVertex[i]) continue;
-      for (let c = 0; c < 3; c++) {
-        const v = positions[i * 3 + c];
-        if (v < min[c]) min[c] = v;
-        if (v > max[c]) max[c] = v;
-      }
-    }
+  let box = raw.box;
+  if (!box) {
+    box = emptyBox();
+    for (let i = 0; i < nv; i++) if (!raw.badVertex?.[i]) addToBox(box, positions, i);
   }
+  const { lo: min, hi: max } = box;
   const shift = [0, 0, 0];
   if (min[0] <= max[0]) for (let c = 0; c < 3; c++) shift[c] = (min[c] + max[c]) / 2;
   const origin: [number, number, number] = [raw.base[0] + shift[0], raw.base[1] + shift[1], raw.base[2] + shift[2]];
