@@ -44,7 +44,8 @@ const TERM_PANES: [Settings['term'], [string, string]][] = [
 
 /**
  * Splits the drawing buffer into equal panes (whole pixels, so a pane is exactly a single view of
- * that size): up to 3 in a row, then 2 rows; a tall canvas stacks them instead.
+ * that size): up to 3 in a row, then 2 rows; a tall canvas stacks them instead. A last row with
+ * fewer panes than the others is centred under them (5 panes: 3 above, 2 below in the middle).
  */
 export function paneLayout(s: Settings, width: number, height: number): Pane[] {
   const list: [[string, string], Partial<Settings>][] =
@@ -62,6 +63,8 @@ export function paneLayout(s: Settings, width: number, height: number): Pane[] {
   return list.map(([[name, more], over], i) => {
     const col = i % cols;
     const row = Math.floor(i / cols);
-    return { label: name + more, name, settings: { ...s, ...over }, x: col * w, y: height - (row + 1) * h, w, h };
+    const inRow = Math.min(cols, n - row * cols);
+    const x = Math.floor(((cols - inRow) * w) / 2) + col * w;
+    return { label: name + more, name, settings: { ...s, ...over }, x, y: height - (row + 1) * h, w, h };
   });
 }

@@ -142,13 +142,15 @@ describe('layouts', () => {
     expect(parseHash('#panes=toon,blinn')).toEqual({ panes: ['toon', 'blinn'] });
     warn.mockRestore();
   });
-  it('panes are equal whole-pixel rectangles that tile the canvas from the top-left', () => {
+  it('panes are equal whole-pixel rectangles from the top-left, a short last row centred', () => {
     const s = { ...defaultSettings(), layout: 'compare' as const };
     const p = paneLayout(s, 901, 601);
     expect(p).toHaveLength(5);
     expect(p.map((q) => [q.x, q.y, q.w, q.h])).toEqual([
-      [0, 301, 300, 300], [300, 301, 300, 300], [600, 301, 300, 300], [0, 1, 300, 300], [300, 1, 300, 300],
+      [0, 301, 300, 300], [300, 301, 300, 300], [600, 301, 300, 300], [150, 1, 300, 300], [450, 1, 300, 300],
     ]);
+    // a tall canvas: 2 columns, the fifth pane alone in the middle of the last row
+    expect(paneLayout(s, 400, 900).map((q) => [q.x, q.y])).toEqual([[0, 600], [200, 600], [0, 300], [200, 300], [100, 0]]);
     expect(p[3].settings).toMatchObject({ shading: 'phong', specular: 'blinn', toon: 0, cam: s.cam, light: s.light });
     expect(p[4].settings.toon).toBe(3);
     const t = paneLayout({ ...s, layout: 'terms' }, 800, 600);
