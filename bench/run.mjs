@@ -81,6 +81,7 @@ async function pairedFrames(p, modes, rounds, autoCulling = true) {
     const frame = () => { v.render(); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4)); };
     const names = Object.keys(modes);
     const t = Object.fromEntries(names.map((k) => [k, []]));
+    const lit = Object.fromEntries(names.map((k) => [k, 0])); // rounds lit once a pixel (src/shading/pixel-lighting.ts)
     for (const k of names) { v.set(modes[k]); frame(); frame(); } // warm-up: every variant compiled and run
     for (let r = 0; r < rounds; r++) {
       for (const k of names) {
@@ -89,6 +90,7 @@ async function pairedFrames(p, modes, rounds, autoCulling = true) {
         const t0 = performance.now();
         frame();
         t[k].push(performance.now() - t0);
+        if (v.renderStats.litPerPixel > 0) lit[k]++;
       }
     }
     const culled = v.renderStats.autoCulled;
@@ -97,7 +99,7 @@ async function pairedFrames(p, modes, rounds, autoCulling = true) {
     const base = t[names[names.length - 1]];
     return Object.fromEntries(names.map((k) => {
       const s = [...t[k]].sort((x, y) => x - y);
-      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(t[k].map((x, i) => x / base[i])), culled }];
+      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(t[k].map((x, i) => x / base[i])), culled, lit: lit[k], rounds }];
     }));
   }, [modes, rounds, autoCulling]);
 }
@@ -232,7 +234,7 @@ console.log('  first frames done');
     const s0 = v.renderStats;
     for (const shading of ['gouraud', 'phong', 'gouraud', 'phong']) { v.set({ shading }); v.render(); }
     const s1 = v.renderStats;
-    return { compiles: s1.compiles - s0.compiles, uploads: s1.uploads - s0.uploads, surfaceBytes: s1.surfaceBytes, triangles: v.stats.triangles };
+    return { compiles: s1.compiles - s0.compiles, uploads: s1.uploads - s0.uploads, surfaceBytes: s1.surfaceBytes, pixelLightingBytes: s1.pixelLightingBytes, triangles: v.stats.triangles };
   });
   browserRows.switching = { ...switching, variantsBefore: before.compiles };
   // idle: no frames when nothing changes
@@ -316,7 +318,7 @@ out('');
 out(`Longest main-thread task per navigation of ours: ${b.firstOurs.each.map((t) => t.toFixed(0)).join(', ')} ms. Its first frame was culled (the sealed verdict, from the edge sort in its worker, came before its draw) in ${b.firstOurs.culled} of ${b.firstOurs.each.length} navigations. While the light is dragged on the loaded 1M mesh (5 moves, ${b.dragTasks.frameMs.toFixed(0)} ms a frame): longest task ${b.dragTasks.longest.toFixed(0)} ms.`);
 const bpt = b.switching.surfaceBytes / b.switching.triangles;
 out('');
-out(`GPU memory, surface: ${bpt.toFixed(2)} bytes/triangle (three.js indexed geometry: ${b.threeBytes.toFixed(1)}). JS heap after load: ${(b.heap / 1e6).toFixed(0)} MB.`);
+out(`GPU memory, surface: ${bpt.toFixed(2)} bytes/triangle (three.js indexed geometry: ${b.threeBytes.toFixed(1)}); besides, lighting once a pixel's target, the view's size: ${(b.switching.pixelLightingBytes / 1e6).toFixed(1)} MB. JS heap after load: ${(b.heap / 1e6).toFixed(0)} MB.`);
 out(`Switching Gouraud/Phong 4 times on the 1M mesh: ${b.switching.compiles} compiles, ${b.switching.uploads} uploads. Idle viewer for 1 s: ${b.idle} frames.`);
 out('');
 const r1m = parse.find((r) => r.name === '1M');
@@ -327,7 +329,7 @@ target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3 && pb.ratio <= 1.3, `parser ≤ 1.3x
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(3)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled; the minimal page with its scan in a worker: ${b.firstRawWorker.ratio.toFixed(2)}x)`);
-target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(3)}x (Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(3)}x (lit once a pixel in ${b.same.phong.lit} of ${b.same.phong.rounds} rounds; Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(3)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);

@@ -738,9 +738,9 @@ export class Viewer extends EventTarget {
   }
 
   /** Testing and teaching aids: compile every variant; count compiles; compile with patched files. */
-  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number; peelBytes: number; autoCulled: number; reusedBuffers: number; software: boolean } {
+  get renderStats(): { compiles: number; uploads: number; surfaceBytes: number; peelBytes: number; pixelLightingBytes: number; autoCulled: number; litPerPixel: number; reusedBuffers: number; software: boolean } {
     const r = this.renderer;
-    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0, peelBytes: r?.peelBytes ?? 0, autoCulled: r?.autoCulled ?? 0, reusedBuffers: r?.reusedBuffers ?? 0, software: r?.software ?? false };
+    return { compiles: r?.compiles ?? 0, uploads: r?.uploads ?? 0, surfaceBytes: r?.surfaceBytes ?? 0, peelBytes: r?.peelBytes ?? 0, pixelLightingBytes: r?.pixelLightingBytes ?? 0, autoCulled: r?.autoCulled ?? 0, litPerPixel: r?.litPerPixel ?? 0, reusedBuffers: r?.reusedBuffers ?? 0, software: r?.software ?? false };
   }
   compileAllVariants(): number {
     return this.renderer?.compileAll() ?? 0;

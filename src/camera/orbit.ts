@@ -41,6 +41,23 @@ function surfaceReach(s: ReachSettings): number {
   return Math.max(scale[0], scale[1], scale[2]) * (1 + (s.anim ? s.amp ?? 0 : 0));
 }
 
+/**
+ * The part of a viewport (x, y, w, h in pixels, bottom-left origin, as gl.viewport's) that the
+ * model can cover, with a pixel to spare: the model lies within surfaceReach of the origin, at which
+ * the camera looks, so on the screen it lies within that sphere's outline, a circle centred in the
+ * view whose radius on the image plane at distance 1 is tan(asin(R / distance)). The whole viewport
+ * where the eye is inside the sphere.
+ */
+export function modelScreenRect(s: ReachSettings & Pick<Settings, 'cam'>, proj: ArrayLike<number>, x: number, y: number, w: number, h: number): { x: number; y: number; w: number; h: number } {
+  const reach = surfaceReach(s) * 1.001, distance = s.cam[2];
+  if (!(distance > reach)) return { x, y, w, h };
+  const t = reach / Math.sqrt(distance * distance - reach * reach);
+  const hx = (proj[0] * t * w) / 2 + 1, hy = (proj[5] * t * h) / 2 + 1;
+  const x0 = Math.max(x, Math.floor(x + w / 2 - hx)), x1 = Math.min(x + w, Math.ceil(x + w / 2 + hx));
+  const y0 = Math.max(y, Math.floor(y + h / 2 - hy)), y1 = Math.min(y + h, Math.ceil(y + h / 2 + hy));
+  return { x: x0, y: y0, w: Math.max(0, x1 - x0), h: Math.max(0, y1 - y0) };
+}
+
 /** The farthest a point drawn is: the surface, and the tips of the normals drawn as lines and of the probe's vectors (world units). */
 function drawnReach(s: ReachSettings): number {
   return surfaceReach(s) + Math.max(s.normallines ? NORMAL_LINE_MAX : 0, s.probe ? PROBE_VECTOR_LENGTH : 0);

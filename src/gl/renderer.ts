@@ -1,21 +1,27 @@
 import type { mat3 } from 'gl-matrix';
-import { eyeRayMatrix, type FrameMatrices } from '../camera/orbit';
+import { eyeRayMatrix, modelScreenRect, type FrameMatrices } from '../camera/orbit';
 import type { MeshData, MeshSizes } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants, blendsAlpha } from '../shading/variants';
 import { autoCullSide } from '../shading/auto-cull';
 import { NORMAL_LINE_COLOR, normalLineLength } from '../shading/normal-lines';
+import { litPerPixel, pixelLightingDefines, PIXEL_LIGHTING_FROM } from '../shading/pixel-lighting';
 import { PROBE_VECTOR_COLORS, PROBE_VECTOR_LENGTH, type ProbeArrows } from '../shading/probe';
 import type { Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { FetchBuffers } from './fetch-buffers';
 import { PullBuffers, PULL_UNITS } from './pull-buffers';
 import { COMPOSITE_UNIT, PEEL_DEPTH_UNIT, PeelTargets } from './peel-targets';
+import { NORMAL_BUFFER_UNIT, NO_SURFACE, NormalTarget } from './normal-target';
 import { ProgramCache } from './program-cache';
 import type { Program } from './program';
 
 const VERT = 'surface.vert.glsl';
 const FRAG = 'surface.frag.glsl';
+/** Lighting once a pixel: its first pass's fragment stage (the normals), and its second pass. */
+const NORMAL_FRAG = 'normal-buffer.frag.glsl';
+const LIGHTING_VERT = 'composite.vert.glsl';
+const LIGHTING_FRAG = 'pixel-lighting.frag.glsl';
 
 /** Up to how many layers of a translucent surface a pixel blends (depth peeling); any farther are left out. */
 export const PEEL_LAYERS = 8;
@@ -60,6 +66,7 @@ export class Renderer {
   private boundary: FetchBuffers | null = null;
   private pull: PullBuffers | null = null;
   private peel: PeelTargets | null = null;
+  private normalTarget: NormalTarget | null = null;
   private normalLines: FetchBuffers | null = null;
   private faceNormalLines: FetchBuffers | null = null;
   private mesh: MeshData | null = null;
@@ -166,6 +173,7 @@ export class Renderer {
     this.buffers = p.buffers;
     this.disposeWire();
     this.mesh = p.mesh;
+    this.meshFrames = 0;
     return true;
   }
 
@@ -178,11 +186,16 @@ export class Renderer {
   compileAll(): number {
     const all: Defines[] = allSurfaceVariants();
     for (const d of all) this.cache.get(VERT, FRAG, d);
+    // lighting once a pixel: the first pass for each variant it draws, the second for each of theirs
+    const lit = all.filter((d) => litPerPixel(d, { triangles: 1, pixels: 0, from: 0, normalLines: false, antialiased: false }));
+    for (const d of lit) this.cache.get(VERT, NORMAL_FRAG, d);
+    const lighting = new Map(lit.map((d) => { const l = pixelLightingDefines(d); return [JSON.stringify(l), l]; }));
+    for (const l of lighting.values()) this.cache.get(LIGHTING_VERT, LIGHTING_FRAG, l);
     for (const ANIMATE of [0, 1] as const) this.cache.get('edge.vert.glsl', 'edge.frag.glsl', { ANIMATE });
     this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});
     this.cache.get('probe.vert.glsl', 'probe.frag.glsl', {});
     for (const ANIMATE of [0, 1] as const) for (const FACES of [0, 1] as const) this.cache.get(NORMALS_VERT, 'edge.frag.glsl', { ANIMATE, FACES });
-    return all.length + 8;
+    return all.length + lit.length + lighting.size + 8;
   }
 
   /**
@@ -213,7 +226,10 @@ export class Renderer {
     const programs: Program[] = [];
     for (const p of panes) {
       const colors = this.mesh ? [!!this.mesh.fileColors] : [true, false];
-      for (const c of colors) programs.push(this.cache.prepare(VERT, FRAG, surfaceDefines(p.settings, c, this.fileAlpha())));
+      if (this.litOncePerPixel(p.settings, p, p.settings.aa)) {
+        const d = surfaceDefines(p.settings, !!this.mesh?.fileColors, this.fileAlpha());
+        programs.push(this.cache.prepare(VERT, NORMAL_FRAG, d), this.cache.prepare(LIGHTING_VERT, LIGHTING_FRAG, pixelLightingDefines(d)));
+      } else for (const c of colors) programs.push(this.cache.prepare(VERT, FRAG, surfaceDefines(p.settings, c, this.fileAlpha())));
       if (this.edgeQuads(p.settings)) programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', edgeDefines(p.settings)));
       if (this.translucent(p.settings)) programs.push(this.cache.prepare('composite.vert.glsl', 'composite.frag.glsl', {}));
       if (p.probe) programs.push(this.cache.prepare('probe.vert.glsl', 'probe.frag.glsl', {}));
@@ -429,6 +445,7 @@ export class Renderer {
   drawPanes(panes: PaneView[], width: number, height: number, time = 0, dpr = 1, target: WebGLFramebuffer | null = null, aa = panes[0].settings.aa): void {
     // antialiased: drawn into a multisampled image of the same size, then resolved into the target
     const ms = aa ? this.multisampled(width, height) : null;
+    this.antialiased = !!ms;
     if (!ms) return this.drawInto(panes, width, height, time, dpr, target);
     const gl = this.gl;
     gl.bindFramebuffer(gl.FRAMEBUFFER, ms.fb);
@@ -442,6 +459,9 @@ export class Renderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, target);
   }
 
+  /** The frame being drawn is multisampled (see drawPanes). */
+  private antialiased = false;
+
   /** drawPanes into the framebuffer bound, `target`. */
   private drawInto(panes: PaneView[], width: number, height: number, time: number, dpr: number, target: WebGLFramebuffer | null): void {
     const gl = this.gl;
@@ -452,6 +472,7 @@ export class Renderer {
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     this.autoCulled = 0;
+    this.litPerPixel = 0;
     if (!this.buffers) return;
     // The scissor keeps a pane's clears and full-pane passes (see drawPeeled) to its rectangle; a
     // single opaque view needs none, and goes without, as it always did.
@@ -460,12 +481,17 @@ export class Renderer {
     for (const p of panes) {
       gl.viewport(p.x, p.y, p.w, p.h);
       gl.scissor(p.x, p.y, p.w, p.h);
+      this.pane = p;
       this.drawView(p.settings, p.matrices, eyeRayMatrix(p.matrices, p.x, p.y, p.w, p.h), p.w, p.h, time, dpr);
       if (p.probe) this.drawProbe(p.probe, p.matrices, p.w, p.h, dpr);
     }
     gl.disable(gl.SCISSOR_TEST);
     gl.bindVertexArray(null);
+    this.meshFrames++;
   }
+
+  /** Frames drawn of the mesh on the GPU (see litOncePerPixel). */
+  private meshFrames = 0;
 
   /**
    * The multisampled image an antialiased frame is drawn into (RGBA8 colour and 24-bit depth, 4
@@ -487,6 +513,14 @@ export class Renderer {
 
   /** The framebuffer drawPanes draws into, and its size. */
   private target: { fb: WebGLFramebuffer | null; width: number; height: number } = { fb: null, width: 1, height: 1 };
+
+  /** The pane being drawn (drawInto). */
+  private pane: PaneView | null = null;
+
+  /** Panes of the last frame lit once a pixel (see drawLitPerPixel). */
+  litPerPixel = 0;
+  /** From how many triangles a pixel of a pane it is lit once a pixel (see litPerPixel); settable, for tests of both ways. */
+  pixelLightingFrom = PIXEL_LIGHTING_FROM;
 
   /** Panes of the last frame drawn with the faces turned away culled for speed (see autoCull). */
   autoCulled = 0;
@@ -640,7 +674,69 @@ export class Renderer {
    */
   private drawLayers(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
     if (this.translucent(s)) this.drawPeeled(s, m, eyeRay, time, dpr);
+    else if (this.pane && this.litOncePerPixel(s, this.pane, this.antialiased)) this.drawLitPerPixel(s, m, eyeRay, time, dpr);
     else this.drawSurface(s, m, eyeRay, time, dpr);
+  }
+
+  /**
+   * Whether a view of the mesh in a pane of this size is lit once a pixel (see litPerPixel). Not
+   * in a mesh's first frame, the one its load waits for: a software GPU builds the routines of the
+   * two passes and of their target the first time it draws them: a million triangles' first frame
+   * took about 60 ms more under SwiftShader than lit per fragment, which then takes only 3–8% more
+   * than lit once a pixel. The next frame pays that once, drawn off the page's way (see prepare).
+   */
+  private litOncePerPixel(s: Settings, pane: { w: number; h: number }, antialiased: boolean): boolean {
+    const b = this.buffers;
+    if (!b || this.meshFrames === 0) return false;
+    const d = surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha());
+    return litPerPixel(d, { triangles: b.triangleCount, pixels: pane.w * pane.h, from: this.pixelLightingFrom, normalLines: s.normallines, antialiased });
+  }
+
+  /**
+   * Lighting once a pixel (src/shading/pixel-lighting.ts says when and why): the surface, with the
+   * Phong variant's vertex stage, depth-tested into a NormalTarget, where each pixel keeps its
+   * nearest normal; then one triangle lights each pixel that has a normal, with the Phong variant's
+   * formula, into the image. Both passes, and the target's clears, keep to the part of the pane the
+   * model can cover (the scissor, see modelScreenRect): a third of a 1024x768 view for a model seen
+   * whole at the default distance. The
+   * image's depth is left as cleared: a view lit this way draws nothing after its surface that
+   * tests against it (no edges, no normal lines; the probe's vectors test no depth).
+   */
+  private drawLitPerPixel(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
+    const gl = this.gl;
+    const { fb: target, width, height } = this.target;
+    const pane = this.pane!;
+    if (this.normalTarget && (this.normalTarget.width !== width || this.normalTarget.height !== height)) this.disposeNormalTarget();
+    const t = (this.normalTarget ??= new NormalTarget(gl, width, height));
+    const scissored = gl.isEnabled(gl.SCISSOR_TEST);
+    const r = modelScreenRect(s, m.proj, pane.x, pane.y, pane.w, pane.h);
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(r.x, r.y, r.w, r.h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
+    gl.clearBufferuiv(gl.COLOR, 0, [NO_SURFACE, 0, 0, 0]);
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    this.drawSurface(s, m, eyeRay, time, dpr, NORMAL_FRAG);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+    const defines = pixelLightingDefines(surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha()));
+    const p = this.cache.get(LIGHTING_VERT, LIGHTING_FRAG, defines);
+    gl.useProgram(p.program);
+    p.drawn = true;
+    setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1, dpr);
+    gl.uniform1i(p.uniform('uNormalBuffer'), NORMAL_BUFFER_UNIT);
+    gl.activeTexture(gl.TEXTURE0 + NORMAL_BUFFER_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, t.normals);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.CULL_FACE);
+    gl.bindVertexArray(this.emptyVao ??= gl.createVertexArray());
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.enable(gl.DEPTH_TEST);
+    gl.scissor(pane.x, pane.y, pane.w, pane.h);
+    if (!scissored) gl.disable(gl.SCISSOR_TEST);
+    gl.activeTexture(gl.TEXTURE0 + NORMAL_BUFFER_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, null); // (a texture bound while it is drawn into is a feedback loop)
+    gl.activeTexture(gl.TEXTURE0);
+    this.litPerPixel++;
   }
 
   private drawPeeled(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
@@ -707,10 +803,11 @@ export class Renderer {
     gl.disable(gl.BLEND);
   }
 
-  private drawSurface(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
+  /** The surface with the variant of `s`; `frag`: another fragment stage for its vertex stage (see drawLitPerPixel). */
+  private drawSurface(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number, frag = FRAG): void {
     const gl = this.gl;
     const buffers = this.buffers!;
-    const p = this.cache.get(VERT, FRAG, surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha()));
+    const p = this.cache.get(VERT, frag, surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha()));
     gl.useProgram(p.program);
     p.drawn = true;
     setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1, dpr);
@@ -766,6 +863,7 @@ export class Renderer {
     const image = colorDepthTarget(gl, width, height);
     const peel = this.peel;
     const ms = this.ms;
+    const normals = this.normalTarget;
     // antialiased, except where the multisampled image would take more than 256 MB (4 samples of
     // 8 bytes: 4x a 1024x768 canvas would take 384 MB), which is drawn without
     const aa = panes[0].settings.aa && width * height * 4 * 8 <= 1 << 28;
@@ -779,7 +877,13 @@ export class Renderer {
       // at 4096x3072) go with it; the next translucent frame on screen makes its own again
       if (this.peel !== peel) this.disposePeel();
       if (this.ms !== ms) this.disposeMultisampled(); // (likewise)
+      if (this.normalTarget !== normals) this.disposeNormalTarget(); // (likewise)
     }
+  }
+
+  /** GPU bytes held by lighting once a pixel's target (a 32-bit normal and a 24-bit depth a pixel). */
+  get pixelLightingBytes(): number {
+    return this.normalTarget?.bytes ?? 0;
   }
 
   /** GPU bytes held by depth peeling's textures (two 32-bit depths and two RGBA8 colours a pixel). */
@@ -809,7 +913,7 @@ export class Renderer {
   /** After webglcontextrestored: every GPU object is rebuilt from the kept mesh data and sources. */
   restore(): void {
     this.cache = new ProgramCache(this.gl, this.sources);
-    this.back = this.ms = this.peel = this.emptyVao = null; // their objects and the fences went with the old context
+    this.back = this.ms = this.peel = this.normalTarget = this.emptyVao = null; // their objects and the fences went with the old context
     for (const f of FENCES) this[f] = null;
     const mesh = this.pending?.mesh ?? this.mesh;
     this.buffers = this.pending = null;
@@ -823,6 +927,11 @@ export class Renderer {
   private disposePeel(): void {
     this.peel?.dispose();
     this.peel = null;
+  }
+
+  private disposeNormalTarget(): void {
+    this.normalTarget?.dispose();
+    this.normalTarget = null;
   }
 
   private disposeWire(): void {
@@ -843,6 +952,7 @@ export class Renderer {
     this.disposeBack();
     this.disposeMultisampled();
     this.disposePeel();
+    this.disposeNormalTarget();
     if (this.emptyVao) this.gl.deleteVertexArray(this.emptyVao);
     this.emptyVao = null;
     for (const f of FENCES) this.cancelSync(f);
