@@ -697,10 +697,10 @@ export class Renderer {
    * Phong variant's vertex stage, depth-tested into a NormalTarget, where each pixel keeps its
    * nearest normal; then one triangle lights each pixel that has a normal, with the Phong variant's
    * formula, into the image. Both passes, and the target's clears, keep to the part of the pane the
-   * model can cover (the scissor, see modelScreenRect): a third of a 1024x768 view for a model seen
-   * whole at the default distance. The
-   * image's depth is left as cleared: a view lit this way draws nothing after its surface that
-   * tests against it (no edges, no normal lines; the probe's vectors test no depth).
+   * model can cover (the scissor, see modelScreenRect): 55% of a 1024x768 view for a model seen
+   * whole at the default distance. The image's depth is left as cleared: a view lit this way draws
+   * nothing after its surface that tests against it (no edges, no normal lines; the probe's vectors
+   * test no depth).
    */
   private drawLitPerPixel(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number): void {
     const gl = this.gl;
