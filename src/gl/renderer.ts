@@ -7,7 +7,7 @@ import { autoCullSide } from '../shading/auto-cull';
 import { NORMAL_LINE_COLOR, normalLineLength } from '../shading/normal-lines';
 import { litPerPixel, pixelLightingDefines, PIXEL_LIGHTING_FROM } from '../shading/pixel-lighting';
 import { PROBE_VECTOR_COLORS, PROBE_VECTOR_LENGTH, type ProbeArrows } from '../shading/probe';
-import type { Defines } from '../shading/assemble';
+import { variantKey, type Defines } from '../shading/assemble';
 import { MeshBuffers, ReservedBuffers } from './mesh-buffers';
 import { FetchBuffers } from './fetch-buffers';
 import { PullBuffers, PULL_UNITS } from './pull-buffers';
@@ -189,7 +189,7 @@ export class Renderer {
     // lighting once a pixel: the first pass for each variant it draws, the second for each of theirs
     const lit = all.filter((d) => litPerPixel(d, { triangles: 1, pixels: 0, from: 0, normalLines: false, antialiased: false }));
     for (const d of lit) this.cache.get(VERT, NORMAL_FRAG, d);
-    const lighting = new Map(lit.map((d) => { const l = pixelLightingDefines(d); return [JSON.stringify(l), l]; }));
+    const lighting = new Map(lit.map((d) => { const l = pixelLightingDefines(d); return [variantKey(l), l]; }));
     for (const l of lighting.values()) this.cache.get(LIGHTING_VERT, LIGHTING_FRAG, l);
     for (const ANIMATE of [0, 1] as const) this.cache.get('edge.vert.glsl', 'edge.frag.glsl', { ANIMATE });
     this.cache.get('composite.vert.glsl', 'composite.frag.glsl', {});

@@ -4,12 +4,7 @@ import { defaultSettings, type Settings } from '../../src/settings';
 import { frameMatrices, modelScreenRect } from '../../src/camera/orbit';
 import { surfaceDefines } from '../../src/shading/variants';
 import { litPerPixel, pixelLightingDefines } from '../../src/shading/pixel-lighting';
-
-/** A repeatable pseudo-random sequence in [0, 1). */
-function rng(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
-}
+import { lcg } from './random-off';
 
 describe('the part of a view the model can cover (modelScreenRect)', () => {
   // the model in its unit sphere, scaled, pushed out by the wave: the points it can reach
@@ -17,7 +12,7 @@ describe('the part of a view the model can cover (modelScreenRect)', () => {
   const unit = { center: [0, 0, 0], radius: 1 };
 
   it('holds every point of the model\'s sphere seen in the view, and no more than a few pixels around its outline', () => {
-    const rand = rng(7);
+    const rand = lcg(7);
     for (let k = 0; k < 200; k++) {
       const s: Settings = {
         ...defaultSettings(),
