@@ -10,7 +10,11 @@ import type { Defines } from './assemble';
  * shaders/lib/octahedral.glsl).
  */
 
-/** From how many triangles a pixel of the view it pays (a 1024x768 view: 393,216 triangles). */
+/**
+ * From how many triangles a pixel of the view a view is lit that way (a 1024x768 view: 393,216
+ * triangles). Under SwiftShader it pays from somewhere between 0.13 and 0.32 (bench/RESULTS.md,
+ * "Lighting once a pixel"): this leaves a margin.
+ */
 export const PIXEL_LIGHTING_FROM = 0.5;
 
 /**
