@@ -3,7 +3,10 @@ import { MAKE_UNIT } from './data-texture';
 /** The texture unit lighting once a pixel reads the normals from (see NormalTarget). */
 export const NORMAL_BUFFER_UNIT = 8;
 
-/** What the normals' texels are cleared to: no pair of 16-bit signed normalised numbers packs to it. */
+/**
+ * What the normals' texels are cleared to: no pair of 16-bit signed normalised numbers packs to it
+ * (shaders/pixel-lighting.frag.glsl tests for the same value).
+ */
 export const NO_SURFACE = 0x80008000;
 
 /**

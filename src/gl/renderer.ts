@@ -227,7 +227,7 @@ export class Renderer {
     for (const p of panes) {
       const colors = this.mesh ? [!!this.mesh.fileColors] : [true, false];
       if (this.litOncePerPixel(p.settings, p, p.settings.aa)) {
-        const d = surfaceDefines(p.settings, !!this.mesh?.fileColors, this.fileAlpha());
+        const d = this.surfaceDefinesOf(p.settings);
         programs.push(this.cache.prepare(VERT, NORMAL_FRAG, d), this.cache.prepare(LIGHTING_VERT, LIGHTING_FRAG, pixelLightingDefines(d)));
       } else for (const c of colors) programs.push(this.cache.prepare(VERT, FRAG, surfaceDefines(p.settings, c, this.fileAlpha())));
       if (this.edgeQuads(p.settings)) programs.push(this.cache.prepare('edge.vert.glsl', 'edge.frag.glsl', edgeDefines(p.settings)));
@@ -477,6 +477,7 @@ export class Renderer {
     // The scissor keeps a pane's clears and full-pane passes (see drawPeeled) to its rectangle; a
     // single opaque view needs none, and goes without, as it always did.
     const scissor = panes.length > 1 || panes.some((p) => this.translucent(p.settings));
+    this.paneScissor = scissor;
     if (scissor) gl.enable(gl.SCISSOR_TEST);
     for (const p of panes) {
       gl.viewport(p.x, p.y, p.w, p.h);
@@ -514,8 +515,9 @@ export class Renderer {
   /** The framebuffer drawPanes draws into, and its size. */
   private target: { fb: WebGLFramebuffer | null; width: number; height: number } = { fb: null, width: 1, height: 1 };
 
-  /** The pane being drawn (drawInto). */
+  /** The pane being drawn (drawInto), and whether the frame keeps each pane's draws to it by the scissor. */
   private pane: PaneView | null = null;
+  private paneScissor = false;
 
   /** Panes of the last frame lit once a pixel (see drawLitPerPixel). */
   litPerPixel = 0;
@@ -625,6 +627,11 @@ export class Renderer {
   /** Bound for draws that fetch everything from gl_VertexID and uniforms. */
   private emptyVao: WebGLVertexArrayObject | null = null;
 
+  /** The surface variant of `s` for the mesh shown (its colours, and whether any is translucent). */
+  private surfaceDefinesOf(s: Settings): Defines {
+    return surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha());
+  }
+
   /** Whether the mesh's colours have an alpha below 1. */
   private fileAlpha(): boolean {
     return (this.mesh?.stats.minAlpha ?? 1) < 1;
@@ -688,7 +695,7 @@ export class Renderer {
   private litOncePerPixel(s: Settings, pane: { w: number; h: number }, antialiased: boolean): boolean {
     const b = this.buffers;
     if (!b || this.meshFrames === 0) return false;
-    const d = surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha());
+    const d = this.surfaceDefinesOf(s);
     return litPerPixel(d, { triangles: b.triangleCount, pixels: pane.w * pane.h, from: this.pixelLightingFrom, normalLines: s.normallines, antialiased });
   }
 
@@ -708,7 +715,6 @@ export class Renderer {
     const pane = this.pane!;
     if (this.normalTarget && (this.normalTarget.width !== width || this.normalTarget.height !== height)) this.disposeNormalTarget();
     const t = (this.normalTarget ??= new NormalTarget(gl, width, height));
-    const scissored = gl.isEnabled(gl.SCISSOR_TEST);
     const r = modelScreenRect(s, m.proj, pane.x, pane.y, pane.w, pane.h);
     gl.enable(gl.SCISSOR_TEST);
     gl.scissor(r.x, r.y, r.w, r.h);
@@ -717,7 +723,7 @@ export class Renderer {
     gl.clear(gl.DEPTH_BUFFER_BIT);
     this.drawSurface(s, m, eyeRay, time, dpr, NORMAL_FRAG);
     gl.bindFramebuffer(gl.FRAMEBUFFER, target);
-    const defines = pixelLightingDefines(surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha()));
+    const defines = pixelLightingDefines(this.surfaceDefinesOf(s));
     const p = this.cache.get(LIGHTING_VERT, LIGHTING_FRAG, defines);
     gl.useProgram(p.program);
     p.drawn = true;
@@ -732,7 +738,7 @@ export class Renderer {
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.enable(gl.DEPTH_TEST);
     gl.scissor(pane.x, pane.y, pane.w, pane.h);
-    if (!scissored) gl.disable(gl.SCISSOR_TEST);
+    if (!this.paneScissor) gl.disable(gl.SCISSOR_TEST);
     gl.activeTexture(gl.TEXTURE0 + NORMAL_BUFFER_UNIT);
     gl.bindTexture(gl.TEXTURE_2D, null); // (a texture bound while it is drawn into is a feedback loop)
     gl.activeTexture(gl.TEXTURE0);
@@ -807,7 +813,7 @@ export class Renderer {
   private drawSurface(s: Settings, m: FrameMatrices, eyeRay: mat3, time: number, dpr: number, frag = FRAG): void {
     const gl = this.gl;
     const buffers = this.buffers!;
-    const p = this.cache.get(VERT, frag, surfaceDefines(s, !!this.mesh?.fileColors, this.fileAlpha()));
+    const p = this.cache.get(VERT, frag, this.surfaceDefinesOf(s));
     gl.useProgram(p.program);
     p.drawn = true;
     setUniforms(gl, p, s, m, eyeRay, time, this.mesh?.radius ?? 1, dpr);
