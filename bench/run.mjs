@@ -99,7 +99,7 @@ async function pairedFrames(p, modes, rounds, autoCulling = true) {
     const base = t[names[names.length - 1]];
     return Object.fromEntries(names.map((k) => {
       const s = [...t[k]].sort((x, y) => x - y);
-      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(t[k].map((x, i) => x / base[i])), culled, lit: lit[k], rounds }];
+      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(t[k].map((x, i) => x / base[i])), ratios: t[k].map((x, i) => x / base[i]).sort((x, y) => x - y), culled, lit: lit[k], rounds }];
     }));
   }, [modes, rounds, autoCulling]);
 }
@@ -148,7 +148,7 @@ for (let i = 0; i < (quick ? 2 : 9); i++) for (const [k, url] of Object.entries(
 for (const [k, runs] of Object.entries(firstRuns)) {
   const t = runs.map((r) => r.ms).sort((a, b) => a - b);
   const ratios = runs.map((r, i) => r.ms / firstRuns.firstRaw[i].ms).sort((a, b) => a - b);
-  browserRows[k] = { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], ratio: ratios[ratios.length >> 1], longest: Math.max(...runs.map((r) => r.longest)), each: runs.map((r) => r.longest), culled: runs.filter((r) => r.culled).length };
+  browserRows[k] = { median: t[t.length >> 1], min: t[0], max: t[t.length - 1], ratio: ratios[ratios.length >> 1], ratios, longest: Math.max(...runs.map((r) => r.longest)), each: runs.map((r) => r.longest), culled: runs.filter((r) => r.culled).length };
 }
 console.log('  first frames done');
 
@@ -308,12 +308,16 @@ out(`| three.js MeshPhongMaterial | ${f(b.threePhong)} | ${x(b.threePhong, b.raw
 out(`| ours, compare layout, 4 panes of the 100k mesh, light moved every frame | ${f(b.grid)} | ${(1000 / b.grid.median).toFixed(1)} frames/s |`);
 out(`| three.js wireframe: true | ${f(b.threeWire)} | ${x(b.threeWire, b.raw).toFixed(2)}x (${x(b.threeWire, b.threePhong).toFixed(2)}x its solid frame) |`);
 out('');
+out(`Phong's per-round ratios to unlit, sorted (the spread the median is taken from): ${b.same.phong.ratios.map((r) => r.toFixed(2)).join(', ')}; the overlay's to the solid frame: ${b.overlayPair.overlay.ratios.map((r) => r.toFixed(2)).join(', ')}.`);
+out('');
 out('| first frame after navigation, 1M OFF | time | vs raw page: median of per-round ratios (ratio of medians) | longest main-thread task |');
 out('|---|---|---|---|');
 out(`| raw: fetch + minimal scanner + upload + constant-colour draw | ${f(b.firstRaw)} | 1.00x | ${b.firstRaw.longest.toFixed(0)} ms |`);
 out(`| raw, its fetch and scan in a worker (arrays transferred) | ${f(b.firstRawWorker)} | ${b.firstRawWorker.ratio.toFixed(2)}x (${x(b.firstRawWorker, b.firstRaw).toFixed(2)}x) | ${b.firstRawWorker.longest.toFixed(0)} ms |`);
 out(`| ours (worker parse, Phong) | ${f(b.firstOurs)} | ${b.firstOurs.ratio.toFixed(2)}x (${x(b.firstOurs, b.firstRaw).toFixed(2)}x) | ${b.firstOurs.longest.toFixed(0)} ms |`);
 out(`| three.js + split-based parse | ${f(b.firstThree)} | ${b.firstThree.ratio.toFixed(2)}x (${x(b.firstThree, b.firstRaw).toFixed(2)}x) | ${b.firstThree.longest.toFixed(0)} ms |`);
+out('');
+out(`Per-round ratios to the minimal page, sorted (the spread the median is taken from): ours ${b.firstOurs.ratios.map((r) => r.toFixed(2)).join(', ')}; the minimal page with its scan in a worker ${b.firstRawWorker.ratios.map((r) => r.toFixed(2)).join(', ')}.`);
 out('');
 out(`Longest main-thread task per navigation of ours: ${b.firstOurs.each.map((t) => t.toFixed(0)).join(', ')} ms. Its first frame was culled (the sealed verdict, from the edge sort in its worker, came before its draw) in ${b.firstOurs.culled} of ${b.firstOurs.each.length} navigations. While the light is dragged on the loaded 1M mesh (5 moves, ${b.dragTasks.frameMs.toFixed(0)} ms a frame): longest task ${b.dragTasks.longest.toFixed(0)} ms.`);
 const bpt = b.switching.surfaceBytes / b.switching.triangles;
