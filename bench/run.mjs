@@ -41,6 +41,10 @@ const browser = await chromium.launch({
     NO_OMNIBOX_WEBUI],
 });
 const ROUNDS = quick ? 3 : 5;
+// Interleaved rounds of the targets' frame ratios (Phong against unlit, the overlay against the solid
+// frame, and the raw page's least Phong beside them): a round's ratio ranged over 0.8–1.5 on this
+// machine, and with 10 rounds their median moved by ±0.05 between runs of the same code.
+const PAIRED_ROUNDS = 24;
 
 async function page(url) {
   const p = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
@@ -142,9 +146,11 @@ const firstUrls = {
   firstThree: `${base}bench/pages/three.html#model=/bench/generated/ico-1m.off`,
 };
 const firstRuns = Object.fromEntries(Object.keys(firstUrls).map((k) => [k, []]));
-// 9 navigations each: the time of one varies by a fifth or more on this machine; the ratio is the
-// median of the per-round ratios (each round opens the three pages one after the other)
-for (let i = 0; i < (quick ? 2 : 9); i++) for (const [k, url] of Object.entries(firstUrls)) firstRuns[k].push(await firstFrame(url)); // interleaved
+// 21 navigations each: the time of one varies by a fifth or more on this machine; the ratio is the
+// median of the per-round ratios (each round opens the pages one after the other). With 9, the
+// median of the same code's ratios moved by ±0.06 from run to run (bench/RESULTS.md, thirty-second
+// session): as much as the target's margin, so more rounds, for a median that moves less.
+for (let i = 0; i < (quick ? 2 : 21); i++) for (const [k, url] of Object.entries(firstUrls)) firstRuns[k].push(await firstFrame(url)); // interleaved
 for (const [k, runs] of Object.entries(firstRuns)) {
   const t = runs.map((r) => r.ms).sort((a, b) => a - b);
   const ratios = runs.map((r, i) => r.ms / firstRuns.firstRaw[i].ms).sort((a, b) => a - b);
@@ -191,7 +197,7 @@ console.log('  first frames done');
     const med = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
     const row = (a) => { const s = [...a].sort((x, y) => x - y); return { median: med(s), min: s[0], max: s[s.length - 1] }; };
     return { lit: { ...row(t.lit), ratio: med(t.lit.map((x, i) => x / t.constant[i])) }, constant: row(t.constant) };
-  }, quick ? 6 : 10);
+  }, quick ? 6 : PAIRED_ROUNDS);
   await raw.close();
 
   const ours = await page(`${base}dist/index.html?embed#model=${model(files.ico1m)}`);
@@ -213,9 +219,9 @@ console.log('  first frames done');
   // draws the albedo (white) and reads nothing but the positions. Gouraud beside them: one vec3
   // varying and no per-pixel work, the least any interpolated shading can pass between the stages
   const sameModes = { phong: { shading: 'phong' }, gouraud: { shading: 'gouraud' }, unlit: { shading: 'unlit' } };
-  browserRows.same = await pairedFrames(ours, sameModes, quick ? 6 : 10);
+  browserRows.same = await pairedFrames(ours, sameModes, quick ? 6 : PAIRED_ROUNDS);
   // the same with the automatic culling of a sealed mesh off (the icosphere is one): every face drawn
-  browserRows.sameAll = await pairedFrames(ours, sameModes, quick ? 6 : 10, false);
+  browserRows.sameAll = await pairedFrames(ours, sameModes, quick ? 6 : PAIRED_ROUNDS, false);
   await ours.evaluate(() => window.shadingLab.viewer.set({ shading: 'phong' }));
   browserRows.phong = await frames(ours, frameExpr);
   const before = await ours.evaluate(() => window.shadingLab.viewer.renderStats);
@@ -227,7 +233,7 @@ console.log('  first frames done');
   browserRows.phong2 = await frames(ours, frameExpr); // the solid frame again, right beside the overlay
   // the target's ratio: overlay and solid frames in interleaved rounds, like Phong and unlit (the
   // blocks above run one after the other, and a slow spell can fall on one of them)
-  browserRows.overlayPair = await pairedFrames(ours, { overlay: { shading: 'phong', wire: 'overlay' }, solid: { shading: 'phong', wire: 'off' } }, quick ? 6 : 10);
+  browserRows.overlayPair = await pairedFrames(ours, { overlay: { shading: 'phong', wire: 'overlay' }, solid: { shading: 'phong', wire: 'off' } }, quick ? 6 : PAIRED_ROUNDS);
   // switching between used modes: nothing compiled, nothing uploaded
   const switching = await ours.evaluate(() => {
     const v = window.shadingLab.viewer;
