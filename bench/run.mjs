@@ -103,7 +103,8 @@ async function pairedFrames(p, modes, rounds, autoCulling = true) {
     const base = t[names[names.length - 1]];
     return Object.fromEntries(names.map((k) => {
       const s = [...t[k]].sort((x, y) => x - y);
-      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(t[k].map((x, i) => x / base[i])), ratios: t[k].map((x, i) => x / base[i]).sort((x, y) => x - y), culled, lit: lit[k], rounds }];
+      const ratios = t[k].map((x, i) => x / base[i]).sort((x, y) => x - y); // round by round
+      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(ratios), ratios, culled, lit: lit[k], rounds }];
     }));
   }, [modes, rounds, autoCulling]);
 }
