@@ -6,8 +6,8 @@
  * Why: fresh memory costs 0.4–4.5 ms a megabyte the first time it is touched, on the machines
  * measured (the system maps and clears every page; bench/RESULTS.md), and finding a million
  * triangles' edges needs 24 MB of scratch: in memory already touched it takes about two thirds of
- * the time. Only for arrays that do not
- * outlive the job: each is a view of the spent buffer, so keeping one keeps all of it.
+ * the time. Only for arrays that do not outlive the job: each is a view of the spent buffer, so
+ * keeping one keeps all of it.
  */
 export class Arena {
   private at: number;
