@@ -45,6 +45,13 @@ const ROUNDS = quick ? 3 : 5;
 // frame, and the raw page's least Phong beside them): a round's ratio ranged over 0.8–1.5 on this
 // machine, and with 10 rounds their median moved by ±0.05 between runs of the same code.
 const PAIRED_ROUNDS = 24;
+// Phong against unlit, the two alone: with 24 rounds beside Gouraud, their median moved over
+// 1.09–1.17 in six runs of the same code (thirty-second session), as much as a median of 24 such
+// ratios moves by chance (a standard deviation of about 0.03, bootstrapped from one run's rounds).
+// Three times the rounds take that to about 0.02, for about a minute (bench/RESULTS.md, thirty-third
+// session); the figures beside the target (Gouraud, every face drawn) get fewer.
+const PHONG_ROUNDS = 72;
+const SIDE_ROUNDS = 12;
 
 async function page(url) {
   const p = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
@@ -219,10 +226,11 @@ console.log('  first frames done');
   // Phong against a constant colour in the same page, same buffers: shading=unlit without colours
   // draws the albedo (white) and reads nothing but the positions. Gouraud beside them: one vec3
   // varying and no per-pixel work, the least any interpolated shading can pass between the stages
+  browserRows.same = await pairedFrames(ours, { phong: { shading: 'phong' }, unlit: { shading: 'unlit' } }, quick ? 6 : PHONG_ROUNDS);
+  browserRows.gouraudPair = await pairedFrames(ours, { gouraud: { shading: 'gouraud' }, unlit: { shading: 'unlit' } }, quick ? 6 : SIDE_ROUNDS);
+  // the three with the automatic culling of a sealed mesh off (the icosphere is one): every face drawn
   const sameModes = { phong: { shading: 'phong' }, gouraud: { shading: 'gouraud' }, unlit: { shading: 'unlit' } };
-  browserRows.same = await pairedFrames(ours, sameModes, quick ? 6 : PAIRED_ROUNDS);
-  // the same with the automatic culling of a sealed mesh off (the icosphere is one): every face drawn
-  browserRows.sameAll = await pairedFrames(ours, sameModes, quick ? 6 : PAIRED_ROUNDS, false);
+  browserRows.sameAll = await pairedFrames(ours, sameModes, quick ? 6 : SIDE_ROUNDS, false);
   await ours.evaluate(() => window.shadingLab.viewer.set({ shading: 'phong' }));
   browserRows.phong = await frames(ours, frameExpr);
   const before = await ours.evaluate(() => window.shadingLab.viewer.renderStats);
@@ -303,7 +311,7 @@ out(`| raw WebGL2, constant colour, faces turned away culled, interleaved with t
 out(`| raw WebGL2, the least forward Phong (packed normals, culled) | ${f(b.rawLit.lit)} | ${x(b.rawLit.lit, b.raw).toFixed(2)}x (${b.rawLit.lit.ratio.toFixed(2)}x the culled constant colour, median of per-round ratios) |`);
 out(`| ours, unlit (constant colour), same page as Phong, rounds interleaved | ${f(b.same.unlit)} | ${x(b.same.unlit, b.raw).toFixed(2)}x |`);
 out(`| ours, Phong, interleaved with unlit | ${f(b.same.phong)} | ${x(b.same.phong, b.raw).toFixed(2)}x (${b.same.phong.ratio.toFixed(2)}x unlit, median of per-round ratios) |`);
-out(`| ours, Gouraud (one vec3 varying), interleaved with unlit | ${f(b.same.gouraud)} | ${x(b.same.gouraud, b.raw).toFixed(2)}x (${b.same.gouraud.ratio.toFixed(2)}x unlit) |`);
+out(`| ours, Gouraud (one vec3 varying), interleaved with unlit (rounds of its own) | ${f(b.gouraudPair.gouraud)} | ${x(b.gouraudPair.gouraud, b.raw).toFixed(2)}x (${b.gouraudPair.gouraud.ratio.toFixed(2)}x unlit) |`);
 out(`| the same three, automatic culling off (every face drawn, as the raw page does): unlit | ${f(b.sameAll.unlit)} | ${x(b.sameAll.unlit, b.raw).toFixed(2)}x |`);
 out(`| … Phong | ${f(b.sameAll.phong)} | ${x(b.sameAll.phong, b.raw).toFixed(2)}x (${b.sameAll.phong.ratio.toFixed(2)}x unlit) |`);
 out(`| … Gouraud | ${f(b.sameAll.gouraud)} | ${x(b.sameAll.gouraud, b.raw).toFixed(2)}x (${b.sameAll.gouraud.ratio.toFixed(2)}x unlit) |`);
@@ -340,7 +348,7 @@ target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3 && pb.ratio <= 1.3, `parser ≤ 1.3x
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(3)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled; the minimal page with its scan in a worker: ${b.firstRawWorker.ratio.toFixed(2)}x)`);
-target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(3)}x (lit once a pixel in ${b.same.phong.lit} of ${b.same.phong.rounds} rounds; Gouraud, one varying: ${b.same.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(3)}x (lit once a pixel in ${b.same.phong.lit} of ${b.same.phong.rounds} rounds; Gouraud, one varying: ${b.gouraudPair.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(3)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);
