@@ -224,8 +224,9 @@ console.log('  first frames done');
     return { longest: Math.max(0, ...window.longTasks), frameMs: (performance.now() - t0) / 5 };
   });
   // Phong against a constant colour in the same page, same buffers: shading=unlit without colours
-  // draws the albedo (white) and reads nothing but the positions. Gouraud beside them: one vec3
-  // varying and no per-pixel work, the least any interpolated shading can pass between the stages
+  // draws the albedo (white) and reads nothing but the positions. Gouraud in rounds of its own
+  // against unlit: one vec3 varying and no per-pixel work, the least any interpolated shading can
+  // pass between the stages
   browserRows.same = await pairedFrames(ours, { phong: { shading: 'phong' }, unlit: { shading: 'unlit' } }, quick ? 6 : PHONG_ROUNDS);
   browserRows.gouraudPair = await pairedFrames(ours, { gouraud: { shading: 'gouraud' }, unlit: { shading: 'unlit' } }, quick ? 6 : SIDE_ROUNDS);
   // the three with the automatic culling of a sealed mesh off (the icosphere is one): every face drawn
