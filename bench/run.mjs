@@ -41,9 +41,9 @@ const browser = await chromium.launch({
     NO_OMNIBOX_WEBUI],
 });
 const ROUNDS = quick ? 3 : 5;
-// Interleaved rounds of the targets' frame ratios (Phong against unlit, the overlay against the solid
-// frame, and the raw page's least Phong beside them): a round's ratio ranged over 0.8–1.5 on this
-// machine, and with 10 rounds their median moved by ±0.05 between runs of the same code.
+// Interleaved rounds of the other frame ratios (the overlay against the solid frame, the raw page's
+// least Phong against its constant colour): a round's ratio ranged over 0.8–1.5 on this machine, and
+// with 10 rounds their median moved by ±0.05 between runs of the same code.
 const PAIRED_ROUNDS = 24;
 // Phong against unlit, the two alone: with 24 rounds beside Gouraud, their median moved over
 // 1.09–1.17 in six runs of the same code (thirty-second session), as much as a median of 24 such
