@@ -341,6 +341,7 @@ export class Viewer extends EventTarget {
     const token = ++this.loadToken;
     this.abort?.abort(); // (its workers stop: a verdict the shown mesh waited for will not come)
     this.sealedWait = null;
+    this.edgesWhenShown = null;
     const abort = (this.abort = new AbortController());
     // the bar appears only for loads that take a while (progressDelay), then follows the download
     let last: [string, number | null] = [`Loading ${label}…`, null];
@@ -362,9 +363,12 @@ export class Viewer extends EventTarget {
       if (visible && !early && token === this.loadToken) this.progress.show(last[0], last[1], () => abort.abort());
     };
     // a worker load hands the mesh over before its edges are found: upload and draw it at once
-    const onMesh = (mesh: MeshData, sealedToCome = false) => {
+    const onMesh = (mesh: MeshData, sealedToCome = false, edgesNow?: () => void) => {
       if (token !== this.loadToken || this.disposed) return;
       early = mesh;
+      // its worker finds the rest of its edges once the mesh is shown: at once where nothing draws
+      this.edgesWhenShown = this.renderer ? (edgesNow ?? null) : null;
+      if (!this.renderer) edgesNow?.();
       this.sealedWait = sealedToCome ? { until: 0 } : null;
       this.meshData = mesh;
       this.probed = null; // a point of the mesh before
@@ -469,6 +473,13 @@ export class Viewer extends EventTarget {
 
   /** The first frame of the mesh just loaded waits for its sealed verdict (until: the deadline, 0 = not started). */
   private sealedWait: { until: number } | null = null;
+
+  /**
+   * Tells the worker of the mesh just loaded that it is shown (see LoadOptions.onMesh): called with
+   * the first frame drawn from it. Under SwiftShader that frame's draw takes both cores for a few
+   * tenths of a second for a million triangles, and the edge lists found beside it slowed it.
+   */
+  private edgesWhenShown: (() => void) | null = null;
 
   /** A load shows its progress box once it has taken this long (ms): quick loads show none. */
   progressDelay = 300;
@@ -666,6 +677,11 @@ export class Viewer extends EventTarget {
       if (this.description.textContent !== words) this.description.textContent = words;
     }
     this.dispatchEvent(new CustomEvent('frame', { detail: this.frame }));
+    if (this.edgesWhenShown && !this.renderer?.uploading) {
+      const now = this.edgesWhenShown;
+      this.edgesWhenShown = null;
+      now();
+    }
     // `ready` waits for the frame that shows the current state: not one that changed while drawing
     if (!this.loading && !this.dirty) for (const w of this.idleWaiters.splice(0)) w();
     // a running animation is the one case that draws continuously; a still viewer draws nothing

@@ -50,9 +50,11 @@ export interface LoadOptions {
   /**
    * Called, for a load in the worker, as soon as the mesh can be drawn: its polygon edges are still
    * being found (empty until the load resolves, which fills them in). `sealedToCome`: whether the
-   * surface is sealed is not known yet either, and `onSealed` will tell.
+   * surface is sealed is not known yet either, and `onSealed` will tell. `edgesNow`: to be called
+   * once the mesh is shown (or will not be): a large triangle mesh's worker holds the rest of its
+   * edges until then (or 1.5 s after its verdict), so as not to slow the first frame's draw.
    */
-  onMesh?: (mesh: MeshData, sealedToCome: boolean) => void;
+  onMesh?: (mesh: MeshData, sealedToCome: boolean, edgesNow: () => void) => void;
   /** Called when a mesh already handed to `onMesh` is found sealed or not (`mesh.sealed` is set). */
   onSealed?: (sealed: boolean) => void;
   /** Called, for a large file loaded in the worker, with the sizes its counts announce (see MeshSizes). */
@@ -233,7 +235,14 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
       // edges that came first are in the mesh before it is drawn (which is then culled at once, where it is closed)
       if (edges !== null && typeof edges !== 'string') addEdges(mesh.mesh, edges);
       else if (sealed !== null) mesh.mesh.sealed = sealed;
-      onMesh?.(mesh.mesh, sealed === null && edges === null);
+      const worker = workers[0];
+      let told = false;
+      const edgesNow = () => {
+        if (told || edges !== null) return;
+        told = true;
+        worker.postMessage({ edgesNow: true } satisfies WorkerRequest);
+      };
+      onMesh?.(mesh.mesh, sealed === null && edges === null, edgesNow);
       settle();
     };
     const failed = (message: string, line = 0) => {

@@ -12,7 +12,7 @@ import { copyWhileDownloading } from '../off/plain-kernel';
 import { releaseReserved, type Prefault } from '../mem/zeroed';
 import { unpack } from './unpack';
 import { creaseArrays } from '../mesh/crease';
-import { edgesKernelRuns, kernelEdges } from '../mesh/edges-kernel';
+import { edgesKernelRuns, kernelVerdict } from '../mesh/edges-kernel';
 import { takeTriangles, type KernelTriangles } from '../mesh/prepare-kernel';
 import { faceTransferables, meshTransferables, type WorkerReply, type WorkerRequest } from './worker-protocol';
 
@@ -30,6 +30,13 @@ const HEAD_BYTES = 1 << 16;
 
 /** How much of the reserved memory is brought in after each piece of a download (about 3 ms). */
 const PREFAULT_STEP = 1 << 20;
+
+/**
+ * How long (ms) the rest of a large triangle mesh's edges wait after its sealed verdict for the
+ * page's word that the mesh is shown (`edgesNow`), when that word does not come: a page that
+ * draws nothing (a viewer hidden in a background tab, say) gets them then.
+ */
+const EDGES_WAIT_MS = 1500;
 
 const post = (reply: WorkerReply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(reply, transfer);
 const fail = (message: string) => post({ ok: false, line: 0, column: 0, detail: message, message });
@@ -56,6 +63,7 @@ function takePrefetched(url: string): Promise<Response> | undefined {
 }
 
 async function answer(req: WorkerRequest): Promise<void> {
+  if ('edgesNow' in req) return edgesNow();
   if ('edgesOf' in req) {
     try {
       return edges(req.edgesOf);
@@ -147,7 +155,7 @@ async function parse(bytes: ArrayBuffer): Promise<void> {
     releaseReserved(); // what the file's counts did not call for
     post({ ok: true, mesh, warnings: [...notes, ...off.warnings], bytes: size, parseMs: t1 - t0, prepareMs: performance.now() - t1 }, meshTransferables(mesh));
     // the page draws the mesh meanwhile; the wireframe's edges follow
-    if (kept) kernelEdgesPosted(kept);
+    if (kept) void kernelEdgesPosted(kept);
     else if (!helped) edges(faces!);
   } catch (e) {
     releaseReserved();
@@ -161,10 +169,43 @@ function allTriangles(off: { faceIndices: Uint32Array; faceCount: number }): boo
   return off.faceIndices.length === off.faceCount * 3;
 }
 
-function kernelEdgesPosted(k: KernelTriangles): void {
-  const t0 = performance.now();
-  const e = kernelEdges(k, (sealed) => post({ sealed }))!;
-  post({ edges: e, edgesMs: performance.now() - t0 }, [e.edges.buffer as ArrayBuffer, e.boundaryEdges.buffer as ArrayBuffer]);
+/**
+ * A large triangle mesh's edges, found in WebAssembly: the sealed verdict at once (its first frame
+ * may wait for it), the edge lists once the page has shown the mesh. Read out beside the first
+ * frame's draw, they took the cores from it: on two cores that draw runs in software on both.
+ */
+async function kernelEdgesPosted(k: KernelTriangles): Promise<void> {
+  // (a failure is the edges' alone, as in parse: the page keeps the mesh, without a wireframe)
+  try {
+    const t0 = performance.now();
+    const v = kernelVerdict(k)!;
+    post({ sealed: v.sealed });
+    await shown();
+    const e = v.edges();
+    post({ edges: e, edgesMs: performance.now() - t0 }, [e.edges.buffer as ArrayBuffer, e.boundaryEdges.buffer as ArrayBuffer]);
+  } catch (e) {
+    fail(String((e as Error)?.message ?? e));
+  }
+}
+
+/** The page's word that the mesh is shown (`edgesNow`): true once it came; else what it ends the wait of. */
+let meshShown: boolean | (() => void) = false;
+
+function edgesNow(): void {
+  if (typeof meshShown === 'function') meshShown();
+  meshShown = true;
+}
+
+/** Resolves once the page has said that the mesh is shown, or EDGES_WAIT_MS from now. */
+function shown(): Promise<void> {
+  if (meshShown === true) return Promise.resolve();
+  return new Promise((resolve) => {
+    const timer = setTimeout(edgesNow, EDGES_WAIT_MS);
+    meshShown = () => {
+      clearTimeout(timer);
+      resolve();
+    };
+  });
 }
 
 function edges(f: FaceLists): void {

@@ -5,9 +5,10 @@ import type { CreaseInput, CreaseOutput } from '../mesh/crease';
  * What the mesh worker is sent: the bytes (moved, not copied), a dropped File, or the URL of a large
  * download, which the worker fetches itself: a browser copies a response into the page on the
  * thread that reads it, and for tens of megabytes that alone is a long task. Or a mesh shown
- * already, for its crease-angle normals (`crease`, see crease-job.ts).
+ * already, for its crease-angle normals (`crease`, see crease-job.ts). Or, once the mesh sent is
+ * shown, `edgesNow`: the word that the rest of its edges may be found (see WorkerReply).
  */
-export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string } | { edgesOf: FaceLists } | { crease: CreaseInput; degrees: number };
+export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: string } | { edgesOf: FaceLists } | { crease: CreaseInput; degrees: number } | { edgesNow: true };
 
 /**
  * What the mesh worker sends back: download progress, then the mesh (enough to draw; its edges
@@ -18,7 +19,9 @@ export type WorkerRequest = { bytes: ArrayBuffer } | { file: File } | { url: str
  * whether the surface is sealed (`sealed`), which is known sooner and is all a first frame needs
  * of them (to be culled). Where WebAssembly runs, the first worker finds a large triangle mesh's
  * edges itself, after the mesh (see mesh-service.ts), and says so with the file's counts
- * (`sizes`, `edgesHere`): no second worker is started then unless face lists come.
+ * (`sizes`, `edgesHere`): no second worker is started then unless face lists come. It sends the
+ * verdict at once and the edges once the page says the mesh is shown (`edgesNow`), or 1.5 s
+ * after the verdict without that word, so that they do not take the cores from its first draw.
  */
 export type WorkerReply =
   | { progress: 'fetch' | 'parse'; loaded: number; total: number }

@@ -35,6 +35,19 @@ export function edgesKernelRuns(): boolean {
 
 /** The edges of the triangles `k` (see takeTriangles); undefined where the kernel cannot run. */
 export function kernelEdges(k: KernelTriangles, onSealed?: (sealed: boolean) => void): EdgeData | undefined {
+  const v = kernelVerdict(k);
+  if (!v) return undefined;
+  onSealed?.(v.sealed);
+  return v.edges();
+}
+
+/**
+ * The first part of kernelEdges: the counting sort and the sealed verdict, which is all a first
+ * frame needs (to be culled). `edges()` then reads the edge lists out of the buckets (about a
+ * 30 ms for a million triangles here), from the same memory: call it once, before
+ * anything else uses that memory.
+ */
+export function kernelVerdict(k: KernelTriangles): { sealed: boolean; edges: () => EdgeData } | undefined {
   const m = kernelModule(kernelBase64);
   if (!m) return undefined;
   const { mem, at: t, count: nt, vertexCount: nv } = k;
@@ -68,9 +81,11 @@ export function kernelEdges(k: KernelTriangles, onSealed?: (sealed: boolean) => 
     inCalls(nv, (a, b) => (pieces += x.roots(parent, a, b)));
     sealed = pieces === 1;
   }
-  onSealed?.(sealed);
-  const { edges, boundary } = edgeLists(nv, startView, new Uint32Array(heap, other, used), new Uint8Array(heap, uses, used), x.count(), nb);
-  const flipped = x.flipped(), overused = x.overused();
-  const { flippedEdges, repeatedFaces } = flipped > 0 || overused > 0 ? countRepeats(flipped, overused, triangleStarts(sides), new Uint32Array(heap, t, sides), nv) : { flippedEdges: 0, repeatedFaces: 0 };
-  return { edges, boundaryEdges: boundary, sealed, flippedEdges, repeatedFaces };
+  const edges = (): EdgeData => {
+    const { edges, boundary } = edgeLists(nv, startView, new Uint32Array(heap, other, used), new Uint8Array(heap, uses, used), x.count(), nb);
+    const flipped = x.flipped(), overused = x.overused();
+    const { flippedEdges, repeatedFaces } = flipped > 0 || overused > 0 ? countRepeats(flipped, overused, triangleStarts(sides), new Uint32Array(heap, t, sides), nv) : { flippedEdges: 0, repeatedFaces: 0 };
+    return { edges, boundaryEdges: boundary, sealed, flippedEdges, repeatedFaces };
+  };
+  return { sealed, edges };
 }

@@ -531,13 +531,15 @@ test('a large mesh\'s edges are found by a second worker; when they come before 
   expect(r.frames).toBe(1);
 });
 
-test('a large triangle mesh\'s edges are found by its own worker, in WebAssembly, after the mesh: no second worker, and its first frame waits for the verdict and is culled', async ({ page }) => {
+test('a large triangle mesh\'s edges are found by its own worker, in WebAssembly, after the mesh: no second worker, its first frame waits for the verdict and is culled, and the edge lists follow that frame', async ({ page }) => {
   await holdReplies(page, {});
   await openWithTorus(page);
   const r = await loadTorus(page, { waitMs: 5000, triangles: true });
   // one worker (the code before sent the faces on, and the page started a second one for them)
   expect(r.made).toBe(1);
-  expect(r.order).toEqual(['mesh', 'sealed true', 'edges', 'frame']);
+  // the worker reads the edge lists out once the page says the mesh is shown (edgesNow), not
+  // beside the first frame's draw; nothing holds any reply here
+  expect(r.order).toEqual(['mesh', 'sealed true', 'frame', 'edges']);
   expect(r.stats).toMatchObject({ name: 'torus-200-triangles.off', faces: 80000, triangles: 80000, edges: 120000, sealed: true, worker: true, warnings: [] });
   expect(r.culled).toEqual([1]);
   expect(r.frames).toBe(1);
