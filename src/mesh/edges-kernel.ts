@@ -43,9 +43,9 @@ export function kernelEdges(k: KernelTriangles, onSealed?: (sealed: boolean) => 
 
 /**
  * The first part of kernelEdges: the counting sort and the sealed verdict, which is all a first
- * frame needs (to be culled). `edges()` then reads the edge lists out of the buckets (about a
- * 30 ms for a million triangles here), from the same memory: call it once, before
- * anything else uses that memory.
+ * frame needs (to be culled). `edges()` then reads the edge lists out of the buckets (about 30 ms
+ * for a million triangles here), from the same memory: call it once, before anything else uses
+ * that memory.
  */
 export function kernelVerdict(k: KernelTriangles): { sealed: boolean; edges: () => EdgeData } | undefined {
   const m = kernelModule(kernelBase64);
