@@ -188,25 +188,12 @@ async function kernelEdgesPosted(k: KernelTriangles): Promise<void> {
   }
 }
 
-/** The page's word that the mesh is shown (`edgesNow`): true once it came; else what it ends the wait of. */
-let meshShown: boolean | (() => void) = false;
-
-function edgesNow(): void {
-  if (typeof meshShown === 'function') meshShown();
-  meshShown = true;
-}
+/** The page's word that the mesh is shown: `edgesNow` (the request) resolves it. */
+let edgesNow!: () => void;
+const meshShown = new Promise<void>((resolve) => (edgesNow = resolve));
 
 /** Resolves once the page has said that the mesh is shown, or EDGES_WAIT_MS from now. */
-function shown(): Promise<void> {
-  if (meshShown === true) return Promise.resolve();
-  return new Promise((resolve) => {
-    const timer = setTimeout(edgesNow, EDGES_WAIT_MS);
-    meshShown = () => {
-      clearTimeout(timer);
-      resolve();
-    };
-  });
-}
+const shown = () => Promise.race([meshShown, new Promise<void>((resolve) => setTimeout(resolve, EDGES_WAIT_MS))]);
 
 function edges(f: FaceLists): void {
   const t0 = performance.now();

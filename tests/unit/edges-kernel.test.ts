@@ -4,7 +4,7 @@ import type { OffMesh } from '../../src/off/off-mesh';
 import { facesOf, findEdges } from '../../src/mesh/mesh-data';
 import { kernelEdges } from '../../src/mesh/edges-kernel';
 import { prepareKernelUse, prepareTriangles, takeTriangles } from '../../src/mesh/prepare-kernel';
-import { lcg, sphereFaces } from './random-off';
+import { lcg, sphereFaces, triangleOff } from './random-off';
 
 // The WebAssembly edges (src/mesh/wasm/edges.as.ts) must be findEdges's: the same lists in the
 // same order, the same counts and the same sealed verdict, told as early.
@@ -32,7 +32,7 @@ function expectSameAsFindEdges(off: OffMesh): boolean {
 }
 
 function off(v: number[][], faces: number[][]): OffMesh {
-  return parseOff(`OFF\n${v.length} ${faces.length} 0\n${v.map((p) => p.map((x) => x.toFixed(6)).join(' ')).join('\n')}\n${faces.map((f) => `3 ${f.join(' ')}`).join('\n')}\n`);
+  return parseOff(triangleOff(v, faces));
 }
 
 describe('the WebAssembly edges are findEdges’s', () => {

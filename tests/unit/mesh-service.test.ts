@@ -1,18 +1,17 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import type { WorkerReply, WorkerRequest } from '../../src/load/worker-protocol';
-import { sphereFaces } from './random-off';
+import { sphereFaces, triangleOff } from './random-off';
 
 // The mesh worker's work (src/load/mesh-service.ts), run here on a stand-in for a worker's scope:
 // a large triangle mesh's sealed verdict comes at once after the mesh, and the rest of its edges
 // only once the page says the mesh is shown (`edgesNow`), or 1.5 s after the verdict without it.
 
-/** A closed sphere of 131,072 triangles: enough corners (393,216) for its edges to be found in WebAssembly. */
-function sphereFile(): ArrayBuffer {
-  const { v, faces } = sphereFaces(7);
-  const text = `OFF\n${v.length} ${faces.length} 0\n${v.map((p) => p.map((x) => x.toFixed(6)).join(' ')).join('\n')}\n${faces.map((f) => `3 ${f.join(' ')}`).join('\n')}\n`;
-  return new TextEncoder().encode(text).buffer as ArrayBuffer;
+/** A closed sphere of 8·4^levels triangles; at 7, 131,072: enough corners (393,216) for its edges to be found in WebAssembly. */
+function sphereFile(levels: number): ArrayBuffer {
+  const { v, faces } = sphereFaces(levels);
+  return new TextEncoder().encode(triangleOff(v, faces)).buffer as ArrayBuffer;
 }
-const file = sphereFile();
+const file = sphereFile(7);
 
 interface Scope {
   replies: WorkerReply[];
@@ -88,9 +87,7 @@ describe('a large triangle mesh\'s edges wait for the page\'s word that it is sh
 
   it('a mesh too small for the kernel sends its edges at once, with no word', async () => {
     const w = await worker();
-    const { v, faces } = sphereFaces(3);
-    const text = `OFF\n${v.length} ${faces.length} 0\n${v.map((p) => p.join(' ')).join('\n')}\n${faces.map((f) => `3 ${f.join(' ')}`).join('\n')}\n`;
-    w.send({ bytes: new TextEncoder().encode(text).buffer as ArrayBuffer });
+    w.send({ bytes: sphereFile(3) });
     await until(() => w.kinds().includes('edges'), 100);
     expect(w.kinds()).toEqual(['mesh', 'sealed true', 'edges']);
   });

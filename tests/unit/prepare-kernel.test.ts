@@ -4,7 +4,7 @@ import type { OffMesh } from '../../src/off/off-mesh';
 import { plainKernelUse } from '../../src/off/plain-kernel';
 import { prepareMeshInStages } from '../../src/mesh/mesh-data';
 import { prepareKernelUse } from '../../src/mesh/prepare-kernel';
-import { lcg, sphereFaces } from './random-off';
+import { lcg, sphereFaces, triangleOff } from './random-off';
 
 // The WebAssembly preparation (src/mesh/wasm/prepare.as.ts) must give what the TypeScript one
 // gives, bit for bit: each mesh is prepared with it and without it.
@@ -63,7 +63,7 @@ describe('the WebAssembly preparation gives what the TypeScript one gives', () =
   it('a closed surface either way round, over more triangles than one call takes', () => {
     // an octahedron's faces, split again and again, over 2^15 triangles: volume +1, then inside out -1
     const { v, faces } = sphereFaces(6);
-    const sphere = (flip: boolean) => parseOff(`OFF\n${v.length} ${faces.length} 0\n${v.map((p) => p.map((x) => x.toFixed(6)).join(' ')).join('\n')}\n${faces.map((f) => `3 ${(flip ? [...f].reverse() : f).join(' ')}`).join('\n')}\n`);
+    const sphere = (flip: boolean) => parseOff(triangleOff(v, flip ? faces.map((f) => [...f].reverse()) : faces));
     for (const flip of [false, true]) {
       const off = sphere(flip);
       expect(off.faceCount).toBe(32768);

@@ -103,3 +103,8 @@ export function sphereFaces(levels: number): { v: number[][]; faces: number[][] 
   for (let level = 0; level < levels; level++) faces = faces.flatMap(([a, b, c]) => { const ab = at(a, b), bc = at(b, c), ca = at(c, a); return [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]; });
   return { v, faces };
 }
+
+/** An OFF file of these vertices and triangles, 6 decimals a coordinate. */
+export function triangleOff(v: number[][], faces: number[][]): string {
+  return `OFF\n${v.length} ${faces.length} 0\n${v.map((p) => p.map((x) => x.toFixed(6)).join(' ')).join('\n')}\n${faces.map((f) => `3 ${f.join(' ')}`).join('\n')}\n`;
+}
