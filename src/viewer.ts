@@ -367,8 +367,8 @@ export class Viewer extends EventTarget {
       if (token !== this.loadToken || this.disposed) return;
       early = mesh;
       // its worker finds the rest of its edges once the mesh is shown: at once where nothing draws
-      this.edgesWhenShown = this.renderer ? (edgesNow ?? null) : null;
-      if (!this.renderer) edgesNow?.();
+      if (this.renderer) this.edgesWhenShown = edgesNow ?? null;
+      else edgesNow?.();
       this.sealedWait = sealedToCome ? { until: 0 } : null;
       this.meshData = mesh;
       this.probed = null; // a point of the mesh before

@@ -236,11 +236,9 @@ function inWorker(start: () => Worker, req: WorkerRequest, name: string, t0: num
       if (edges !== null && typeof edges !== 'string') addEdges(mesh.mesh, edges);
       else if (sealed !== null) mesh.mesh.sealed = sealed;
       const worker = workers[0];
-      let told = false;
       const edgesNow = () => {
-        if (told || edges !== null) return;
-        told = true;
-        worker.postMessage({ edgesNow: true } satisfies WorkerRequest);
+        // (once the edges are here, the word is moot: the worker may be gone)
+        if (edges === null) worker.postMessage({ edgesNow: true } satisfies WorkerRequest);
       };
       onMesh?.(mesh.mesh, sealed === null && edges === null, edgesNow);
       settle();
