@@ -33,19 +33,11 @@ export function edgesKernelRuns(): boolean {
   return kernelModule(kernelBase64) !== null;
 }
 
-/** The edges of the triangles `k` (see takeTriangles); undefined where the kernel cannot run. */
-export function kernelEdges(k: KernelTriangles, onSealed?: (sealed: boolean) => void): EdgeData | undefined {
-  const v = kernelVerdict(k);
-  if (!v) return undefined;
-  onSealed?.(v.sealed);
-  return v.edges();
-}
-
 /**
- * The first part of kernelEdges: the counting sort and the sealed verdict, which is all a first
- * frame needs (to be culled). `edges()` then reads the edge lists out of the buckets (about 30 ms
- * for a million triangles here), from the same memory: call it once, before anything else uses
- * that memory.
+ * The edges of the triangles `k` (see takeTriangles) in two steps; undefined where the kernel cannot
+ * run. First the counting sort and the sealed verdict, which is all a first frame needs (to be
+ * culled); `edges()` then reads the edge lists out of the buckets (about 30 ms for a million
+ * triangles here), from the same memory: call it once, before anything else uses that memory.
  */
 export function kernelVerdict(k: KernelTriangles): { sealed: boolean; edges: () => EdgeData } | undefined {
   const m = kernelModule(kernelBase64);

@@ -2,7 +2,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { parseOff } from '../../src/off/parse-off';
 import type { OffMesh } from '../../src/off/off-mesh';
 import { facesOf, findEdges } from '../../src/mesh/mesh-data';
-import { kernelEdges } from '../../src/mesh/edges-kernel';
+import { kernelVerdict } from '../../src/mesh/edges-kernel';
 import { prepareKernelUse, prepareTriangles, takeTriangles } from '../../src/mesh/prepare-kernel';
 import { lcg, sphereFaces, triangleOff } from './random-off';
 
@@ -20,9 +20,10 @@ function expectSameAsFindEdges(off: OffMesh): boolean {
   expect(prepareTriangles(off.positions, off.faceIndices, true)).toBeDefined();
   const k = takeTriangles()!;
   expect(takeTriangles()).toBeUndefined();
-  const toldK: boolean[] = [];
-  const got = kernelEdges(k, (s) => toldK.push(s))!;
-  expect(toldK).toEqual(told);
+  // the verdict before the lists, as findEdges tells it before it returns them
+  const verdict = kernelVerdict(k)!;
+  expect([verdict.sealed]).toEqual(told);
+  const got = verdict.edges();
   expect(got.sealed).toBe(expected.sealed);
   expect(got.flippedEdges).toBe(expected.flippedEdges);
   expect(got.repeatedFaces).toBe(expected.repeatedFaces);
