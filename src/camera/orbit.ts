@@ -130,3 +130,16 @@ export function eyeRayMatrix(m: Pick<FrameMatrices, 'viewProj' | 'cameraPos'>, v
   vec3.subtract(dy, dy, o);
   return mat3.fromValues(dx[0], dx[1], dx[2], dy[0], dy[1], dy[2], o[0], o[1], o[2]);
 }
+
+/**
+ * The eye in the mesh's own coordinates (before the model matrix), into `out`, for the runs of
+ * faces turned away (src/mesh/clusters.ts); returns the side a culled side becomes there: −1 where
+ * the model matrix mirrors (a negative determinant turns the faces' winding round), else 1. Null
+ * where the matrix cannot be inverted.
+ */
+export function eyeInModel(m: Pick<FrameMatrices, 'model' | 'cameraPos'>, out: vec3): 1 | -1 | null {
+  const inverse = mat4.invert(mat4.create(), m.model);
+  if (!inverse) return null;
+  vec3.transformMat4(out, m.cameraPos, inverse);
+  return mat3.determinant(mat3.fromMat4(mat3.create(), m.model)) < 0 ? -1 : 1;
+}

@@ -1,5 +1,6 @@
-import type { mat3 } from 'gl-matrix';
-import { eyeRayMatrix, modelScreenRect, type FrameMatrices } from '../camera/orbit';
+import { vec3, type mat3 } from 'gl-matrix';
+import { eyeInModel, eyeRayMatrix, modelScreenRect, type FrameMatrices } from '../camera/orbit';
+import { CLUSTER_STRIDE, sentRanges } from '../mesh/clusters';
 import type { MeshData, MeshSizes } from '../mesh/mesh-data';
 import { defaultSettings, type Settings } from '../settings';
 import { surfaceDefines, allSurfaceVariants, blendsAlpha } from '../shading/variants';
@@ -547,6 +548,7 @@ export class Renderer {
     if (s.cull || auto !== null) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(auto ?? gl.BACK);
+    this.culledSide = !s.cull && auto === null ? 0 : auto === gl.FRONT ? -1 : 1;
     if (auto !== null) this.autoCulled++;
     const wire = this.buffers!.edgeCount > 0 ? s.wire : 'off';
     // Edges alone, drawn as quads, hide behind the surface's depth pushed back by a slope-scaled
@@ -824,12 +826,47 @@ export class Renderer {
       for (const [name, unit] of Object.entries(PULL_UNITS)) gl.uniform1i(p.uniform(`uPull${name[0].toUpperCase()}${name.slice(1)}`), unit);
       gl.uniform3fv(p.uniform('uEdgeColor'), edgeColor(s));
       gl.uniform1f(p.uniform('uWireHalfWidth'), (s.wirewidth * dpr) / 2);
-      gl.drawArrays(gl.TRIANGLES, 0, this.pull.corners);
+      // (three corners a triangle, in the triangles' order)
+      this.drawRanges(s, m, (first, count) => gl.drawArrays(gl.TRIANGLES, 3 * first, 3 * count));
       return;
     }
     buffers.bind(s.colors);
-    if (buffers.triangleCount > 0) gl.drawElements(gl.TRIANGLES, buffers.triangleCount * 3, gl.UNSIGNED_INT, 0);
+    if (buffers.triangleCount > 0) this.drawRanges(s, m, (first, count) => gl.drawElements(gl.TRIANGLES, 3 * count, gl.UNSIGNED_INT, 12 * first));
     else gl.drawArrays(gl.POINTS, 0, buffers.vertexCount); // a point cloud
+  }
+
+  /** Off: a culled frame sends every face (tests compare the two ways). */
+  clusterCulling = true;
+  /** Triangles the last surface draw sent, of the mesh's (see drawRanges). */
+  sentTriangles = 0;
+  /** The side of the faces culled in the view being drawn (set by drawView): 1 the back, −1 the front, 0 none. */
+  private culledSide: 0 | 1 | -1 = 0;
+  private ranges = new Uint32Array(0);
+  private readonly eye = vec3.create();
+
+  /**
+   * Draws the mesh's triangles with `draw(first, count)`: all at once, or, in a view that culls a
+   * side (and moves no vertex: the wave would move them off the bounds), only the runs that may
+   * hold a face the GPU would not cull (src/mesh/clusters.ts). The faces left out are all culled
+   * faces: the image is the same.
+   */
+  private drawRanges(s: Settings, m: FrameMatrices, draw: (first: number, count: number) => void): void {
+    const c = this.mesh?.clusters;
+    const all = this.buffers!.triangleCount;
+    const side = this.culledSide && c && c.triangles === all && !s.anim && this.clusterCulling ? eyeInModel(m, this.eye) : null;
+    if (!side) {
+      this.sentTriangles = all;
+      return draw(0, all);
+    }
+    const runs = c!.bounds.length / CLUSTER_STRIDE;
+    if (this.ranges.length < 2 * runs) this.ranges = new Uint32Array(2 * runs);
+    const pairs = sentRanges(c!, this.eye, (side * this.culledSide) as 1 | -1, this.ranges);
+    let sent = 0;
+    for (let i = 0; i < pairs; i++) {
+      draw(this.ranges[2 * i], this.ranges[2 * i + 1]);
+      sent += this.ranges[2 * i + 1];
+    }
+    this.sentTriangles = sent;
   }
 
   private drawEdges(s: Settings, m: FrameMatrices, width: number, height: number, time: number, dpr: number, which: 'all' | 'boundary'): void {

@@ -41,7 +41,7 @@ export function faceTransferables(f: FaceLists): ArrayBuffer[] {
 
 /** The buffers of a MeshData, for postMessage's transfer list (moved, not copied). */
 export function meshTransferables(m: MeshData): ArrayBuffer[] {
-  const views = [m.positions, m.normals, m.packedNormals, m.fileColors, m.noise, m.indices, m.edges, m.boundaryEdges, m.sideFlags];
+  const views = [m.positions, m.normals, m.packedNormals, m.fileColors, m.noise, m.indices, m.edges, m.boundaryEdges, m.sideFlags, m.clusters?.bounds];
   const out = new Set<ArrayBuffer>();
   for (const v of views) if (v && v.buffer instanceof ArrayBuffer) out.add(v.buffer);
   return [...out];

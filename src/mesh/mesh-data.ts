@@ -7,6 +7,7 @@ import { packAndQuantizeNormals } from './pack-normals';
 import { prepareTriangles, type PreparedTriangles } from './prepare-kernel';
 import { dropKernelMemory } from '../mem/kernel-memory';
 import { Arena } from '../mem/arena';
+import type { Clusters } from './clusters';
 
 /** What the GPU gets: one vertex stream, triangle indices, polygon edge indices, bounds. */
 export interface MeshData {
@@ -55,6 +56,12 @@ export interface MeshData {
   /** Bounding-box centre (in `positions` space) and the radius around it that holds every vertex. */
   center: [number, number, number];
   radius: number;
+  /**
+   * Runs of triangles with the bounds that let a frame culling the faces turned away leave out the
+   * runs turned away as a whole (see clusters.ts). Absent where they were not found: a mesh
+   * prepared without the kernel (a small one, one with polygons or face colours, a crease's form).
+   */
+  clusters?: Clusters;
   stats: MeshStats;
 }
 
@@ -203,6 +210,7 @@ export function prepareMeshInStages(off: OffMesh, keepTriangles = false): { mesh
   const mesh: MeshData = {
     positions, normals, packedNormals, fileColors, indices,
     edges: none, boundaryEdges: none, sealed: false, flippedEdges: 0, repeatedFaces: 0, volumeSign: sign, sideFlags, center, radius,
+    clusters: fast?.clusters,
     stats: {
       vertices: off.vertexCount, faces: off.faceCount, triangles: indices.length / 3, edges: 0,
       degenerateFaces: degenerate, colors, minAlpha: minAlpha / 255, normalsFromFile: fromFile, sealed: false, volumeSign: sign, insideOut: false, flippedEdges: 0, repeatedFaces: 0,

@@ -2,10 +2,12 @@ import { inCalls, kernelInstance, kernelModule } from '../mem/kernel-module';
 import kernelBase64 from './wasm/prepare.wasm';
 import { kernelMemory } from '../mem/kernel-memory';
 import { zeroed } from '../mem/zeroed';
+import { CLUSTER_STRIDE, CLUSTER_TRIANGLES, type Clusters } from './clusters';
 
 /**
- * A large triangle mesh's normals, packed normals, volume sign and bounds computed in WebAssembly
- * (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals, volumeSign and bounds,
+ * A large triangle mesh's normals, packed normals, volume sign, bounds and runs' bounds computed in
+ * WebAssembly (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals,
+ * volumeSign, bounds and clusterBounds,
  * in about half their time under V8 (bench/RESULTS.md, the twenty-ninth session). The first frame
  * waits for them. Undefined where WebAssembly cannot run (see off/plain-kernel.ts), or for a
  * small mesh.
@@ -19,7 +21,7 @@ const ARRAYS_AT = 1 << 16;
 
 interface Exports {
   reset(): void;
-  sumNormals(p: number, t: number, n: number, from: number, to: number): number;
+  sumNormals(p: number, t: number, n: number, out: number, scratch: number, size: number, from: number, to: number): number;
   normalize(n: number, from: number, to: number): number;
   pack(n: number, out: number, from: number, to: number): void;
   volume(p: number, t: number, from: number, to: number, v: number): number;
@@ -28,6 +30,7 @@ interface Exports {
   r2(): number;
   extend(p: number, from: number, to: number): void;
   reach(p: number, from: number, to: number, cx: number, cy: number, cz: number): void;
+  clusters(p: number, t: number, out: number, nt: number, size: number, from: number, to: number): void;
 }
 
 const compiled = () => kernelModule(kernelBase64);
@@ -62,6 +65,8 @@ export interface PreparedTriangles {
   volumeSign: number;
   /** bounds(positions): the box's centre and the farthest vertex's distance from it, over every vertex. */
   bounds: { center: [number, number, number]; radius: number };
+  /** clusterBounds(positions, indices). */
+  clusters: Clusters;
 }
 
 /**
@@ -82,9 +87,12 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   const t = p + positions.byteLength;
   const n = t + indices.byteLength;
   const k = n + positions.byteLength;
+  const runs = Math.ceil(nt / CLUSTER_TRIANGLES);
+  const out = (k + nv * 4 + 7) & ~7;
+  const scratch = out + runs * CLUSTER_STRIDE * 8;
   try {
     // (the parse's memory, which this takes over: see kernel-memory.ts)
-    mem = kernelMemory(k + nv * 4);
+    mem = kernelMemory(scratch + CLUSTER_TRIANGLES * 24);
     x = kernelInstance<Exports>(m, mem);
   } catch {
     return undefined;
@@ -98,7 +106,7 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   let degenerate = 0;
   let v = 0;
   inCalls(nt, (from, to) => {
-    degenerate += x.sumNormals(p, t, n, from, to);
+    degenerate += x.sumNormals(p, t, n, out, scratch, CLUSTER_TRIANGLES, from, to);
     v = x.volume(p, t, from, to, v);
   });
   let faceless = 0;
@@ -120,7 +128,9 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   normals.set(new Float32Array(heap, n, nv * 3));
   const packedNormals = zeroed(Int32Array, nv);
   packedNormals.set(new Int32Array(heap, k, nv));
+  const clusters = { triangles: nt, bounds: new Float64Array(heap, out, runs * CLUSTER_STRIDE).slice() };
   if (keepTriangles) kept = { mem, at: t, count: nt, vertexCount: nv };
   prepareKernelUse.runs++;
-  return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0, bounds: box };
+  return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0, bounds: box, clusters };
 }
+

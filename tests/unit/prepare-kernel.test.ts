@@ -4,6 +4,7 @@ import type { OffMesh } from '../../src/off/off-mesh';
 import { plainKernelUse } from '../../src/off/plain-kernel';
 import { prepareMeshInStages } from '../../src/mesh/mesh-data';
 import { prepareKernelUse } from '../../src/mesh/prepare-kernel';
+import { clusterBounds } from '../../src/mesh/clusters';
 import { lcg, sphereFaces, triangleOff } from './random-off';
 
 // The WebAssembly preparation (src/mesh/wasm/prepare.as.ts) must give what the TypeScript one
@@ -29,6 +30,10 @@ function expectSameWithoutKernel(off: OffMesh): void {
   expect(a.center).toEqual(b.center);
   expect(a.radius).toBe(b.radius);
   expect(a.stats).toEqual(b.stats);
+  // the runs' bounds, found beside the normals: what clusterBounds finds (the path without the kernel finds none)
+  expect(b.clusters).toBeUndefined();
+  expect(bytes(a.clusters!.bounds).equals(bytes(clusterBounds(a.positions, a.indices).bounds))).toBe(true);
+  expect(a.clusters!.triangles).toBe(a.indices.length / 3);
 }
 
 /** A triangle soup over `nv` vertices with some of everything the normals meet: zero-area triangles, vertices in no triangle, coordinates of every scale. */

@@ -7,8 +7,8 @@
 // code only between calls).
 //
 // Memory: positions (3 float32 a vertex), triangles (3 uint32 each), normals (3 float32 a vertex,
-// zero before the first call of sumNormals), packed normals (1 int32 a vertex), at addresses the
-// caller gives.
+// zero before the first call of sumNormals), packed normals (1 int32 a vertex), the runs' bounds
+// (8 float64 a run of triangles) and a run's normals, at addresses the caller gives.
 
 /** The first nonzero triangle normal's 1 / length, which every normal is scaled by (see vertexNormals); 0 until one is found. */
 let gScale: f64 = 0;
@@ -17,17 +17,39 @@ export function reset(): void {
   gScale = 0;
 }
 
-/** Adds the normals of triangles [from, to) to their corners; returns how many had none (zero area). */
-export function sumNormals(p: u32, t: u32, n: u32, from: u32, to: u32): u32 {
+/**
+ * Adds the normals of triangles [from, to) to their corners; returns how many had none (zero area).
+ * Beside them, the bounds of each run of `size` triangles (clusterBounds in ../clusters.ts, the
+ * same arithmetic in the same order) to out + run · 64, 8 float64 a run; `scratch`: room for a
+ * run's normals (size · 24 bytes). `from` is a multiple of `size`, and `to` too but at the end.
+ */
+export function sumNormals(p: u32, t: u32, n: u32, out: u32, scratch: u32, size: u32, from: u32, to: u32): u32 {
   let degenerate: u32 = 0;
   for (let i = from; i < to; i++) {
     const q = t + i * 12;
     const ia = load<u32>(q), ib = load<u32>(q, 4), ic = load<u32>(q, 8);
     const a = p + ia * 12, b = p + ib * 12, c = p + ic * 12;
     const ax = <f64>load<f32>(a), ay = <f64>load<f32>(a, 4), az = <f64>load<f32>(a, 8);
-    const ux = <f64>load<f32>(b) - ax, uy = <f64>load<f32>(b, 4) - ay, uz = <f64>load<f32>(b, 8) - az;
-    const vx = <f64>load<f32>(c) - ax, vy = <f64>load<f32>(c, 4) - ay, vz = <f64>load<f32>(c, 8) - az;
+    const bx = <f64>load<f32>(b), by = <f64>load<f32>(b, 4), bz = <f64>load<f32>(b, 8);
+    const cx = <f64>load<f32>(c), cy = <f64>load<f32>(c, 4), cz = <f64>load<f32>(c, 8);
+    const ux = bx - ax, uy = by - ay, uz = bz - az;
+    const vx = cx - ax, vy = cy - ay, vz = cz - az;
     let nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    const j = (i - from) % size;
+    if (j == 0) startRun();
+    extendRun(ax, ay, az);
+    extendRun(bx, by, bz);
+    extendRun(cx, cy, cz);
+    const n2 = nx * nx + ny * ny + nz * nz;
+    if (!(n2 > 0 && n2 < Infinity)) gRunSent = true;
+    gSx += nx;
+    gSy += ny;
+    gSz += nz;
+    const w = scratch + j * 24;
+    store<f64>(w, nx);
+    store<f64>(w, ny, 8);
+    store<f64>(w, nz, 16);
+    if (j + 1 == size || i + 1 == to) endRun(out + (i / size) * 64, scratch, j + 1);
     if (nx == 0 && ny == 0 && nz == 0) {
       degenerate++;
       continue;
@@ -41,6 +63,62 @@ export function sumNormals(p: u32, t: u32, n: u32, from: u32, to: u32): u32 {
     add(n + ic * 12, nx, ny, nz);
   }
   return degenerate;
+}
+
+/** The run's sums so far (see sumNormals): its normals, its box, and whether it is always sent. */
+let gSx: f64 = 0;
+let gSy: f64 = 0;
+let gSz: f64 = 0;
+let gLx: f64 = 0;
+let gLy: f64 = 0;
+let gLz: f64 = 0;
+let gHx: f64 = 0;
+let gHy: f64 = 0;
+let gHz: f64 = 0;
+let gRunSent = false;
+
+@inline function startRun(): void {
+  gSx = gSy = gSz = 0;
+  gLx = gLy = gLz = Infinity;
+  gHx = gHy = gHz = -Infinity;
+  gRunSent = false;
+}
+
+@inline function extendRun(x: f64, y: f64, z: f64): void {
+  if (x < gLx) gLx = x;
+  if (x > gHx) gHx = x;
+  if (y < gLy) gLy = y;
+  if (y > gHy) gHy = y;
+  if (z < gLz) gLz = z;
+  if (z > gHz) gHz = z;
+}
+
+/** clusterOf's end of a run of `count` triangles, whose normals are at `scratch`: its bounds to `o`. */
+function endRun(o: u32, scratch: u32, count: u32): void {
+  const sl = Math.sqrt(gSx * gSx + gSy * gSy + gSz * gSz);
+  if (gRunSent || !(sl > 0 && sl < Infinity)) {
+    // ALWAYS_SENT, the rest zero (as clusterOf leaves them)
+    for (let k: u32 = 0; k < 64; k += 8) store<f64>(o + k, k == 24 ? -2 : 0);
+    return;
+  }
+  const sx = gSx / sl, sy = gSy / sl, sz = gSz / sl;
+  let q: f64 = 1;
+  for (let j: u32 = 0; j < count; j++) {
+    const w = scratch + j * 24;
+    const nx = load<f64>(w), ny = load<f64>(w, 8), nz = load<f64>(w, 16);
+    const d = nx * sx + ny * sy + nz * sz;
+    const f = (d * Math.abs(d)) / (nx * nx + ny * ny + nz * nz);
+    if (f < q) q = f;
+  }
+  const dx = gHx - gLx, dy = gHy - gLy, dz = gHz - gLz;
+  store<f64>(o, sx);
+  store<f64>(o, sy, 8);
+  store<f64>(o, sz, 16);
+  store<f64>(o, q < 0 ? -Math.sqrt(-q) : Math.sqrt(q), 24);
+  store<f64>(o, (gLx + gHx) / 2, 32);
+  store<f64>(o, (gLy + gHy) / 2, 40);
+  store<f64>(o, (gLz + gHz) / 2, 48);
+  store<f64>(o, Math.sqrt(dx * dx + dy * dy + dz * dz) / 2, 56);
 }
 
 @inline function add(at: u32, x: f64, y: f64, z: f64): void {
@@ -147,3 +225,4 @@ export function reach(p: u32, from: u32, to: u32, cx: f64, cy: f64, cz: f64): vo
     if (d > gR2) gR2 = d;
   }
 }
+
