@@ -20,10 +20,12 @@ export const CLUSTER_STRIDE = 8;
 
 /**
  * How far every face of a run must be turned away for the run to be left out: the sine of its
- * smallest angle to the line of sight, at least. Faces seen almost edge-on are sent, so that the
- * GPU's own decision, made in window coordinates in float32, is never anticipated wrongly.
+ * angle to the line of sight, at least. The GPU decides a face's side from its corners snapped to
+ * a grid in the window (a sixteenth of a pixel under SwiftShader), so a face seen almost edge-on
+ * may come out on either side, and be drawn; such faces lie at an outline, where a run turned away
+ * by less than this is sent. It costs about 1% of the faces left out of a smooth sphere.
  */
-const MARGIN = 1e-3;
+export const CLUSTER_MARGIN = 0.02;
 
 /**
  * Per run of CLUSTER_TRIANGLES triangles (the last may be shorter): the cone's axis (x, y, z, unit),
@@ -123,7 +125,7 @@ export function turnedAway(c: Clusters, r: number, eye: ArrayLike<number>, side:
   const cosT = (side * (vx * b[o] + vy * b[o + 1] + vz * b[o + 2])) / d;
   if (!(cosT > 0)) return false;
   const sinT = Math.sqrt(Math.max(0, 1 - cosT * cosT)), sinA = Math.sqrt(Math.max(0, 1 - cos * cos));
-  return d * (cosT * cos - sinT * sinA) - rho > MARGIN * (d + rho);
+  return d * (cosT * cos - sinT * sinA) - rho > CLUSTER_MARGIN * (d + rho);
 }
 
 /**

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { mat4, vec3 } from 'gl-matrix';
-import { ALWAYS_SENT, CLUSTER_STRIDE, CLUSTER_TRIANGLES, clusterBounds, sentRanges, turnedAway, type Clusters } from '../../src/mesh/clusters';
+import { ALWAYS_SENT, CLUSTER_MARGIN, CLUSTER_STRIDE, CLUSTER_TRIANGLES, clusterBounds, sentRanges, turnedAway, type Clusters } from '../../src/mesh/clusters';
 import { eyeInModel } from '../../src/camera/orbit';
 import { lcg, sphereFaces } from './random-off';
 
@@ -108,7 +108,7 @@ function expectOnlyTurnedAwayLeftOut(m: Mesh, eye: ArrayLike<number>, side: 1 | 
     if (sent[t]) continue;
     out++;
     const sine = side * awaySine(m, t, eye);
-    if (!(sine > 0.999e-3)) wrong.push(`triangle ${t} (${sine})`);
+    if (!(sine > CLUSTER_MARGIN * 0.999)) wrong.push(`triangle ${t} (${sine})`);
   }
   expect(wrong, `left out from the eye at ${Array.from(eye)}, side ${side}`).toEqual([]);
   // and the ranges send exactly the runs not turned away
@@ -129,7 +129,7 @@ describe('runs of faces turned away (clusters.ts)', () => {
     // from 3 radii a sphere shows a third of its area: most of the rest is left out
     const smooth = sphere(0);
     const outside = expectOnlyTurnedAwayLeftOut(smooth, [0, 0.6, 3], 1);
-    expect(outside).toBeGreaterThan(0.45);
+    expect(outside).toBeGreaterThan(0.4);
     expect(outside).toBeLessThan(2 / 3);
     // culling the front faces instead: the part towards the eye is left out
     expect(expectOnlyTurnedAwayLeftOut(smooth, [0, 0.6, 3], -1)).toBeGreaterThan(0.15);
