@@ -105,13 +105,15 @@ async function pairedFrames(p, modes, rounds, autoCulling = true) {
       }
     }
     const culled = v.renderStats.autoCulled;
+    // the share of the faces the last frame sent (a culled frame leaves out runs turned away: src/mesh/clusters.ts)
+    const sent = v.renderer.sentTriangles / v.stats.triangles;
     v.renderer.autoCulling = true;
     const med = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
     const base = t[names[names.length - 1]];
     return Object.fromEntries(names.map((k) => {
       const s = [...t[k]].sort((x, y) => x - y);
       const ratios = t[k].map((x, i) => x / base[i]).sort((x, y) => x - y); // round by round
-      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(ratios), ratios, culled, lit: lit[k], rounds }];
+      return [k, { median: med(s), min: s[0], max: s[s.length - 1], ratio: med(ratios), ratios, culled, sent, lit: lit[k], rounds }];
     }));
   }, [modes, rounds, autoCulling]);
 }
@@ -349,7 +351,7 @@ target(r1m.ratio <= 1.3 && r4m.ratio <= 1.3 && pb.ratio <= 1.3, `parser ≤ 1.3x
 target(r1m.peer.median / r1m.ours.median >= 6, `parser ≥ 6x faster than Online3DViewer: ${(r1m.peer.median / r1m.ours.median).toFixed(1)}x (1M)`);
 target(b.firstOurs.longest <= 100, `main thread never blocked > 100 ms while loading 1M: longest task ${b.firstOurs.longest.toFixed(0)} ms`);
 target(b.firstOurs.ratio <= 1.1, `first frame ≤ 1.1x the minimal page (rounds interleaved): ${b.firstOurs.ratio.toFixed(3)}x (ratio of the medians: ${x(b.firstOurs, b.firstRaw).toFixed(2)}x; ${b.firstOurs.culled} of ${b.firstOurs.each.length} culled; the minimal page with its scan in a worker: ${b.firstRawWorker.ratio.toFixed(2)}x)`);
-target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(3)}x (lit once a pixel in ${b.same.phong.lit} of ${b.same.phong.rounds} rounds; Gouraud, one varying: ${b.gouraudPair.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? 'faces turned away culled' : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
+target(b.same.phong.ratio <= 1.15, `Phong frame ≤ 1.15x constant colour (same page, unlit): ${b.same.phong.ratio.toFixed(3)}x (lit once a pixel in ${b.same.phong.lit} of ${b.same.phong.rounds} rounds; Gouraud, one varying: ${b.gouraudPair.gouraud.ratio.toFixed(2)}x; ${b.same.phong.culled ? `faces turned away culled, ${(100 * b.same.phong.sent).toFixed(0)}% of the faces sent` : 'not culled'}), every face drawn ${b.sameAll.phong.ratio.toFixed(2)}x; the raw page's least Phong ${b.rawLit.lit.ratio.toFixed(2)}x its own; vs the raw page ${x(solid, b.raw).toFixed(2)}x (three.js ${x(b.threePhong, b.raw).toFixed(2)}x)`);
 target(b.overlayPair.overlay.ratio <= 1.5, `wireframe overlay ≤ 1.5x the solid frame (rounds interleaved): ${b.overlayPair.overlay.ratio.toFixed(3)}x (in blocks: ${x(b.overlay, solid).toFixed(2)}x; three.js ${x(b.threeWire, b.threePhong).toFixed(2)}x)`);
 // 20.00002 for the 1M icosphere: 16 bytes over, from its 2 vertices beyond exactly half the triangle count
 target(Math.round(bpt * 100) / 100 <= 20, `GPU memory ≤ 20 bytes/triangle: ${bpt.toFixed(5)} (${b.switching.surfaceBytes} bytes, ${b.switching.triangles} triangles)`);
