@@ -5,11 +5,10 @@ import { zeroed } from '../mem/zeroed';
 import { CLUSTER_STRIDE, CLUSTER_TRIANGLES, type Clusters } from './clusters';
 
 /**
- * A large triangle mesh's normals, packed normals, volume sign, bounds and runs' bounds computed in
- * WebAssembly (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals,
- * volumeSign, bounds and clusterBounds,
- * in about half their time under V8 (bench/RESULTS.md, the twenty-ninth session). The first frame
- * waits for them. Undefined where WebAssembly cannot run (see off/plain-kernel.ts), or for a
+ * A large triangle mesh's normals, packed normals, volume sign and bounds computed in WebAssembly
+ * (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals, volumeSign and bounds,
+ * in about half their time under V8 (bench/RESULTS.md, the twenty-ninth session); and beside the
+ * normals its runs' bounds (clusters.ts), which nothing else finds. The first frame waits for them. Undefined where WebAssembly cannot run (see off/plain-kernel.ts), or for a
  * small mesh.
  */
 
@@ -30,7 +29,6 @@ interface Exports {
   r2(): number;
   extend(p: number, from: number, to: number): void;
   reach(p: number, from: number, to: number, cx: number, cy: number, cz: number): void;
-  clusters(p: number, t: number, out: number, nt: number, size: number, from: number, to: number): void;
 }
 
 const compiled = () => kernelModule(kernelBase64);
@@ -65,7 +63,7 @@ export interface PreparedTriangles {
   volumeSign: number;
   /** bounds(positions): the box's centre and the farthest vertex's distance from it, over every vertex. */
   bounds: { center: [number, number, number]; radius: number };
-  /** clusterBounds(positions, indices). */
+  /** The runs' bounds (clusters.ts; tests/reference/cluster-bounds.ts writes their arithmetic in TypeScript). */
   clusters: Clusters;
 }
 

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { mat4, vec3 } from 'gl-matrix';
-import { ALWAYS_SENT, CLUSTER_MARGIN, CLUSTER_STRIDE, CLUSTER_TRIANGLES, clusterBounds, sentRanges, turnedAway, type Clusters } from '../../src/mesh/clusters';
+import { ALWAYS_SENT, CLUSTER_MARGIN, CLUSTER_STRIDE, CLUSTER_TRIANGLES, sentRanges, turnedAway, type Clusters } from '../../src/mesh/clusters';
+import { clusterBounds } from '../reference/cluster-bounds';
 import { eyeInModel } from '../../src/camera/orbit';
 import { lcg, sphereFaces } from './random-off';
 

@@ -4,7 +4,7 @@ import type { OffMesh } from '../../src/off/off-mesh';
 import { plainKernelUse } from '../../src/off/plain-kernel';
 import { prepareMeshInStages } from '../../src/mesh/mesh-data';
 import { prepareKernelUse } from '../../src/mesh/prepare-kernel';
-import { clusterBounds } from '../../src/mesh/clusters';
+import { clusterBounds } from '../reference/cluster-bounds';
 import { lcg, sphereFaces, triangleOff } from './random-off';
 
 // The WebAssembly preparation (src/mesh/wasm/prepare.as.ts) must give what the TypeScript one

@@ -19,8 +19,8 @@ export function reset(): void {
 
 /**
  * Adds the normals of triangles [from, to) to their corners; returns how many had none (zero area).
- * Beside them, the bounds of each run of `size` triangles (clusterBounds in ../clusters.ts, the
- * same arithmetic in the same order) to out + run · 64, 8 float64 a run; `scratch`: room for a
+ * Beside them, the bounds of each run of `size` triangles (../clusters.ts; the arithmetic of
+ * tests/reference/cluster-bounds.ts, in the same order) to out + run · 64, 8 float64 a run; `scratch`: room for a
  * run's normals (size · 24 bytes). `from` is a multiple of `size`, and `to` too but at the end.
  */
 export function sumNormals(p: u32, t: u32, n: u32, out: u32, scratch: u32, size: u32, from: u32, to: u32): u32 {
@@ -93,11 +93,11 @@ let gRunSent = false;
   if (z > gHz) gHz = z;
 }
 
-/** clusterOf's end of a run of `count` triangles, whose normals are at `scratch`: its bounds to `o`. */
+/** The end of a run of `count` triangles (clusterOf in tests/reference/cluster-bounds.ts), whose normals are at `scratch`: its bounds to `o`. */
 function endRun(o: u32, scratch: u32, count: u32): void {
   const sl = Math.sqrt(gSx * gSx + gSy * gSy + gSz * gSz);
   if (gRunSent || !(sl > 0 && sl < Infinity)) {
-    // ALWAYS_SENT, the rest zero (as clusterOf leaves them)
+    // ALWAYS_SENT, the rest zero (as the reference leaves them)
     for (let k: u32 = 0; k < 64; k += 8) store<f64>(o + k, k == 24 ? -2 : 0);
     return;
   }
