@@ -33,8 +33,8 @@ export const CLUSTER_MARGIN = 0.02;
  * the direction of the sum of its faces' normals, each as long as twice its face's area), the
  * cosine of its half-angle (the smallest between a face's normal and the axis), the sphere's
  * centre (x, y, z) and its radius (the box of its corners, and the sphere through that box's
- * corners), in the mesh's own coordinates. A cosine of −2 marks a run never left out (a face of zero area, or numbers that are
- * not finite).
+ * corners), in the mesh's own coordinates. A cosine of −2 marks a run never left out (a face of
+ * zero area, or numbers that are not finite).
  */
 export interface Clusters {
   triangles: number;

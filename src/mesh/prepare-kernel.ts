@@ -8,8 +8,8 @@ import { CLUSTER_STRIDE, CLUSTER_TRIANGLES, type Clusters } from './clusters';
  * A large triangle mesh's normals, packed normals, volume sign and bounds computed in WebAssembly
  * (wasm/prepare.as.ts): the same bits as vertexNormals, packAndQuantizeNormals, volumeSign and bounds,
  * in about half their time under V8 (bench/RESULTS.md, the twenty-ninth session); and beside the
- * normals its runs' bounds (clusters.ts), which nothing else finds. The first frame waits for them. Undefined where WebAssembly cannot run (see off/plain-kernel.ts), or for a
- * small mesh.
+ * normals its runs' bounds (clusters.ts), which nothing else finds. The first frame waits for
+ * them. Undefined where WebAssembly cannot run (see off/plain-kernel.ts), or for a small mesh.
  */
 
 /** Whether the preparation uses the kernel (tests turn it off), from how many triangles, and how many meshes it prepared (for tests). */
@@ -131,4 +131,3 @@ export function prepareTriangles(positions: Float32Array, indices: Uint32Array, 
   prepareKernelUse.runs++;
   return { normals, packedNormals, degenerate, faceless, volumeSign: v > 0 ? 1 : v < 0 ? -1 : 0, bounds: box, clusters };
 }
-

@@ -37,9 +37,9 @@ export function sumNormals(p: u32, t: u32, n: u32, out: u32, scratch: u32, size:
     let nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
     const j = (i - from) % size;
     if (j == 0) startRun();
-    extendRun(ax, ay, az);
-    extendRun(bx, by, bz);
-    extendRun(cx, cy, cz);
+    grow(ax, ay, az);
+    grow(bx, by, bz);
+    grow(cx, cy, cz);
     const n2 = nx * nx + ny * ny + nz * nz;
     if (!(n2 > 0 && n2 < Infinity)) gRunSent = true;
     gSx += nx;
@@ -65,32 +65,42 @@ export function sumNormals(p: u32, t: u32, n: u32, out: u32, scratch: u32, size:
   return degenerate;
 }
 
-/** The run's sums so far (see sumNormals): its normals, its box, and whether it is always sent. */
+/** The run's sums so far (see sumNormals): its normals, and whether it is always sent. */
 let gSx: f64 = 0;
 let gSy: f64 = 0;
 let gSz: f64 = 0;
-let gLx: f64 = 0;
-let gLy: f64 = 0;
-let gLz: f64 = 0;
-let gHx: f64 = 0;
-let gHy: f64 = 0;
-let gHz: f64 = 0;
 let gRunSent = false;
 
-@inline function startRun(): void {
-  gSx = gSy = gSz = 0;
+/**
+ * A box, lower and upper corners: the run's corners' while sumNormals runs, then the vertices'
+ * (bounds in ../mesh-data.ts) from resetBox on, while extend runs.
+ */
+let gLx: f64 = Infinity;
+let gLy: f64 = Infinity;
+let gLz: f64 = Infinity;
+let gHx: f64 = -Infinity;
+let gHy: f64 = -Infinity;
+let gHz: f64 = -Infinity;
+
+@inline function emptyBox(): void {
   gLx = gLy = gLz = Infinity;
   gHx = gHy = gHz = -Infinity;
-  gRunSent = false;
 }
 
-@inline function extendRun(x: f64, y: f64, z: f64): void {
+/** Grows the box to (x, y, z): `<` and `>`, so a NaN changes nothing. */
+@inline function grow(x: f64, y: f64, z: f64): void {
   if (x < gLx) gLx = x;
   if (x > gHx) gHx = x;
   if (y < gLy) gLy = y;
   if (y > gHy) gHy = y;
   if (z < gLz) gLz = z;
   if (z > gHz) gHz = z;
+}
+
+@inline function startRun(): void {
+  gSx = gSy = gSz = 0;
+  emptyBox();
+  gRunSent = false;
 }
 
 /** The end of a run of `count` triangles (clusterOf in tests/reference/cluster-bounds.ts), whose normals are at `scratch`: its bounds to `o`. */
@@ -181,22 +191,16 @@ export function volume(p: u32, t: u32, from: u32, to: u32, v: f64): f64 {
   return v;
 }
 
-/** The bounds' box so far (bounds in ../mesh-data.ts): lower and upper corners. */
-let gMinX: f64 = Infinity;
-let gMinY: f64 = Infinity;
-let gMinZ: f64 = Infinity;
-let gMaxX: f64 = -Infinity;
-let gMaxY: f64 = -Infinity;
-let gMaxZ: f64 = -Infinity;
+/** bounds's largest squared distance so far (see reach). */
 let gR2: f64 = 0;
 
+/** Empties the box (see gLx) for the vertices' bounds: after the last call of sumNormals. */
 export function resetBox(): void {
-  gMinX = gMinY = gMinZ = Infinity;
-  gMaxX = gMaxY = gMaxZ = -Infinity;
+  emptyBox();
   gR2 = 0;
 }
 export function box(i: u32): f64 {
-  return i == 0 ? gMinX : i == 1 ? gMinY : i == 2 ? gMinZ : i == 3 ? gMaxX : i == 4 ? gMaxY : gMaxZ;
+  return i == 0 ? gLx : i == 1 ? gLy : i == 2 ? gLz : i == 3 ? gHx : i == 4 ? gHy : gHz;
 }
 export function r2(): f64 {
   return gR2;
@@ -206,13 +210,7 @@ export function r2(): f64 {
 export function extend(p: u32, from: u32, to: u32): void {
   for (let i = from; i < to; i++) {
     const q = p + i * 12;
-    const x = <f64>load<f32>(q), y = <f64>load<f32>(q, 4), z = <f64>load<f32>(q, 8);
-    if (x < gMinX) gMinX = x;
-    if (x > gMaxX) gMaxX = x;
-    if (y < gMinY) gMinY = y;
-    if (y > gMaxY) gMaxY = y;
-    if (z < gMinZ) gMinZ = z;
-    if (z > gMaxZ) gMaxZ = z;
+    grow(<f64>load<f32>(q), <f64>load<f32>(q, 4), <f64>load<f32>(q, 8));
   }
 }
 
@@ -225,4 +223,3 @@ export function reach(p: u32, from: u32, to: u32, cx: f64, cy: f64, cz: f64): vo
     if (d > gR2) gR2 = d;
   }
 }
-
